@@ -1,0 +1,22 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#define FRAGMENT_SHADER
+// G-buffer: world normal + specular power, diffuse albedo. Depth comes from the depth attachment.
+#include "include/scene_bindings.glsl"
+#include "include/material.glsl"
+
+layout(location = 0) in vec3 inWorldPosition;
+layout(location = 1) in vec3 inNormal;
+layout(location = 2) in vec2 inUv;
+layout(location = 3) in vec4 inTangent;
+
+layout(location = 0) out vec4 outNormalSpecPower;
+layout(location = 1) out vec4 outAlbedo;
+
+void main() {
+    MaterialParams material = materials[draw.materialIndex];
+    vec4 baseColor = baseColorOrDiscard(material, inUv);
+    vec3 normal = shadingNormal(material, inNormal, inTangent, inUv, gl_FrontFacing);
+    outNormalSpecPower = vec4(normal, specularPower(material.roughness));
+    outAlbedo = vec4(diffuseAlbedo(material, baseColor.rgb), 1.0);
+}

@@ -1,0 +1,21 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Shared vertex stage of the G-buffer and compose passes: one module, one code path, so both
+// passes produce the same positions and compose can test depth EQUAL against the G-buffer.
+#include "include/scene_bindings.glsl"
+
+layout(location = 0) out vec3 outWorldPosition;
+layout(location = 1) out vec3 outNormal;
+layout(location = 2) out vec2 outUv;
+layout(location = 3) out vec4 outTangent;
+
+void main() {
+    Vertex vertex = vertices[gl_VertexIndex];
+    ObjectTransform transform = transforms[draw.transformIndex];
+    vec4 world = transform.worldFromObject * vec4(vertex.position, 1.0);
+    outWorldPosition = world.xyz;
+    outNormal = mat3(transform.normalFromObject) * vertex.normal;
+    outUv = vec2(vertex.u, vertex.v);
+    outTangent = vec4(mat3(transform.worldFromObject) * vertex.tangent.xyz, vertex.tangent.w);
+    gl_Position = views[draw.viewIndex].clipFromWorld * world;
+}

@@ -1,0 +1,36 @@
+// Mapping of glTF pbrMetallicRoughness onto the light pre-pass model (docs/CONVENTIONS.md):
+//   diffuse albedo  = baseColor * (1 - metallic)                      (Lambert, albedo/pi)
+//   specular colour = mix(0.04, baseColor, metallic) * (1 - roughness) (fades out when fully rough)
+//   specular power  = 2 / alpha^2 - 2 with alpha = roughness^2          (Blinn-Phong, normalised)
+// so metallic 0 with roughness 1 is purely Lambertian, matching a diffuse path-traced reference.
+#ifndef MATERIAL_GLSL
+#define MATERIAL_GLSL
+
+const float MAX_SPECULAR_POWER = 8192.0;
+
+float specularPower(float roughness) {
+    float alpha = max(roughness * roughness, 1e-3);
+    return min(2.0 / (alpha * alpha) - 2.0, MAX_SPECULAR_POWER);
+}
+
+vec3 diffuseAlbedo(MaterialParams material, vec3 baseColor) { return baseColor * (1.0 - material.metallic); }
+
+vec3 specularColor(MaterialParams material, vec3 baseColor) {
+    return mix(vec3(0.04), baseColor, material.metallic) * (1.0 - material.roughness);
+}
+
+// Geometric normal, flipped towards the viewer on back faces, perturbed by the normal map.
+vec3 shadingNormal(MaterialParams material, vec3 normal, vec4 tangent, vec2 uv, bool frontFacing) {
+    vec3 n = normalize(normal);
+    if (!frontFacing) n = -n;
+    if (material.hasNormalTexture != 0u && dot(tangent.xyz, tangent.xyz) > 0.0) {
+        vec3 t = normalize(tangent.xyz - n * dot(n, tangent.xyz));
+        vec3 b = cross(n, t) * (tangent.w < 0.0 ? -1.0 : 1.0);
+        vec3 texel = texture(normalTexture, uv).xyz * 2.0 - 1.0;
+        texel.xy *= material.normalScale;
+        n = normalize(mat3(t, b, n) * texel);
+    }
+    return n;
+}
+
+#endif

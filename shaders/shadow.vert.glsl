@@ -1,0 +1,13 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Shadow-map depth from one light view; UVs are passed on for alpha-masked materials.
+#include "include/scene_bindings.glsl"
+
+layout(location = 0) out vec2 outUv;
+
+void main() {
+    Vertex vertex = vertices[gl_VertexIndex];
+    vec4 world = transforms[draw.transformIndex].worldFromObject * vec4(vertex.position, 1.0);
+    outUv = vec2(vertex.u, vertex.v);
+    gl_Position = views[draw.viewIndex].clipFromWorld * world;
+}

@@ -1,0 +1,137 @@
+// GPU structs shared by C++ and GLSL. Written in the common subset of both languages:
+// every struct uses std430/std140-safe members (vec4/mat4 or vec3 followed by a scalar).
+// The C++ side checks the sizes with static_assert in src/core/gpu_types_check.cpp.
+#ifndef LPV_GPU_TYPES_H
+#define LPV_GPU_TYPES_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace gpu {
+using vec2 = glm::vec2;
+using vec3 = glm::vec3;
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using ivec4 = glm::ivec4;
+using mat4 = glm::mat4;
+using uint = uint32_t;
+#endif
+
+// One vertex in object space, read by vertex pulling from a storage buffer.
+struct Vertex {
+    vec3 position;
+    float u;
+    vec3 normal;
+    float v;
+    vec4 tangent;  // xyz tangent, w bitangent sign (glTF convention); zero when unknown
+};
+
+// Light types (LightParams.type).
+#define LIGHT_DIRECTIONAL 0u
+#define LIGHT_SPOT 1u
+#define LIGHT_POINT 2u
+
+// Alpha modes (MaterialParams.alphaMode).
+#define ALPHA_OPAQUE 0u
+#define ALPHA_MASK 1u
+
+// Per-material constants, one uniform buffer range per material.
+struct MaterialParams {
+    vec4 baseColorFactor;  // linear RGBA
+    float metallic;
+    float roughness;
+    float alphaCutoff;
+    uint alphaMode;
+    uint hasBaseColorTexture;
+    uint hasNormalTexture;
+    float normalScale;
+    uint pad0;
+};
+
+// Per-view constants (camera or light view).
+struct ViewUniforms {
+    mat4 clipFromWorld;
+    mat4 viewFromWorld;
+    mat4 worldFromClip;   // inverse of clipFromWorld, for position reconstruction
+    vec4 cameraPosition;  // xyz world, w unused
+    vec4 viewport;        // width, height, 1/width, 1/height
+};
+
+// One punctual light in world space, radiometric units (TECHNIQUES section 1).
+struct LightParams {
+    mat4 shadowClipFromWorld;  // spot/directional: shadow map projection; point: unused
+    vec4 positionRange;        // xyz position, w range (0 = unbounded)
+    vec4 directionType;        // xyz direction the light points to, w type (as float)
+    vec4 colorIntensity;       // rgb colour * intensity (W/sr for spot/point, W/m^2 for directional), w unused
+    vec4 spotShadow;           // x cos(outer), y 1/(cos(inner)-cos(outer)), z shadow layer (point: cube), w depth bias
+    vec4 shadowParams;         // x normal offset (world; perspective: per metre of distance), y PCF radius, z point near, w point far
+};
+
+// Placement of one draw: transforms live in a storage buffer, indexed by push constant.
+struct ObjectTransform {
+    mat4 worldFromObject;
+    mat4 normalFromObject;  // inverse-transpose of worldFromObject (upper 3x3 used)
+};
+
+// Push constants for geometry passes (shadow, G-buffer, compose).
+struct DrawPushConstants {
+    uint transformIndex;
+    uint materialIndex;
+    uint viewIndex;  // into the views buffer: 0 = camera, then shadow views
+    uint pad0;
+};
+
+// Push constants for the per-light pre-pass.
+struct LightPushConstants {
+    uint lightIndex;
+    uint pad0;
+    uint pad1;
+    uint pad2;
+};
+
+// Exposure/tone mapping constants.
+#define TONEMAP_LINEAR 0u
+#define TONEMAP_REINHARD 1u
+#define TONEMAP_REINHARD_EXTENDED 2u
+#define TONEMAP_FILMIC_HEJL 3u
+#define TONEMAP_UNCHARTED2 4u
+#define TONEMAP_EXPONENTIAL 5u
+
+#define EXPOSURE_MANUAL 0u
+#define EXPOSURE_AUTO 1u
+
+struct TonemapParams {
+    uint op;
+    uint exposureMode;
+    float exposureEv;   // manual: scale = 2^ev; auto: added on top of the key
+    float key;          // middle grey for auto exposure (0.18)
+    float whitePoint;   // Reinhard extended / Uncharted white
+    float saturation;   // colour recombination exponent s in [0,1] (1 = keep colour ratios)
+    uint width;
+    uint height;
+    uint debugView;  // DEBUG_VIEW_*
+    float nearPlane;  // for the depth debug view
+    float farPlane;
+    uint pad0;
+};
+
+#define DEBUG_VIEW_FINAL 0u
+#define DEBUG_VIEW_ALBEDO 1u
+#define DEBUG_VIEW_NORMAL 2u
+#define DEBUG_VIEW_DEPTH 3u
+#define DEBUG_VIEW_DIFFUSE_LIGHT 4u
+#define DEBUG_VIEW_SPECULAR_LIGHT 5u
+
+// Result of the luminance reduction (written by exposure.comp, read by tonemap.frag).
+struct LuminanceStats {
+    float logAverage;  // exp(mean(log(delta + Y)))
+    float minLum;
+    float maxLum;
+    float exposureScale;  // the final multiplier applied to radiance before the operator
+};
+
+#ifdef __cplusplus
+}  // namespace gpu
+#endif
+
+#endif

@@ -1,0 +1,41 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Tone mapping and display encode into the 8-bit output image, or a debug view of a buffer.
+#include "gpu_types.h"
+#include "color.h"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(set = 0, binding = 0) uniform sampler2D hdrRadiance;
+layout(set = 0, binding = 1) uniform sampler2D sceneDepth;
+layout(set = 0, binding = 2) uniform sampler2D gbufferNormal;
+layout(set = 0, binding = 3) uniform sampler2D gbufferAlbedo;
+layout(set = 0, binding = 4) uniform sampler2D diffuseLight;
+layout(set = 0, binding = 5) uniform sampler2D specularLight;
+layout(set = 0, binding = 6, std430) readonly buffer Stats { LuminanceStats stats; };
+layout(set = 0, binding = 7, rgba8) uniform writeonly image2D displayImage;
+
+layout(push_constant) uniform Push { TonemapParams params; };
+
+void main() {
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    if (p.x >= int(params.width) || p.y >= int(params.height)) return;
+    vec3 display;
+    uint view = params.debugView;
+    if (view == DEBUG_VIEW_ALBEDO) {
+        display = srgbEncode(texelFetch(gbufferAlbedo, p, 0).rgb);
+    } else if (view == DEBUG_VIEW_NORMAL) {
+        display = texelFetch(gbufferNormal, p, 0).xyz * 0.5 + 0.5;
+    } else if (view == DEBUG_VIEW_DEPTH) {
+        float d = texelFetch(sceneDepth, p, 0).r;
+        float n = params.nearPlane, f = params.farPlane;
+        float linear = n * f / (f - d * (f - n));  // view distance along the axis
+        display = vec3(d >= 1.0 ? 1.0 : log(linear / n) / log(f / n));
+    } else {
+        vec3 hdr = view == DEBUG_VIEW_DIFFUSE_LIGHT    ? texelFetch(diffuseLight, p, 0).rgb
+                   : view == DEBUG_VIEW_SPECULAR_LIGHT ? texelFetch(specularLight, p, 0).rgb
+                                                       : texelFetch(hdrRadiance, p, 0).rgb;
+        display = tonemap(hdr, params.op, stats.exposureScale, params.whitePoint, params.saturation);
+    }
+    imageStore(displayImage, p, vec4(clamp(display, 0.0, 1.0), 1.0));
+}

@@ -1,0 +1,86 @@
+#include "app/cli.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace lpv {
+
+const std::vector<std::string>& knownAovs() {
+    static const std::vector<std::string> names = {"direct", "albedo", "normal", "depth"};
+    return names;
+}
+
+std::string usageText() {
+    std::ostringstream s;
+    s << "lpv: research renderer for light propagation volumes and screen-space GI (Vulkan, headless)\n"
+         "\n"
+         "usage:\n"
+         "  lpv render --scene FILE [options]   render a glTF 2.0 scene (.gltf or .glb)\n"
+         "  lpv devices                         list the Vulkan devices\n"
+         "  lpv --help                          this text\n"
+         "\n"
+         "render options:\n"
+         "  --scene FILE          glTF 2.0 scene (required)\n"
+         "  --config FILE.json    flat JSON config applied over the defaults (configs/default.json)\n"
+         "  --set key=value       override one config key (repeatable, applied in order)\n"
+         "  --width W --height H  output size (render.width, render.height)\n"
+         "  --frames N            counted frames (render.frames)\n"
+         "  --warmup K            frames rendered before counting (render.warmup)\n"
+         "  --camera I            glTF camera index (render.camera)\n"
+         "  --out DIR             output folder (default out/): frame.png, frame.exr, <aov>.exr\n"
+         "  --stats FILE.json     write device, config, per-pass GPU times and scene stats\n"
+         "  --aov LIST            comma-separated extra EXR outputs: direct, albedo, normal, depth\n"
+         "  --device NAME|INDEX   pick a Vulkan device (default: a discrete GPU, else the first one)\n"
+         "  --validate            enable the Vulkan validation layer; any message fails the run (exit 2)\n"
+         "\n"
+         "config keys (see configs/default.json and docs/CONVENTIONS.md):\n";
+    for (const std::string& key : configKeys()) s << "  " << key << "\n";
+    s << "\nexit status: 0 success, 1 bad input (one 'error:' line), 2 validation-layer messages\n";
+    return s.str();
+}
+
+RenderOptions parseRenderArguments(const std::vector<std::string>& args) {
+    RenderOptions options;
+    std::vector<std::string> overrides;
+    std::string configPath;
+    auto value = [&](size_t& i) -> const std::string& {
+        if (i + 1 >= args.size()) throw InputError(args[i] + " needs a value");
+        return args[++i];
+    };
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (a == "--scene") options.scenePath = value(i);
+        else if (a == "--config") configPath = value(i);
+        else if (a == "--set") overrides.push_back(value(i));
+        else if (a == "--width") overrides.push_back("render.width=" + value(i));
+        else if (a == "--height") overrides.push_back("render.height=" + value(i));
+        else if (a == "--frames") overrides.push_back("render.frames=" + value(i));
+        else if (a == "--warmup") overrides.push_back("render.warmup=" + value(i));
+        else if (a == "--camera") overrides.push_back("render.camera=" + value(i));
+        else if (a == "--out") options.outDir = value(i);
+        else if (a == "--stats") options.statsPath = value(i);
+        else if (a == "--device") options.device = value(i);
+        else if (a == "--validate") options.validate = true;
+        else if (a == "--aov") {
+            std::stringstream list(value(i));
+            std::string name;
+            while (std::getline(list, name, ',')) {
+                if (name.empty()) continue;
+                const auto& known = knownAovs();
+                if (std::find(known.begin(), known.end(), name) == known.end())
+                    throw InputError("--aov: unknown AOV '" + name + "' (known: direct, albedo, normal, depth)");
+                if (std::find(options.aovs.begin(), options.aovs.end(), name) == options.aovs.end())
+                    options.aovs.push_back(name);
+            }
+        } else {
+            throw InputError("unknown option '" + a + "' (see lpv --help)");
+        }
+    }
+    if (options.scenePath.empty()) throw InputError("render needs --scene FILE (see lpv --help)");
+    if (!configPath.empty()) applyConfigFile(options.config, configPath);
+    for (const std::string& o : overrides) applyOverride(options.config, o);
+    validateConfig(options.config);
+    return options;
+}
+
+}  // namespace lpv

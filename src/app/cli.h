@@ -1,0 +1,30 @@
+// Command-line parsing for `lpv render` (and the help text). Shortcut flags such as --width
+// are the same as --set render.width=..., so every value is validated by the config table.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "config/config.h"
+
+namespace lpv {
+
+struct RenderOptions {
+    std::string scenePath;
+    Config config;
+    std::string outDir = "out";
+    std::string statsPath;          // "" = no stats JSON
+    std::vector<std::string> aovs;  // direct, albedo, normal, depth
+    std::string device;             // "" = auto
+    bool validate = false;
+};
+
+// The AOV names `--aov` accepts.
+const std::vector<std::string>& knownAovs();
+
+// Parses the arguments after "render". Throws InputError on anything malformed.
+RenderOptions parseRenderArguments(const std::vector<std::string>& args);
+
+std::string usageText();
+
+}  // namespace lpv

@@ -1,0 +1,114 @@
+// lpv: command-line entry point. `lpv render` renders a glTF scene headless and writes the
+// tone-mapped PNG, the linear EXR, optional AOVs and a stats JSON.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "app/cli.h"
+#include "app/stats_json.h"
+#include "core/vk_context.h"
+#include "io/image_io.h"
+#include "scene/gltf_loader.h"
+#include "scene/scene_defaults.h"
+
+namespace {
+
+using namespace lpv;
+
+void writeDisplayPng(const std::string& path, const HostImage& display) {
+    std::vector<uint8_t> rgba(display.pixels.size());
+    for (size_t i = 0; i < rgba.size(); ++i) rgba[i] = uint8_t(std::lround(std::clamp(display.pixels[i], 0.0f, 1.0f) * 255.0f));
+    writePng(path, display.width, display.height, rgba.data());
+}
+
+void writeImageExr(const std::string& path, const HostImage& image) {
+    if (image.channels == 1) {  // depth: written as grey RGB so every reader handles it
+        std::vector<float> rgb;
+        rgb.reserve(image.pixels.size() * 3);
+        for (float v : image.pixels) rgb.insert(rgb.end(), {v, v, v});
+        writeExr(path, image.width, image.height, rgb.data(), 3);
+    } else {
+        writeExr(path, image.width, image.height, image.pixels.data(), image.channels);
+    }
+}
+
+int runRender(const std::vector<std::string>& args) {
+    RenderOptions options = parseRenderArguments(args);
+    Config& config = options.config;
+    Scene scene = loadGltfScene(options.scenePath);
+    addDefaultCameraAndLights(scene, config, float(config.width) / float(config.height));
+    if (size_t(config.cameraIndex) >= scene.cameras.size())
+        throw InputError("render.camera = " + std::to_string(config.cameraIndex) + " but " + options.scenePath + " has " +
+                         std::to_string(scene.cameras.size()) + " camera(s)");
+
+    VulkanContext ctx(ContextOptions{.validation = options.validate, .device = options.device});
+    Renderer renderer(ctx, scene, config);
+    std::vector<double> cpuFrameMs;
+    for (uint32_t frame = 0; frame < config.warmup + config.frames; ++frame) {
+        auto start = std::chrono::steady_clock::now();
+        bool counted = frame >= config.warmup;
+        renderer.renderFrame(counted);
+        auto end = std::chrono::steady_clock::now();
+        if (counted) cpuFrameMs.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+    }
+
+    std::filesystem::create_directories(options.outDir);
+    std::string png = options.outDir + "/frame.png", exr = options.outDir + "/frame.exr";
+    writeDisplayPng(png, renderer.readback("display"));
+    writeImageExr(exr, renderer.readback("hdr"));
+    std::printf("wrote %s\nwrote %s\n", png.c_str(), exr.c_str());
+    for (const std::string& aov : options.aovs) {
+        std::string path = options.outDir + "/" + aov + ".exr";
+        writeImageExr(path, renderer.readback(aov));
+        std::printf("wrote %s\n", path.c_str());
+    }
+    if (!options.statsPath.empty()) {
+        std::filesystem::path statsPath(options.statsPath);
+        if (statsPath.has_parent_path()) std::filesystem::create_directories(statsPath.parent_path());
+        std::ofstream file(options.statsPath);
+        if (!file) throw InputError(options.statsPath + ": cannot write");
+        file << buildStatsJson(options, ctx, scene, renderer, cpuFrameMs).dump(2) << "\n";
+        std::printf("wrote %s\n", options.statsPath.c_str());
+    }
+    if (ctx.validationMessageCount() > 0) {
+        std::fprintf(stderr, "error: %u Vulkan validation message(s)\n", ctx.validationMessageCount());
+        return 2;
+    }
+    return 0;
+}
+
+int runDevices() {
+    VulkanContext ctx(ContextOptions{});
+    for (const PhysicalDeviceInfo& d : VulkanContext::listDevices(ctx.instance)) std::printf("%s\n", d.name.c_str());
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    try {
+        if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+            std::fputs(lpv::usageText().c_str(), args.empty() ? stderr : stdout);
+            return args.empty() ? 1 : 0;
+        }
+        if (args[0] == "render") {
+            std::vector<std::string> rest(args.begin() + 1, args.end());
+            if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
+                std::fputs(lpv::usageText().c_str(), stdout);
+                return 0;
+            }
+            return runRender(rest);
+        }
+        if (args[0] == "devices") return runDevices();
+        throw lpv::InputError("unknown command '" + args[0] + "' (see lpv --help)");
+    } catch (const lpv::InputError& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    }
+}

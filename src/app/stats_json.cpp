@@ -1,0 +1,91 @@
+#include "app/stats_json.h"
+
+#include "core/vk_context.h"
+
+namespace lpv {
+
+namespace {
+nlohmann::json vec3Json(const glm::vec3& v) { return {v.x, v.y, v.z}; }
+
+const char* lightTypeName(LightType t) {
+    switch (t) {
+        case LightType::Directional: return "directional";
+        case LightType::Spot: return "spot";
+        default: return "point";
+    }
+}
+}  // namespace
+
+nlohmann::json cameraJson(const CameraState& camera) {
+    std::vector<float> m;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) m.push_back(camera.worldFromView[c][r]);
+    return {{"worldFromView", m}, {"yfov", camera.yfov}, {"aspect", camera.aspect}, {"znear", camera.znear},
+            {"zfar", camera.zfar}};
+}
+
+nlohmann::json lightsJson(const Scene& scene) {
+    nlohmann::json lights = nlohmann::json::array();
+    for (const Light& l : scene.lights)
+        lights.push_back({{"type", lightTypeName(l.type)},
+                          {"color", vec3Json(l.color)},
+                          {"intensity", l.intensity},
+                          {"position", vec3Json(l.position)},
+                          {"direction", vec3Json(l.direction)},
+                          {"innerConeAngle", l.innerConeAngle},
+                          {"outerConeAngle", l.outerConeAngle},
+                          {"range", l.range}});
+    return lights;
+}
+
+nlohmann::json buildStatsJson(const RenderOptions& options, const VulkanContext& ctx, const Scene& scene,
+                              const Renderer& renderer, const std::vector<double>& cpuFrameMs) {
+    nlohmann::json passes = nlohmann::json::array();
+    double frameGpuMs = 0.0;
+    for (const TimingSummary& t : renderer.timer().summaries()) {
+        if (t.name == "frame") {
+            frameGpuMs = t.medianMs;
+            continue;
+        }
+        passes.push_back({{"name", t.name}, {"median_ms", t.medianMs}, {"min_ms", t.minMs}, {"max_ms", t.maxMs},
+                          {"samples", t.samples}});
+    }
+    const Config& c = options.config;
+    gpu::LuminanceStats lum = renderer.luminanceStats();
+    return {
+        {"device", ctx.deviceName},
+        {"driver", ctx.driverName},
+        {"resolution", {c.width, c.height}},
+        {"frames", c.frames},
+        {"warmup", c.warmup},
+        {"config", configToJson(c)},
+        {"passes", passes},
+        {"frame_gpu_ms_median", frameGpuMs},
+        {"frame_cpu_ms_median", median(cpuFrameMs)},
+        {"scene",
+         {{"path", scene.sourcePath},
+          {"load_seconds", scene.stats.loadSeconds},
+          {"triangles", scene.stats.triangleCount},
+          {"draws", scene.stats.drawCount},
+          {"textures", scene.stats.textureCount},
+          {"materials", scene.stats.materialCount},
+          {"nodes", scene.stats.nodeCount},
+          {"lights", scene.lights.size()},
+          {"cameras", scene.cameras.size()},
+          {"bounds_min", vec3Json(scene.bounds.min)},
+          {"bounds_max", vec3Json(scene.bounds.max)},
+          {"warnings", scene.warnings}}},
+        {"visible_draws", renderer.frameData().cameraDraws.size()},
+        {"camera", cameraJson(renderer.camera())},
+        {"lights", lightsJson(scene)},
+        {"exposure",
+         {{"log_average_luminance", lum.logAverage},
+          {"min_luminance", lum.minLum},
+          {"max_luminance", lum.maxLum},
+          {"scale", lum.exposureScale}}},
+        {"gpu_memory_bytes", renderer.gpuMemoryBytes()},
+        {"validation_messages", ctx.validationMessageCount()},
+    };
+}
+
+}  // namespace lpv

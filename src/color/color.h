@@ -1,0 +1,47 @@
+// CPU-side colour helpers that are not per-pixel shader code: image luminance statistics,
+// operator name <-> id mapping, and the exposure scale the renderer applies. The per-pixel
+// formulas live in shaders/shared/color.h and are shared with the GPU; the GPU reduction
+// (exposure pass) must compute the same statistics as computeLuminanceStats() below.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "../../shaders/shared/color.h"  // the gpu:: per-pixel formulas
+
+namespace lpv {
+
+struct Config;
+
+struct LuminanceSummary {
+    float logAverage = 0.0f;  // exp(mean(log(delta + Y))), delta = gpu::LOG_AVERAGE_DELTA
+    float minLum = 0.0f;      // Y at the 1 % quantile (darkest 1 % of pixels ignored)
+    float maxLum = 0.0f;      // Y at the 99 % quantile (brightest 1 % ignored)
+};
+
+// Fraction of pixels ignored at each end of the luminance range for min/max, so that a few
+// fireflies or black pixels do not dominate the automatic key.
+inline constexpr double kLuminanceTrimFraction = 0.01;
+
+// Statistics of a linear RGB(A) image with `channels` (3 or 4) floats per pixel. Negative or
+// non-finite luminance counts as 0. An empty image gives all zeros.
+LuminanceSummary computeLuminanceStats(const float* pixels, size_t pixelCount, uint32_t channels);
+
+// Operator names as in Config::tonemapOperator, in TONEMAP_* id order.
+const std::vector<std::string>& tonemapOperatorNames();
+// Throws InputError naming tonemap.operator for an unknown name.
+uint32_t tonemapOperatorId(std::string_view name);
+// Asserts on an unknown id (ids come from code, not from users).
+std::string_view tonemapOperatorName(uint32_t id);
+
+// "manual" -> EXPOSURE_MANUAL, "auto" -> EXPOSURE_AUTO; throws InputError otherwise.
+uint32_t exposureModeId(std::string_view name);
+
+// The multiplier the renderer applies to radiance before the operator, for this config and
+// image statistics (same formula as the GPU exposure pass: gpu::exposureScaleFromStats).
+float exposureScaleFor(const Config& config, const LuminanceSummary& stats);
+
+}  // namespace lpv

@@ -1,0 +1,443 @@
+// Config parsing, overrides, validation and serialisation, all driven by one key table so that
+// the four can never disagree: a key exists, has a type and a range in exactly one place.
+#include "config/config.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <string_view>
+#include <type_traits>
+#include <variant>
+
+#include <nlohmann/json.hpp>
+
+namespace lpv {
+
+namespace {
+
+using nlohmann::json;
+
+using MemberPointer = std::variant<uint32_t Config::*, int32_t Config::*, float Config::*, bool Config::*,
+                                   std::string Config::*, glm::vec3 Config::*>;
+
+// One configuration key. The member pointer's type is the key's type; the range applies to
+// numbers and to each component of a vec3; `allowed` (when not empty) lists the valid strings.
+struct KeyDescriptor {
+    std::string_view name;
+    MemberPointer member;
+    double minValue = 0.0;
+    double maxValue = 0.0;
+    std::vector<std::string_view> allowed = {};
+};
+
+const std::vector<KeyDescriptor>& keyTable() {
+    static const std::vector<KeyDescriptor> table = {
+        {.name = "render.width", .member = &Config::width, .minValue = 1, .maxValue = 16384},
+        {.name = "render.height", .member = &Config::height, .minValue = 1, .maxValue = 16384},
+        {.name = "render.frames", .member = &Config::frames, .minValue = 1, .maxValue = 100000},
+        {.name = "render.warmup", .member = &Config::warmup, .minValue = 0, .maxValue = 100000},
+        {.name = "render.camera", .member = &Config::cameraIndex, .minValue = 0, .maxValue = 1023},
+        {.name = "render.frustum_culling", .member = &Config::frustumCulling},
+        {.name = "render.debug_view",
+         .member = &Config::debugView,
+         .allowed = {"final", "albedo", "normal", "depth", "diffuse_light", "specular_light"}},
+        {.name = "camera.fit_fov_deg", .member = &Config::fitFovDeg, .minValue = 1, .maxValue = 170},
+        {.name = "sun.elevation_deg", .member = &Config::sunElevationDeg, .minValue = -90, .maxValue = 90},
+        {.name = "sun.azimuth_deg", .member = &Config::sunAzimuthDeg, .minValue = -360, .maxValue = 360},
+        {.name = "sun.illuminance", .member = &Config::sunIlluminance, .minValue = 0, .maxValue = 1e6},
+        {.name = "sun.color", .member = &Config::sunColor, .minValue = 0, .maxValue = 1000},
+        {.name = "shadow.resolution", .member = &Config::shadowResolution, .minValue = 64, .maxValue = 8192},
+        {.name = "shadow.point_resolution",
+         .member = &Config::pointShadowResolution,
+         .minValue = 16,
+         .maxValue = 4096},
+        {.name = "shadow.depth_bias", .member = &Config::shadowDepthBias, .minValue = 0, .maxValue = 1},
+        {.name = "shadow.normal_offset", .member = &Config::shadowNormalOffset, .minValue = 0, .maxValue = 100},
+        {.name = "shadow.pcf_radius", .member = &Config::shadowPcfRadius, .minValue = 0, .maxValue = 4},
+        {.name = "material.anisotropy", .member = &Config::textureAnisotropy, .minValue = 1, .maxValue = 16},
+        {.name = "tonemap.operator",
+         .member = &Config::tonemapOperator,
+         .allowed = {"linear", "reinhard", "reinhard_extended", "filmic_hejl", "uncharted2", "exponential"}},
+        {.name = "tonemap.exposure_mode", .member = &Config::exposureMode, .allowed = {"auto", "manual"}},
+        {.name = "tonemap.exposure_ev", .member = &Config::exposureEv, .minValue = -30, .maxValue = 30},
+        {.name = "tonemap.key", .member = &Config::exposureKey, .minValue = 0.001, .maxValue = 10},
+        {.name = "tonemap.white_point", .member = &Config::whitePoint, .minValue = 0.01, .maxValue = 1e6},
+        {.name = "tonemap.saturation", .member = &Config::saturation, .minValue = 0, .maxValue = 1},
+    };
+    return table;
+}
+
+const KeyDescriptor* findKey(std::string_view name) {
+    for (const KeyDescriptor& key : keyTable()) {
+        if (key.name == name) {
+            return &key;
+        }
+    }
+    return nullptr;
+}
+
+size_t editDistance(std::string_view a, std::string_view b) {
+    std::vector<size_t> previous(b.size() + 1), current(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) {
+        previous[j] = j;
+    }
+    for (size_t i = 1; i <= a.size(); ++i) {
+        current[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            size_t substitution = previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+            current[j] = std::min({previous[j] + 1, current[j - 1] + 1, substitution});
+        }
+        std::swap(previous, current);
+    }
+    return previous[b.size()];
+}
+
+std::string unknownKeyMessage(std::string_view name) {
+    std::string_view closest;
+    size_t bestDistance = SIZE_MAX;
+    for (const KeyDescriptor& key : keyTable()) {
+        size_t distance = editDistance(name, key.name);
+        if (distance < bestDistance) {
+            bestDistance = distance;
+            closest = key.name;
+        }
+    }
+    return "unknown key '" + std::string(name) + "' (did you mean '" + std::string(closest) + "'?)";
+}
+
+// Bounds print as integers where they are ("[0, 1000000]" rather than "[0, 1e+06]").
+std::string formatBound(double value) {
+    char buffer[64];
+    if (value == std::floor(value) && std::fabs(value) < 1e15) {
+        std::snprintf(buffer, sizeof(buffer), "%.0f", value);
+    } else {
+        std::snprintf(buffer, sizeof(buffer), "%.9g", value);
+    }
+    return buffer;
+}
+
+// A value as the user wrote it, shortened so that the error stays one readable line.
+std::string shown(const json& value) {
+    std::string text = value.dump();
+    return text.size() > 60 ? text.substr(0, 57) + "..." : text;
+}
+
+// Floats are widened through their shortest decimal form, so 0.0015f serialises as 0.0015 and
+// not as 0.001500000013038516.
+double shortestDouble(float value) {
+    char buffer[32];
+    auto [end, ec] = std::to_chars(buffer, buffer + sizeof(buffer), value);
+    double widened = value;
+    if (ec == std::errc()) {
+        std::from_chars(buffer, end, widened);
+    }
+    return widened;
+}
+
+[[noreturn]] void throwOutOfRange(const KeyDescriptor& key, const std::string& valueText) {
+    throw InputError(std::string(key.name) + " = " + valueText + " is out of range [" + formatBound(key.minValue) +
+                     ", " + formatBound(key.maxValue) + "]");
+}
+
+[[noreturn]] void throwWrongType(const KeyDescriptor& key, const char* expected, const json& value) {
+    throw InputError(std::string(key.name) + " must be " + expected + ", got " + shown(value));
+}
+
+// Float keys compare in float, so that a bound such as 0.01 (not exactly representable) accepts
+// the float the user's 0.01 rounds to, both when parsing and when validating the stored value.
+bool inRange(const KeyDescriptor& key, double value, bool asFloat) {
+    if (asFloat) {
+        return float(value) >= float(key.minValue) && float(value) <= float(key.maxValue);
+    }
+    return value >= key.minValue && value <= key.maxValue;
+}
+
+double parseFiniteNumber(const KeyDescriptor& key, const json& value, bool asFloat) {
+    if (!value.is_number()) {
+        throwWrongType(key, "a number", value);
+    }
+    double number = value.get<double>();
+    if (!std::isfinite(number) || (asFloat && !std::isfinite(float(number)))) {
+        throw InputError(std::string(key.name) + " = " + shown(value) + " is not a finite number");
+    }
+    if (!inRange(key, number, asFloat)) {
+        throwOutOfRange(key, shown(value));
+    }
+    return number;
+}
+
+template <typename T>
+T parseValue(const KeyDescriptor& key, const json& value) {
+    if constexpr (std::is_same_v<T, bool>) {
+        if (!value.is_boolean()) {
+            throwWrongType(key, "a boolean (true or false)", value);
+        }
+        return value.get<bool>();
+    } else if constexpr (std::is_integral_v<T>) {
+        if (!value.is_number()) {
+            throwWrongType(key, "an integer", value);
+        }
+        // Check integrality before the range so that 1.5 reads "not an integer"; the range
+        // (non-negative for unsigned keys) is checked on the exact value, never after a wrap.
+        double number = value.get<double>();
+        if (value.is_number_float() && (!std::isfinite(number) || number != std::floor(number))) {
+            throw InputError(std::string(key.name) + " = " + shown(value) + " is not an integer");
+        }
+        if (value.is_number_unsigned()) {
+            number = double(value.get<uint64_t>());
+        } else if (value.is_number_integer()) {
+            number = double(value.get<int64_t>());
+        }
+        if (!inRange(key, number, false)) {
+            throwOutOfRange(key, shown(value));
+        }
+        return T(number);
+    } else if constexpr (std::is_same_v<T, float>) {
+        return float(parseFiniteNumber(key, value, true));
+    } else if constexpr (std::is_same_v<T, std::string>) {
+        if (!value.is_string()) {
+            throwWrongType(key, "a string", value);
+        }
+        std::string text = value.get<std::string>();
+        if (!key.allowed.empty() && std::find(key.allowed.begin(), key.allowed.end(), text) == key.allowed.end()) {
+            std::string list;
+            for (std::string_view allowed : key.allowed) {
+                list += (list.empty() ? "" : ", ") + std::string(allowed);
+            }
+            throw InputError(std::string(key.name) + " = " + shown(value) + " is not one of: " + list);
+        }
+        return text;
+    } else {
+        static_assert(std::is_same_v<T, glm::vec3>);
+        if (!value.is_array() || value.size() != 3) {
+            throwWrongType(key, "an array of 3 numbers", value);
+        }
+        glm::vec3 result;
+        for (int i = 0; i < 3; ++i) {
+            if (!value[size_t(i)].is_number()) {
+                throwWrongType(key, "an array of 3 numbers", value);
+            }
+            if (!inRange(key, value[size_t(i)].get<double>(), true)) {
+                throwOutOfRange(key, shown(value));  // name the whole colour, not one component
+            }
+            result[i] = float(parseFiniteNumber(key, value[size_t(i)], true));
+        }
+        return result;
+    }
+}
+
+void assignValue(Config& config, const KeyDescriptor& key, const json& value) {
+    std::visit(
+        [&](auto member) {
+            using T = std::remove_reference_t<decltype(config.*member)>;
+            config.*member = parseValue<T>(key, value);
+        },
+        key.member);
+}
+
+json valueToJson(const Config& config, const KeyDescriptor& key) {
+    return std::visit(
+        [&](auto member) -> json {
+            const auto& field = config.*member;
+            using T = std::remove_cvref_t<decltype(field)>;
+            if constexpr (std::is_same_v<T, float>) {
+                return shortestDouble(field);
+            } else if constexpr (std::is_same_v<T, glm::vec3>) {
+                return json::array({shortestDouble(field.x), shortestDouble(field.y), shortestDouble(field.z)});
+            } else {
+                return field;
+            }
+        },
+        key.member);
+}
+
+std::string_view trim(std::string_view text) {
+    const char* spaces = " \t\r\n";
+    size_t first = text.find_first_not_of(spaces);
+    if (first == std::string_view::npos) {
+        return {};
+    }
+    size_t last = text.find_last_not_of(spaces);
+    return text.substr(first, last - first + 1);
+}
+
+// Strict number syntax for --set: the whole text must be one number (from_chars accepts no
+// leading '+' or spaces, which keeps "1 2" or "12abc" from slipping through).
+std::optional<json> parseNumberText(std::string_view text) {
+    text = trim(text);
+    if (text.empty()) {
+        return std::nullopt;
+    }
+    const char* end = text.data() + text.size();
+    int64_t integer = 0;
+    auto intResult = std::from_chars(text.data(), end, integer);
+    if (intResult.ec == std::errc() && intResult.ptr == end) {
+        return json(integer);
+    }
+    double number = 0.0;
+    auto floatResult = std::from_chars(text.data(), end, number);
+    if (floatResult.ec == std::errc() && floatResult.ptr == end && std::isfinite(number)) {
+        return json(number);
+    }
+    return std::nullopt;
+}
+
+// Turns --set text into the JSON value a config file would hold for this key, so that both
+// sources go through the same checks.
+json overrideTextToJson(const KeyDescriptor& key, std::string_view text) {
+    auto fail = [&](const char* expected) -> json {
+        throw InputError(std::string(key.name) + " expects " + expected + ", got '" + std::string(text) + "'");
+    };
+    return std::visit(
+        [&](auto member) -> json {
+            using T = std::remove_reference_t<decltype(std::declval<Config&>().*member)>;
+            if constexpr (std::is_same_v<T, bool>) {
+                std::string_view word = trim(text);
+                if (word == "true" || word == "1") {
+                    return true;
+                }
+                if (word == "false" || word == "0") {
+                    return false;
+                }
+                return fail("true, false, 1 or 0");
+            } else if constexpr (std::is_same_v<T, std::string>) {
+                return std::string(text);
+            } else if constexpr (std::is_same_v<T, glm::vec3>) {
+                json components = json::array();
+                std::string_view rest = text;
+                for (int i = 0; i < 3; ++i) {
+                    size_t comma = rest.find(',');
+                    bool last = i == 2;
+                    if (last != (comma == std::string_view::npos)) {
+                        return fail("three numbers \"r,g,b\"");
+                    }
+                    std::optional<json> number = parseNumberText(rest.substr(0, comma));
+                    if (!number) {
+                        return fail("three numbers \"r,g,b\"");
+                    }
+                    components.push_back(*number);
+                    rest = last ? std::string_view() : rest.substr(comma + 1);
+                }
+                return components;
+            } else {
+                std::optional<json> number = parseNumberText(text);
+                if (!number) {
+                    return fail(std::is_integral_v<T> ? "an integer" : "a number");
+                }
+                return *number;
+            }
+        },
+        key.member);
+}
+
+// nlohmann's message reads "[json.exception...] parse error at line L, column C: <detail>";
+// keep the detail only, the line is reported separately.
+std::string parseErrorDetail(const std::string& what) {
+    size_t column = what.find("column");
+    size_t colon = column == std::string::npos ? std::string::npos : what.find(": ", column);
+    std::string detail = colon == std::string::npos ? what : what.substr(colon + 2);
+    std::replace(detail.begin(), detail.end(), '\n', ' ');
+    return detail;
+}
+
+}  // namespace
+
+void applyConfigFile(Config& config, const std::string& path) {
+    std::error_code error;
+    std::ifstream in(path, std::ios::binary);
+    if (!in || std::filesystem::is_directory(path, error)) {
+        throw InputError(path + ": cannot open");
+    }
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) {
+        throw InputError(path + ": cannot open");
+    }
+
+    json document;
+    try {
+        document = json::parse(text);
+    } catch (const json::parse_error& e) {
+        size_t errorOffset = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+        auto line = 1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(errorOffset), '\n');
+        throw InputError(path + ": malformed JSON at line " + std::to_string(line) + ": " + parseErrorDetail(e.what()));
+    }
+    if (!document.is_object()) {
+        throw InputError(path + ": expected a flat JSON object of config keys, got " +
+                         std::string(document.type_name()));
+    }
+
+    // Apply to a copy so that a bad file leaves the caller's config untouched.
+    Config updated = config;
+    for (const auto& [name, value] : document.items()) {
+        const KeyDescriptor* key = findKey(name);
+        if (!key) {
+            if (value.is_object()) {
+                throw InputError(path + ": key '" + name + "' holds an object; config files are flat, write '" +
+                                 name + ".<key>'");
+            }
+            throw InputError(path + ": " + unknownKeyMessage(name));
+        }
+        try {
+            assignValue(updated, *key, value);
+        } catch (const InputError& e) {
+            throw InputError(path + ": " + e.text);
+        }
+    }
+    config = updated;
+}
+
+void applyOverride(Config& config, const std::string& keyEqualsValue) {
+    size_t equals = keyEqualsValue.find('=');
+    std::string_view name = trim(std::string_view(keyEqualsValue).substr(0, equals));
+    if (equals == std::string::npos || name.empty()) {
+        throw InputError("--set '" + keyEqualsValue + "': expected key=value");
+    }
+    const KeyDescriptor* key = findKey(name);
+    if (!key) {
+        throw InputError("--set: " + unknownKeyMessage(name));
+    }
+    std::string_view valueText = std::string_view(keyEqualsValue).substr(equals + 1);
+    try {
+        assignValue(config, *key, overrideTextToJson(*key, valueText));
+    } catch (const InputError& e) {
+        throw InputError("--set: " + e.text);
+    }
+}
+
+void validateConfig(const Config& config) {
+    // Every stored value must pass its own key's check: code may have written the struct
+    // directly, bypassing the parser.
+    Config scratch = config;
+    for (const KeyDescriptor& key : keyTable()) {
+        assignValue(scratch, key, valueToJson(config, key));
+    }
+    // Cross-key rules go here.
+    const uint64_t maxPixels = uint64_t(16384) * 16384;
+    if (uint64_t(config.width) * config.height > maxPixels) {
+        throw InputError("render.width x render.height = " + std::to_string(uint64_t(config.width) * config.height) +
+                         " pixels exceeds " + std::to_string(maxPixels));
+    }
+}
+
+nlohmann::json configToJson(const Config& config) {
+    json result = json::object();
+    for (const KeyDescriptor& key : keyTable()) {
+        result[std::string(key.name)] = valueToJson(config, key);
+    }
+    return result;
+}
+
+std::vector<std::string> configKeys() {
+    std::vector<std::string> names;
+    for (const KeyDescriptor& key : keyTable()) {
+        names.emplace_back(key.name);
+    }
+    return names;
+}
+
+}  // namespace lpv

@@ -1,0 +1,73 @@
+// The renderer's configuration: one flat struct with defaults, mirrored by flat JSON files in
+// configs/ whose keys are the dotted names below ("shadow.resolution"). `--set key=value`
+// overrides any key. Unknown keys and out-of-range values are input errors naming the key.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json_fwd.hpp>
+
+#include "../core/input_error.h"
+
+namespace lpv {
+
+struct Config {
+    // render.*
+    uint32_t width = 640;        // render.width   [1, 16384]
+    uint32_t height = 360;       // render.height  [1, 16384]
+    uint32_t frames = 1;         // render.frames  [1, 100000] counted frames
+    uint32_t warmup = 0;         // render.warmup  [0, 100000] frames rendered before counting
+    int32_t cameraIndex = 0;     // render.camera  [0, 1023] which glTF camera
+    bool frustumCulling = true;  // render.frustum_culling
+    std::string debugView = "final";  // render.debug_view: final, albedo, normal, depth, diffuse_light, specular_light
+
+    // camera.* (used when the scene has no camera)
+    float fitFovDeg = 50.0f;  // camera.fit_fov_deg [1, 170] vertical fov of the fitted camera
+
+    // sun.* (used when the scene has no lights)
+    float sunElevationDeg = 55.0f;        // sun.elevation_deg [-90, 90]
+    float sunAzimuthDeg = 30.0f;          // sun.azimuth_deg   [-360, 360], from +Z towards +X
+    float sunIlluminance = 5.0f;          // sun.illuminance   [0, 1e6] lux, read as W/m^2
+    glm::vec3 sunColor{1.0f, 1.0f, 1.0f}; // sun.color         each in [0, 1000]
+
+    // shadow.*
+    uint32_t shadowResolution = 1024;      // shadow.resolution       [64, 8192] spot/directional
+    uint32_t pointShadowResolution = 512;  // shadow.point_resolution [16, 4096] cube face size
+    float shadowDepthBias = 0.0015f;       // shadow.depth_bias       [0, 1] in light depth units
+    float shadowNormalOffset = 1.5f;       // shadow.normal_offset    [0, 100] in shadow texels
+    uint32_t shadowPcfRadius = 1;          // shadow.pcf_radius       [0, 4] (2r+1)^2 taps
+
+    // material.*
+    float textureAnisotropy = 8.0f;  // material.anisotropy [1, 16]
+
+    // tonemap.*
+    std::string tonemapOperator = "filmic_hejl";  // tonemap.operator: linear, reinhard, reinhard_extended, filmic_hejl, uncharted2, exponential
+    std::string exposureMode = "auto";            // tonemap.exposure_mode: auto, manual
+    float exposureEv = 0.0f;                      // tonemap.exposure_ev [-30, 30]
+    float exposureKey = 0.18f;                    // tonemap.key         [0.001, 10]
+    float whitePoint = 11.2f;                     // tonemap.white_point [0.01, 1e6]
+    float saturation = 1.0f;                      // tonemap.saturation  [0, 1]
+};
+
+// Applies every key of a flat JSON object file to `config` (keys missing from the file keep
+// their current values). Throws InputError naming the file on I/O or JSON errors, naming the
+// key on unknown keys, wrong types or out-of-range values.
+void applyConfigFile(Config& config, const std::string& path);
+
+// Applies one "key=value" override (as given to --set). Values are parsed by the key's type:
+// numbers, true/false, strings, and vec3 as "r,g,b". Throws InputError naming the key.
+void applyOverride(Config& config, const std::string& keyEqualsValue);
+
+// Checks cross-key constraints not covered by per-key ranges. Throws InputError.
+void validateConfig(const Config& config);
+
+// The full resolved configuration as a flat JSON object with every key (for the stats JSON).
+nlohmann::json configToJson(const Config& config);
+
+// All known keys, in declaration order (for --help and error messages).
+std::vector<std::string> configKeys();
+
+}  // namespace lpv

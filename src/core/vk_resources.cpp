@@ -1,0 +1,209 @@
+#include "core/vk_resources.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "core/vk_check.h"
+#include "core/vk_context.h"
+
+namespace lpv {
+
+Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible) {
+    Buffer result;
+    result.size = size;
+    VkBufferCreateInfo info{.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO,
+                            .size = std::max<VkDeviceSize>(size, 16),
+                            .usage = usage,
+                            .sharingMode = VK_SHARING_MODE_EXCLUSIVE};
+    VK_CHECK(vkCreateBuffer(ctx.device, &info, nullptr, &result.buffer));
+    VkMemoryRequirements req;
+    vkGetBufferMemoryRequirements(ctx.device, result.buffer, &req);
+    VkMemoryPropertyFlags flags = hostVisible
+                                      ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                      : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+    VkMemoryAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
+                               .allocationSize = req.size,
+                               .memoryTypeIndex = ctx.findMemoryType(req.memoryTypeBits, flags)};
+    VK_CHECK(vkAllocateMemory(ctx.device, &alloc, nullptr, &result.memory));
+    VK_CHECK(vkBindBufferMemory(ctx.device, result.buffer, result.memory, 0));
+    if (hostVisible) VK_CHECK(vkMapMemory(ctx.device, result.memory, 0, VK_WHOLE_SIZE, 0, &result.mapped));
+    return result;
+}
+
+void destroyBuffer(VulkanContext& ctx, Buffer& buffer) {
+    if (buffer.buffer) vkDestroyBuffer(ctx.device, buffer.buffer, nullptr);
+    if (buffer.memory) vkFreeMemory(ctx.device, buffer.memory, nullptr);
+    buffer = {};
+}
+
+Buffer createDeviceBufferWithData(VulkanContext& ctx, const void* data, VkDeviceSize size, VkBufferUsageFlags usage) {
+    Buffer staging = createBuffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    std::memcpy(staging.mapped, data, size);
+    Buffer result = createBuffer(ctx, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        VkBufferCopy region{.size = size};
+        vkCmdCopyBuffer(cmd, staging.buffer, result.buffer, 1, &region);
+    });
+    destroyBuffer(ctx, staging);
+    return result;
+}
+
+bool isDepthFormat(VkFormat format) {
+    return format == VK_FORMAT_D32_SFLOAT || format == VK_FORMAT_D16_UNORM || format == VK_FORMAT_D24_UNORM_S8_UINT ||
+           format == VK_FORMAT_D32_SFLOAT_S8_UINT;
+}
+
+VkImageView createImageView(VulkanContext& ctx, const Image& image, VkImageViewType type, uint32_t baseLayer,
+                            uint32_t layerCount, uint32_t baseMip, uint32_t mipCount) {
+    VkImageViewCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
+                               .image = image.image,
+                               .viewType = type,
+                               .format = image.format,
+                               .subresourceRange = {image.aspect, baseMip, mipCount, baseLayer, layerCount}};
+    VkImageView view;
+    VK_CHECK(vkCreateImageView(ctx.device, &info, nullptr, &view));
+    return view;
+}
+
+Image createImage(VulkanContext& ctx, const ImageDesc& desc) {
+    Image result;
+    result.format = desc.format;
+    result.extent = desc.extent;
+    result.mipLevels = desc.mipLevels;
+    result.layers = desc.layers;
+    result.aspect = isDepthFormat(desc.format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
+    VkImageCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
+                           .flags = desc.flags,
+                           .imageType = desc.type,
+                           .format = desc.format,
+                           .extent = desc.extent,
+                           .mipLevels = desc.mipLevels,
+                           .arrayLayers = desc.layers,
+                           .samples = VK_SAMPLE_COUNT_1_BIT,
+                           .tiling = VK_IMAGE_TILING_OPTIMAL,
+                           .usage = desc.usage,
+                           .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
+                           .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED};
+    VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &result.image));
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(ctx.device, result.image, &req);
+    VkMemoryAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
+                               .allocationSize = req.size,
+                               .memoryTypeIndex = ctx.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)};
+    VK_CHECK(vkAllocateMemory(ctx.device, &alloc, nullptr, &result.memory));
+    VK_CHECK(vkBindImageMemory(ctx.device, result.image, result.memory, 0));
+    result.view = createImageView(ctx, result, desc.viewType, 0, desc.layers, 0, desc.mipLevels);
+    return result;
+}
+
+void destroyImage(VulkanContext& ctx, Image& image) {
+    if (image.view) vkDestroyImageView(ctx.device, image.view, nullptr);
+    if (image.image) vkDestroyImage(ctx.device, image.image, nullptr);
+    if (image.memory) vkFreeMemory(ctx.device, image.memory, nullptr);
+    image = {};
+}
+
+void imageBarrier(VkCommandBuffer cmd, const Image& image, VkImageLayout oldLayout, VkImageLayout newLayout,
+                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                  VkAccessFlags2 dstAccess) {
+    VkImageMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
+                                  .srcStageMask = srcStage,
+                                  .srcAccessMask = srcAccess,
+                                  .dstStageMask = dstStage,
+                                  .dstAccessMask = dstAccess,
+                                  .oldLayout = oldLayout,
+                                  .newLayout = newLayout,
+                                  .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                  .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                  .image = image.image,
+                                  .subresourceRange = {image.aspect, 0, image.mipLevels, 0, image.layers}};
+    VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier};
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
+    VkMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER_2,
+                             .srcStageMask = srcStage,
+                             .srcAccessMask = srcAccess,
+                             .dstStageMask = dstStage,
+                             .dstAccessMask = dstAccess};
+    VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &barrier};
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+uint32_t mipCountFor(uint32_t width, uint32_t height) {
+    return 1 + uint32_t(std::floor(std::log2(double(std::max(width, height)))));
+}
+
+namespace {
+void mipBarrier(VkCommandBuffer cmd, const Image& image, uint32_t mip, VkImageLayout oldLayout, VkImageLayout newLayout,
+                VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                VkAccessFlags2 dstAccess) {
+    VkImageMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
+                                  .srcStageMask = srcStage,
+                                  .srcAccessMask = srcAccess,
+                                  .dstStageMask = dstStage,
+                                  .dstAccessMask = dstAccess,
+                                  .oldLayout = oldLayout,
+                                  .newLayout = newLayout,
+                                  .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                  .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                  .image = image.image,
+                                  .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, mip, 1, 0, 1}};
+    VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier};
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+}  // namespace
+
+void uploadTextureWithMips(VulkanContext& ctx, Image& image, const uint8_t* rgba, uint32_t width, uint32_t height) {
+    VkDeviceSize size = VkDeviceSize(width) * height * 4;
+    Buffer staging = createBuffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    std::memcpy(staging.mapped, rgba, size);
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        imageBarrier(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                     VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        VkBufferImageCopy copy{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, .imageExtent = {width, height, 1}};
+        vkCmdCopyBufferToImage(cmd, staging.buffer, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+        int32_t w = int32_t(width), h = int32_t(height);
+        for (uint32_t mip = 1; mip < image.mipLevels; ++mip) {
+            mipBarrier(cmd, image, mip - 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                       VK_ACCESS_2_TRANSFER_READ_BIT);
+            int32_t nw = std::max(1, w / 2), nh = std::max(1, h / 2);
+            VkImageBlit blit{.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip - 1, 0, 1},
+                             .srcOffsets = {{0, 0, 0}, {w, h, 1}},
+                             .dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip, 0, 1},
+                             .dstOffsets = {{0, 0, 0}, {nw, nh, 1}}};
+            vkCmdBlitImage(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, image.image,
+                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
+            mipBarrier(cmd, image, mip - 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                       VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+            w = nw;
+            h = nh;
+        }
+        mipBarrier(cmd, image, image.mipLevels - 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                   VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                   VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    });
+    destroyBuffer(ctx, staging);
+}
+
+std::vector<uint8_t> readbackImage(VulkanContext& ctx, const Image& image, uint32_t bytesPerTexel) {
+    VkDeviceSize size = VkDeviceSize(image.extent.width) * image.extent.height * bytesPerTexel;
+    Buffer staging = createBuffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        VkBufferImageCopy copy{.imageSubresource = {image.aspect, 0, 0, 1},
+                               .imageExtent = {image.extent.width, image.extent.height, 1}};
+        vkCmdCopyImageToBuffer(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.buffer, 1, &copy);
+    });
+    std::vector<uint8_t> result(size);
+    std::memcpy(result.data(), staging.mapped, size);
+    destroyBuffer(ctx, staging);
+    return result;
+}
+
+}  // namespace lpv

@@ -1,0 +1,72 @@
+// Thin resource helpers in the style of plain structs and free functions: a buffer or image
+// owns one memory allocation; barriers are one-line calls built on synchronization2.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace lpv {
+
+class VulkanContext;
+
+struct Buffer {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceSize size = 0;
+    void* mapped = nullptr;  // non-null for host-visible buffers (persistently mapped)
+};
+
+struct Image {
+    VkImage image = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;  // view over all mips and layers
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkExtent3D extent{};
+    uint32_t mipLevels = 1;
+    uint32_t layers = 1;
+    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+};
+
+struct ImageDesc {
+    VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
+    VkExtent3D extent{1, 1, 1};
+    VkImageUsageFlags usage = VK_IMAGE_USAGE_SAMPLED_BIT;
+    uint32_t mipLevels = 1;
+    uint32_t layers = 1;
+    VkImageType type = VK_IMAGE_TYPE_2D;
+    VkImageViewType viewType = VK_IMAGE_VIEW_TYPE_2D;
+    VkImageCreateFlags flags = 0;  // e.g. cube compatible
+};
+
+Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible);
+void destroyBuffer(VulkanContext& ctx, Buffer& buffer);
+// A device-local buffer filled from host memory through a staging copy.
+Buffer createDeviceBufferWithData(VulkanContext& ctx, const void* data, VkDeviceSize size, VkBufferUsageFlags usage);
+
+Image createImage(VulkanContext& ctx, const ImageDesc& desc);
+void destroyImage(VulkanContext& ctx, Image& image);
+VkImageView createImageView(VulkanContext& ctx, const Image& image, VkImageViewType type, uint32_t baseLayer,
+                            uint32_t layerCount, uint32_t baseMip = 0, uint32_t mipCount = 1);
+bool isDepthFormat(VkFormat format);
+
+// Image layout transition with a full-image subresource range (all mips and layers).
+void imageBarrier(VkCommandBuffer cmd, const Image& image, VkImageLayout oldLayout, VkImageLayout newLayout,
+                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                  VkAccessFlags2 dstAccess);
+// Global memory barrier (buffers, and images whose layout does not change).
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
+// Uploads RGBA8 pixels into mip 0 and fills the chain with linear blits; leaves the image in
+// SHADER_READ_ONLY_OPTIMAL.
+void uploadTextureWithMips(VulkanContext& ctx, Image& image, const uint8_t* rgba, uint32_t width, uint32_t height);
+
+// Copies a 2-D colour or depth image (layer 0, mip 0) into host memory; returns the raw texels.
+// The image must be in TRANSFER_SRC_OPTIMAL layout.
+std::vector<uint8_t> readbackImage(VulkanContext& ctx, const Image& image, uint32_t bytesPerTexel);
+
+uint32_t mipCountFor(uint32_t width, uint32_t height);
+
+}  // namespace lpv

@@ -1,0 +1,68 @@
+#include "passes/compose_pass.h"
+
+#include "core/gpu_timer.h"
+#include "core/vk_context.h"
+#include "core/vk_pipeline.h"
+#include "passes/gbuffer_pass.h"
+
+namespace lpv {
+
+void ComposePass::create(VulkanContext& ctx, VkDescriptorPool pool, const GpuScene& scene, const RenderTargets& t) {
+    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    lightSetLayout = createSetLayout(ctx, {{0, sampled, VK_SHADER_STAGE_FRAGMENT_BIT}, {1, sampled, VK_SHADER_STAGE_FRAGMENT_BIT}});
+    lightSet = allocateSet(ctx, pool, lightSetLayout);
+    writeImageDescriptor(ctx, lightSet, 0, sampled, t.diffuseLight.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    writeImageDescriptor(ctx, lightSet, 1, sampled, t.specularLight.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    pipelines.layout = createPipelineLayout(ctx, {scene.sceneSetLayout, scene.materialSetLayout, lightSetLayout},
+                                            sizeof(gpu::DrawPushConstants), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
+    GraphicsPipelineDesc desc{.vertexShader = "geometry.vert",
+                              .fragmentShader = "compose.frag",
+                              .layout = pipelines.layout,
+                              .colorFormats = {kHdrFormat},
+                              .depthFormat = kDepthFormat,
+                              .depthTest = true,
+                              .depthWrite = false,
+                              .depthCompare = VK_COMPARE_OP_EQUAL,
+                              .cullMode = VK_CULL_MODE_BACK_BIT};
+    pipelines.singleSided = createGraphicsPipeline(ctx, desc);
+    desc.cullMode = VK_CULL_MODE_NONE;
+    pipelines.doubleSided = createGraphicsPipeline(ctx, desc);
+}
+
+void ComposePass::record(VkCommandBuffer cmd, const FrameData& frame) const {
+    RenderTargets& t = *frame.targets;
+    frame.timer->begin(cmd, "compose");
+    imageBarrier(cmd, t.hdr, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    VkRenderingAttachmentInfo color = colorAttachment(t.hdr, true);
+    VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+                                    .imageView = t.depth.view,
+                                    .imageLayout = VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL,
+                                    .loadOp = VK_ATTACHMENT_LOAD_OP_LOAD,
+                                    .storeOp = VK_ATTACHMENT_STORE_OP_NONE};
+    VkRenderingInfo rendering{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                              .renderArea = {{0, 0}, {t.width, t.height}},
+                              .layerCount = 1,
+                              .colorAttachmentCount = 1,
+                              .pColorAttachments = &color,
+                              .pDepthAttachment = &depth};
+    vkCmdBeginRendering(cmd, &rendering);
+    setViewportAndScissor(cmd, t.width, t.height);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout, 2, 1, &lightSet, 0, nullptr);
+    drawGeometry(cmd, frame, pipelines, frame.cameraDraws, 0);
+    vkCmdEndRendering(cmd);
+    imageBarrier(cmd, t.hdr, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                 VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    frame.timer->end(cmd);
+}
+
+void ComposePass::destroy(VulkanContext& ctx) {
+    vkDestroyPipeline(ctx.device, pipelines.singleSided, nullptr);
+    vkDestroyPipeline(ctx.device, pipelines.doubleSided, nullptr);
+    vkDestroyPipelineLayout(ctx.device, pipelines.layout, nullptr);
+    vkDestroyDescriptorSetLayout(ctx.device, lightSetLayout, nullptr);
+}
+
+}  // namespace lpv

@@ -1,0 +1,83 @@
+#include "passes/gbuffer_pass.h"
+
+#include "core/gpu_timer.h"
+#include "core/vk_context.h"
+#include "core/vk_pipeline.h"
+
+namespace lpv {
+
+VkRenderingAttachmentInfo colorAttachment(const Image& image, bool clear) {
+    return VkRenderingAttachmentInfo{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+                                     .imageView = image.view,
+                                     .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                     .loadOp = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD,
+                                     .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+                                     .clearValue = {.color = {{0.0f, 0.0f, 0.0f, 0.0f}}}};
+}
+
+void GBufferPass::create(VulkanContext& ctx, const GpuScene& scene) {
+    pipelines.layout = createPipelineLayout(ctx, {scene.sceneSetLayout, scene.materialSetLayout}, sizeof(gpu::DrawPushConstants),
+                                            VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
+    GraphicsPipelineDesc desc{.vertexShader = "geometry.vert",
+                              .fragmentShader = "gbuffer.frag",
+                              .layout = pipelines.layout,
+                              .colorFormats = {kNormalFormat, kAlbedoFormat},
+                              .depthFormat = kDepthFormat,
+                              .depthTest = true,
+                              .depthWrite = true,
+                              .depthCompare = VK_COMPARE_OP_LESS,
+                              .cullMode = VK_CULL_MODE_BACK_BIT};
+    pipelines.singleSided = createGraphicsPipeline(ctx, desc);
+    desc.cullMode = VK_CULL_MODE_NONE;
+    pipelines.doubleSided = createGraphicsPipeline(ctx, desc);
+}
+
+void GBufferPass::record(VkCommandBuffer cmd, const FrameData& frame) const {
+    RenderTargets& t = *frame.targets;
+    frame.timer->begin(cmd, "gbuffer");
+    for (Image* image : {&t.normalSpecPower, &t.albedo})
+        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    imageBarrier(cmd, t.depth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                 VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+    VkRenderingAttachmentInfo colors[2] = {colorAttachment(t.normalSpecPower, true), colorAttachment(t.albedo, true)};
+    VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+                                    .imageView = t.depth.view,
+                                    .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                    .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+                                    .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+                                    .clearValue = {.depthStencil = {1.0f, 0}}};
+    VkRenderingInfo rendering{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                              .renderArea = {{0, 0}, {t.width, t.height}},
+                              .layerCount = 1,
+                              .colorAttachmentCount = 2,
+                              .pColorAttachments = colors,
+                              .pDepthAttachment = &depth};
+    vkCmdBeginRendering(cmd, &rendering);
+    setViewportAndScissor(cmd, t.width, t.height);
+    drawGeometry(cmd, frame, pipelines, frame.cameraDraws, 0);
+    vkCmdEndRendering(cmd);
+    for (Image* image : {&t.normalSpecPower, &t.albedo})
+        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    imageBarrier(cmd, t.depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                 VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
+                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT,
+                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+    frame.timer->end(cmd);
+}
+
+void GBufferPass::destroy(VulkanContext& ctx) {
+    vkDestroyPipeline(ctx.device, pipelines.singleSided, nullptr);
+    vkDestroyPipeline(ctx.device, pipelines.doubleSided, nullptr);
+    vkDestroyPipelineLayout(ctx.device, pipelines.layout, nullptr);
+    pipelines = {};
+}
+
+}  // namespace lpv

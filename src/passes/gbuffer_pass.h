@@ -1,0 +1,23 @@
+// G-buffer (the first geometry pass of deferred lighting): depth, world normal with specular
+// power, diffuse albedo. Inputs: scene, camera draws. Outputs: RenderTargets::depth
+// (DEPTH_READ_ONLY_OPTIMAL), normalSpecPower and albedo (SHADER_READ_ONLY_OPTIMAL).
+#pragma once
+
+#include "renderer/draw_geometry.h"
+
+namespace lpv {
+
+class VulkanContext;
+
+struct GBufferPass {
+    GeometryPipelines pipelines;
+
+    void create(VulkanContext& ctx, const GpuScene& scene);
+    void record(VkCommandBuffer cmd, const FrameData& frame) const;
+    void destroy(VulkanContext& ctx);
+};
+
+// Shared with the compose pass: colour attachment info that clears (or loads) a target.
+VkRenderingAttachmentInfo colorAttachment(const Image& image, bool clear);
+
+}  // namespace lpv

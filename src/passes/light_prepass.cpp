@@ -1,0 +1,76 @@
+#include "passes/light_prepass.h"
+
+#include "core/gpu_timer.h"
+#include "core/vk_context.h"
+#include "core/vk_pipeline.h"
+#include "passes/gbuffer_pass.h"
+#include "renderer/draw_geometry.h"
+
+namespace lpv {
+
+void LightPrepass::create(VulkanContext& ctx, VkDescriptorPool pool, const GpuScene& scene, const RenderTargets& t,
+                          const Buffer& lights) {
+    const VkShaderStageFlags frag = VK_SHADER_STAGE_FRAGMENT_BIT;
+    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    setLayout = createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, frag},
+                                      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, frag},
+                                      {2, sampled, frag},
+                                      {3, sampled, frag},
+                                      {4, sampled, frag},
+                                      {5, sampled, frag}});
+    set = allocateSet(ctx, pool, setLayout);
+    writeBufferDescriptor(ctx, set, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, scene.views.buffer);
+    writeBufferDescriptor(ctx, set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights.buffer);
+    writeImageDescriptor(ctx, set, 2, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
+    writeImageDescriptor(ctx, set, 3, sampled, t.normalSpecPower.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    writeImageDescriptor(ctx, set, 4, sampled, t.shadowMaps.view, t.shadowSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
+    writeImageDescriptor(ctx, set, 5, sampled, t.pointShadowMaps.view, t.shadowSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
+    layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::LightPushConstants), frag);
+    pipeline = createGraphicsPipeline(ctx, GraphicsPipelineDesc{.vertexShader = "fullscreen.vert",
+                                                                .fragmentShader = "light_prepass.frag",
+                                                                .layout = layout,
+                                                                .colorFormats = {kLightFormat, kLightFormat},
+                                                                .additiveBlend = true});
+}
+
+void LightPrepass::record(VkCommandBuffer cmd, const FrameData& frame) const {
+    RenderTargets& t = *frame.targets;
+    frame.timer->begin(cmd, "light_prepass");
+    for (Image* image : {&t.diffuseLight, &t.specularLight})
+        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+    VkRenderingAttachmentInfo colors[2] = {colorAttachment(t.diffuseLight, true), colorAttachment(t.specularLight, true)};
+    VkRenderingInfo rendering{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                              .renderArea = {{0, 0}, {t.width, t.height}},
+                              .layerCount = 1,
+                              .colorAttachmentCount = 2,
+                              .pColorAttachments = colors};
+    vkCmdBeginRendering(cmd, &rendering);
+    setViewportAndScissor(cmd, t.width, t.height);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
+    for (uint32_t i = 0; i < frame.lightScissors.size(); ++i) {
+        const VkRect2D& scissor = frame.lightScissors[i];
+        if (scissor.extent.width == 0 || scissor.extent.height == 0) continue;  // light off screen
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        gpu::LightPushConstants push{i, 0, 0, 0};
+        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
+        vkCmdDraw(cmd, 3, 1, 0, 0);
+    }
+    vkCmdEndRendering(cmd);
+    for (Image* image : {&t.diffuseLight, &t.specularLight})
+        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    frame.timer->end(cmd);
+}
+
+void LightPrepass::destroy(VulkanContext& ctx) {
+    vkDestroyPipeline(ctx.device, pipeline, nullptr);
+    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
+    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+}
+
+}  // namespace lpv

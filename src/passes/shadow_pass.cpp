@@ -1,0 +1,65 @@
+#include "passes/shadow_pass.h"
+
+#include "core/gpu_timer.h"
+#include "core/vk_context.h"
+#include "core/vk_pipeline.h"
+
+namespace lpv {
+
+void ShadowPass::create(VulkanContext& ctx, const GpuScene& scene) {
+    pipelines.layout = createPipelineLayout(ctx, {scene.sceneSetLayout, scene.materialSetLayout}, sizeof(gpu::DrawPushConstants),
+                                            VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
+    // Casters are drawn two-sided: culling either face lets light leak through thin or open geometry.
+    pipelines.singleSided = createGraphicsPipeline(ctx, GraphicsPipelineDesc{.vertexShader = "shadow.vert",
+                                                                             .fragmentShader = "shadow.frag",
+                                                                             .layout = pipelines.layout,
+                                                                             .depthFormat = kDepthFormat,
+                                                                             .depthTest = true,
+                                                                             .depthWrite = true,
+                                                                             .depthCompare = VK_COMPARE_OP_LESS,
+                                                                             .depthBias = true});
+    pipelines.doubleSided = pipelines.singleSided;
+}
+
+void ShadowPass::record(VkCommandBuffer cmd, const FrameData& frame) const {
+    RenderTargets& t = *frame.targets;
+    frame.timer->begin(cmd, "shadow");
+    for (Image* image : {&t.shadowMaps, &t.pointShadowMaps})
+        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+    for (const ShadowView& view : frame.shadowViews) {
+        const Image& image = view.cubeFace ? t.pointShadowMaps : t.shadowMaps;
+        VkImageView target = view.cubeFace ? t.pointShadowLayerViews[view.layer] : t.shadowLayerViews[view.layer];
+        uint32_t size = image.extent.width;
+        VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+                                        .imageView = target,
+                                        .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                        .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+                                        .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+                                        .clearValue = {.depthStencil = {1.0f, 0}}};
+        VkRenderingInfo rendering{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                                  .renderArea = {{0, 0}, {size, size}},
+                                  .layerCount = 1,
+                                  .pDepthAttachment = &depth};
+        vkCmdBeginRendering(cmd, &rendering);
+        setViewportAndScissor(cmd, size, size);
+        vkCmdSetDepthBias(cmd, 0.0f, 0.0f, frame.shadowDepthBiasSlope);
+        drawGeometry(cmd, frame, pipelines, view.draws, view.viewIndex);
+        vkCmdEndRendering(cmd);
+    }
+    for (Image* image : {&t.shadowMaps, &t.pointShadowMaps})
+        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    frame.timer->end(cmd);
+}
+
+void ShadowPass::destroy(VulkanContext& ctx) {
+    vkDestroyPipeline(ctx.device, pipelines.singleSided, nullptr);
+    vkDestroyPipelineLayout(ctx.device, pipelines.layout, nullptr);
+    pipelines = {};
+}
+
+}  // namespace lpv

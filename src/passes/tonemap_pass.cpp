@@ -1,0 +1,84 @@
+#include "passes/tonemap_pass.h"
+
+#include <cstring>
+
+#include "core/gpu_timer.h"
+#include "core/vk_context.h"
+#include "core/vk_pipeline.h"
+
+namespace lpv {
+
+void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& t) {
+    const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
+    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    stats = createBuffer(ctx, sizeof(gpu::LuminanceStats), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+
+    exposureSetLayout = createSetLayout(ctx, {{0, sampled, comp}, {1, sampled, comp}, {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, comp}});
+    exposureSet = allocateSet(ctx, pool, exposureSetLayout);
+    writeImageDescriptor(ctx, exposureSet, 0, sampled, t.hdr.view, t.pointSampler, read);
+    writeImageDescriptor(ctx, exposureSet, 1, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
+    writeBufferDescriptor(ctx, exposureSet, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, stats.buffer);
+    exposureLayout = createPipelineLayout(ctx, {exposureSetLayout}, sizeof(gpu::TonemapParams), comp);
+    exposurePipeline = createComputePipeline(ctx, "exposure.comp", exposureLayout);
+
+    tonemapSetLayout = createSetLayout(ctx, {{0, sampled, comp},
+                                             {1, sampled, comp},
+                                             {2, sampled, comp},
+                                             {3, sampled, comp},
+                                             {4, sampled, comp},
+                                             {5, sampled, comp},
+                                             {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, comp},
+                                             {7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp}});
+    tonemapSet = allocateSet(ctx, pool, tonemapSetLayout);
+    writeImageDescriptor(ctx, tonemapSet, 0, sampled, t.hdr.view, t.pointSampler, read);
+    writeImageDescriptor(ctx, tonemapSet, 1, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
+    writeImageDescriptor(ctx, tonemapSet, 2, sampled, t.normalSpecPower.view, t.pointSampler, read);
+    writeImageDescriptor(ctx, tonemapSet, 3, sampled, t.albedo.view, t.pointSampler, read);
+    writeImageDescriptor(ctx, tonemapSet, 4, sampled, t.diffuseLight.view, t.pointSampler, read);
+    writeImageDescriptor(ctx, tonemapSet, 5, sampled, t.specularLight.view, t.pointSampler, read);
+    writeBufferDescriptor(ctx, tonemapSet, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, stats.buffer);
+    writeImageDescriptor(ctx, tonemapSet, 7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, t.display.view, VK_NULL_HANDLE,
+                         VK_IMAGE_LAYOUT_GENERAL);
+    tonemapLayout = createPipelineLayout(ctx, {tonemapSetLayout}, sizeof(gpu::TonemapParams), comp);
+    tonemapPipeline = createComputePipeline(ctx, "tonemap.comp", tonemapLayout);
+}
+
+void TonemapPass::record(VkCommandBuffer cmd, const FrameData& frame, const gpu::TonemapParams& params) const {
+    RenderTargets& t = *frame.targets;
+    frame.timer->begin(cmd, "exposure");
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, exposurePipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, exposureLayout, 0, 1, &exposureSet, 0, nullptr);
+    vkCmdPushConstants(cmd, exposureLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+    vkCmdDispatch(cmd, 1, 1, 1);
+    frame.timer->end(cmd);
+
+    frame.timer->begin(cmd, "tonemap");
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    imageBarrier(cmd, t.display, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                 VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tonemapPipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tonemapLayout, 0, 1, &tonemapSet, 0, nullptr);
+    vkCmdPushConstants(cmd, tonemapLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+    vkCmdDispatch(cmd, (t.width + 7) / 8, (t.height + 7) / 8, 1);
+    frame.timer->end(cmd);
+}
+
+gpu::LuminanceStats TonemapPass::lastStats() const {
+    gpu::LuminanceStats result;
+    std::memcpy(&result, stats.mapped, sizeof(result));
+    return result;
+}
+
+void TonemapPass::destroy(VulkanContext& ctx) {
+    vkDestroyPipeline(ctx.device, exposurePipeline, nullptr);
+    vkDestroyPipeline(ctx.device, tonemapPipeline, nullptr);
+    vkDestroyPipelineLayout(ctx.device, exposureLayout, nullptr);
+    vkDestroyPipelineLayout(ctx.device, tonemapLayout, nullptr);
+    vkDestroyDescriptorSetLayout(ctx.device, exposureSetLayout, nullptr);
+    vkDestroyDescriptorSetLayout(ctx.device, tonemapSetLayout, nullptr);
+    destroyBuffer(ctx, stats);
+}
+
+}  // namespace lpv

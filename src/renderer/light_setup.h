@@ -1,0 +1,36 @@
+// Turns the scene's punctual lights into GPU light records, shadow-map views and per-light
+// screen scissors (CPU work before each frame is recorded).
+#pragma once
+
+#include <vector>
+
+#include "config/config.h"
+#include "renderer/frame_data.h"
+#include "scene/scene.h"
+
+namespace lpv {
+
+struct LightSetup {
+    std::vector<gpu::LightParams> lights;        // one per Scene::lights
+    std::vector<gpu::ViewUniforms> shadowViews;  // appended after the camera view
+    std::vector<ShadowView> views;               // which layer each shadow view renders (draws filled later)
+    uint32_t shadowLayers = 0;                   // 2-D layers used by spot/directional lights
+    uint32_t pointLights = 0;                    // cubes used by point lights
+};
+
+// Counts the shadow layers and cubes the scene's lights need (to size the render targets).
+void countShadowMaps(const Scene& scene, uint32_t& shadowLayers, uint32_t& pointLights);
+
+// firstViewIndex: index of the first shadow view in the views buffer (the camera is 0).
+LightSetup buildLightSetup(const Scene& scene, const Config& config, uint32_t firstViewIndex);
+
+// Screen rectangle that bounds what the light can reach: its range sphere (or the whole scene
+// when unbounded) intersected with the scene bounds, projected by the camera. Conservative:
+// the full screen when the box crosses the camera plane.
+VkRect2D lightScissor(const Light& light, const Aabb& sceneBounds, const glm::mat4& clipFromWorld, uint32_t width,
+                      uint32_t height);
+
+gpu::ViewUniforms makeViewUniforms(const glm::mat4& viewFromWorld, const glm::mat4& clipFromView, const glm::vec3& eye,
+                                   uint32_t width, uint32_t height);
+
+}  // namespace lpv

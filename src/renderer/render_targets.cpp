@@ -1,0 +1,111 @@
+#include "renderer/render_targets.h"
+
+#include <algorithm>
+
+#include "core/vk_check.h"
+#include "core/vk_context.h"
+
+namespace lpv {
+
+namespace {
+
+Image createTarget(VulkanContext& ctx, VkFormat format, uint32_t width, uint32_t height, VkImageUsageFlags usage) {
+    return createImage(ctx, ImageDesc{.format = format,
+                                      .extent = {width, height, 1},
+                                      .usage = usage | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+}
+
+uint64_t bytesPerTexel(VkFormat format) {
+    switch (format) {
+        case VK_FORMAT_R16G16B16A16_SFLOAT: return 8;
+        case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
+        default: return 4;
+    }
+}
+
+uint64_t imageBytes(const Image& image) {
+    return uint64_t(image.extent.width) * image.extent.height * image.extent.depth * image.layers * bytesPerTexel(image.format);
+}
+
+VkSampler createSampler(VulkanContext& ctx, bool compare) {
+    VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
+                             .magFilter = compare ? VK_FILTER_LINEAR : VK_FILTER_NEAREST,
+                             .minFilter = compare ? VK_FILTER_LINEAR : VK_FILTER_NEAREST,
+                             .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                             .addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                             .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                             .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                             .compareEnable = compare,
+                             .compareOp = VK_COMPARE_OP_LESS_OR_EQUAL,
+                             .maxLod = 0.0f,
+                             .borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE};
+    VkSampler sampler;
+    VK_CHECK(vkCreateSampler(ctx.device, &info, nullptr, &sampler));
+    return sampler;
+}
+
+}  // namespace
+
+RenderTargets createRenderTargets(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t shadowLayers,
+                                  uint32_t shadowResolution, uint32_t pointLights, uint32_t pointResolution) {
+    RenderTargets t;
+    t.width = width;
+    t.height = height;
+    const VkImageUsageFlags color = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+    t.depth = createTarget(ctx, kDepthFormat, width, height, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
+    t.normalSpecPower = createTarget(ctx, kNormalFormat, width, height, color);
+    t.albedo = createTarget(ctx, kAlbedoFormat, width, height, color);
+    t.diffuseLight = createTarget(ctx, kLightFormat, width, height, color);
+    t.specularLight = createTarget(ctx, kLightFormat, width, height, color);
+    t.hdr = createTarget(ctx, kHdrFormat, width, height, color);
+    t.display = createTarget(ctx, kDisplayFormat, width, height, VK_IMAGE_USAGE_STORAGE_BIT);
+
+    uint32_t layers = std::max(shadowLayers, 1u);
+    t.shadowMaps = createImage(ctx, ImageDesc{.format = kDepthFormat,
+                                              .extent = {shadowResolution, shadowResolution, 1},
+                                              .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                                              .layers = layers,
+                                              .viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY});
+    for (uint32_t i = 0; i < layers; ++i)
+        t.shadowLayerViews.push_back(createImageView(ctx, t.shadowMaps, VK_IMAGE_VIEW_TYPE_2D, i, 1));
+    uint32_t cubes = std::max(pointLights, 1u);
+    t.pointShadowMaps = createImage(ctx, ImageDesc{.format = kDepthFormat,
+                                                   .extent = {pointResolution, pointResolution, 1},
+                                                   .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                                                   .layers = cubes * 6,
+                                                   .viewType = VK_IMAGE_VIEW_TYPE_CUBE_ARRAY,
+                                                   .flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT});
+    for (uint32_t i = 0; i < cubes * 6; ++i)
+        t.pointShadowLayerViews.push_back(createImageView(ctx, t.pointShadowMaps, VK_IMAGE_VIEW_TYPE_2D, i, 1));
+    t.pointSampler = createSampler(ctx, false);
+    t.shadowSampler = createSampler(ctx, true);
+    // Shadow maps of absent lights are never rendered: give them a defined layout once.
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        for (Image* image : {&t.shadowMaps, &t.pointShadowMaps})
+            imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL,
+                         VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    });
+    return t;
+}
+
+void destroyRenderTargets(VulkanContext& ctx, RenderTargets& t) {
+    for (VkImageView v : t.shadowLayerViews) vkDestroyImageView(ctx.device, v, nullptr);
+    for (VkImageView v : t.pointShadowLayerViews) vkDestroyImageView(ctx.device, v, nullptr);
+    for (Image* image : {&t.depth, &t.normalSpecPower, &t.albedo, &t.diffuseLight, &t.specularLight, &t.hdr, &t.display,
+                         &t.shadowMaps, &t.pointShadowMaps})
+        destroyImage(ctx, *image);
+    vkDestroySampler(ctx.device, t.pointSampler, nullptr);
+    vkDestroySampler(ctx.device, t.shadowSampler, nullptr);
+    t = {};
+}
+
+uint64_t renderTargetBytes(const RenderTargets& t) {
+    uint64_t total = 0;
+    for (const Image* image : {&t.depth, &t.normalSpecPower, &t.albedo, &t.diffuseLight, &t.specularLight, &t.hdr,
+                               &t.display, &t.shadowMaps, &t.pointShadowMaps})
+        total += imageBytes(*image);
+    return total;
+}
+
+}  // namespace lpv

@@ -1,0 +1,46 @@
+// Every image the frame writes, sized for one output resolution and one light set.
+// Layout conventions between passes: colour targets end their pass in SHADER_READ_ONLY_OPTIMAL,
+// depth targets in DEPTH_READ_ONLY_OPTIMAL (sampled and used as a read-only attachment).
+#pragma once
+
+#include <vector>
+
+#include "core/vk_resources.h"
+
+namespace lpv {
+
+class VulkanContext;
+
+constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16B16A16_SFLOAT;  // world normal xyz, specular power w
+constexpr VkFormat kAlbedoFormat = VK_FORMAT_R8G8B8A8_SRGB;        // diffuse albedo (sRGB storage, linear reads)
+constexpr VkFormat kLightFormat = VK_FORMAT_R16G16B16A16_SFLOAT;   // HDR light buffers (thesis: two RGBA16F)
+constexpr VkFormat kHdrFormat = VK_FORMAT_R16G16B16A16_SFLOAT;     // linear scene radiance
+constexpr VkFormat kDisplayFormat = VK_FORMAT_R8G8B8A8_UNORM;      // display-encoded output
+
+struct RenderTargets {
+    uint32_t width = 0, height = 0;
+    Image depth;
+    Image normalSpecPower;
+    Image albedo;
+    Image diffuseLight;
+    Image specularLight;
+    Image hdr;
+    Image display;
+
+    Image shadowMaps;      // 2-D array, one layer per spot/directional light (at least one)
+    Image pointShadowMaps; // cube array, six layers per point light (at least one cube)
+    std::vector<VkImageView> shadowLayerViews;       // one 2-D view per layer, for rendering
+    std::vector<VkImageView> pointShadowLayerViews;  // one 2-D view per cube face, for rendering
+    VkSampler pointSampler = VK_NULL_HANDLE;   // nearest, clamp: texelFetch-style reads
+    VkSampler shadowSampler = VK_NULL_HANDLE;  // depth compare LESS_OR_EQUAL, bilinear (hardware PCF)
+};
+
+RenderTargets createRenderTargets(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t shadowLayers,
+                                  uint32_t shadowResolution, uint32_t pointLights, uint32_t pointResolution);
+void destroyRenderTargets(VulkanContext& ctx, RenderTargets& targets);
+
+// Bytes of GPU memory held by the targets (for the stats JSON).
+uint64_t renderTargetBytes(const RenderTargets& targets);
+
+}  // namespace lpv

@@ -1,0 +1,221 @@
+#include "renderer/renderer.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include <glm/gtc/packing.hpp>
+
+#include "color/color.h"
+#include "color.h"
+#include "core/vk_check.h"
+#include "core/vk_context.h"
+#include "core/vk_pipeline.h"
+#include "scene/camera.h"
+
+namespace lpv {
+
+namespace {
+
+uint32_t debugViewId(const std::string& name) {
+    if (name == "albedo") return DEBUG_VIEW_ALBEDO;
+    if (name == "normal") return DEBUG_VIEW_NORMAL;
+    if (name == "depth") return DEBUG_VIEW_DEPTH;
+    if (name == "diffuse_light") return DEBUG_VIEW_DIFFUSE_LIGHT;
+    if (name == "specular_light") return DEBUG_VIEW_SPECULAR_LIGHT;
+    return DEBUG_VIEW_FINAL;
+}
+
+std::vector<uint32_t> cullDraws(const Scene& scene, const glm::mat4& clipFromWorld, bool enabled) {
+    std::vector<uint32_t> visible;
+    visible.reserve(scene.draws.size());
+    Frustum frustum = extractFrustumPlanes(clipFromWorld);
+    for (uint32_t i = 0; i < scene.draws.size(); ++i) {
+        const BoundingSphere& s = scene.drawBounds[i];
+        if (!enabled || sphereInFrustum(frustum, s.center, s.radius)) visible.push_back(i);
+    }
+    // Group by material so that the draw loop rebinds material sets as rarely as possible.
+    std::stable_sort(visible.begin(), visible.end(), [&](uint32_t a, uint32_t b) {
+        return scene.draws[a].materialIndex < scene.draws[b].materialIndex;
+    });
+    return visible;
+}
+
+}  // namespace
+
+Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config)
+    : ctx_(ctx), scene_(scene), config_(config) {
+    uint32_t shadowLayers = 0, pointLights = 0;
+    countShadowMaps(scene, shadowLayers, pointLights);
+    uint32_t maxViews = 1 + shadowLayers + 6 * pointLights;
+    pool_ = createDescriptorPool(ctx, uint32_t(scene.materials.size()) + 16);
+    gpuScene_ = uploadScene(ctx, scene, pool_, maxViews, config.textureAnisotropy);
+    targets_ = createRenderTargets(ctx, config.width, config.height, shadowLayers, config.shadowResolution, pointLights,
+                                   config.pointShadowResolution);
+    lightsBuffer_ = createBuffer(ctx, std::max<size_t>(scene.lights.size(), 1) * sizeof(gpu::LightParams),
+                                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    timer_ = std::make_unique<GpuTimer>(ctx);
+    shadowPass_.create(ctx, gpuScene_);
+    gbufferPass_.create(ctx, gpuScene_);
+    lightPrepass_.create(ctx, pool_, gpuScene_, targets_, lightsBuffer_);
+    composePass_.create(ctx, pool_, gpuScene_, targets_);
+    tonemapPass_.create(ctx, pool_, targets_);
+
+    frame_.scene = &scene_;
+    frame_.gpuScene = &gpuScene_;
+    frame_.targets = &targets_;
+    frame_.timer = timer_.get();
+    frame_.shadowDepthBiasSlope = 1.5f;
+
+    VkCommandBufferAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
+                                      .commandPool = ctx.commandPool,
+                                      .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
+                                      .commandBufferCount = 1};
+    VK_CHECK(vkAllocateCommandBuffers(ctx.device, &alloc, &cmd_));
+    VkFenceCreateInfo fenceInfo{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VK_CHECK(vkCreateFence(ctx.device, &fenceInfo, nullptr, &fence_));
+}
+
+Renderer::~Renderer() {
+    vkDeviceWaitIdle(ctx_.device);
+    vkDestroyFence(ctx_.device, fence_, nullptr);
+    vkFreeCommandBuffers(ctx_.device, ctx_.commandPool, 1, &cmd_);
+    tonemapPass_.destroy(ctx_);
+    composePass_.destroy(ctx_);
+    lightPrepass_.destroy(ctx_);
+    gbufferPass_.destroy(ctx_);
+    shadowPass_.destroy(ctx_);
+    timer_.reset();
+    destroyBuffer(ctx_, lightsBuffer_);
+    destroyRenderTargets(ctx_, targets_);
+    destroyGpuScene(ctx_, gpuScene_);
+    vkDestroyDescriptorPool(ctx_.device, pool_, nullptr);
+}
+
+void Renderer::prepareFrame() {
+    const Camera& cam = scene_.cameras.at(size_t(config_.cameraIndex));
+    camera_.worldFromView = cam.worldFromView;
+    camera_.yfov = cam.yfov;
+    camera_.aspect = float(config_.width) / float(config_.height);
+    camera_.znear = cam.znear;
+    glm::vec3 eye = glm::vec3(cam.worldFromView[3]);
+    float farthest = glm::length(glm::max(glm::abs(scene_.bounds.min - eye), glm::abs(scene_.bounds.max - eye)));
+    camera_.zfar = cam.zfar > cam.znear ? cam.zfar : std::max(farthest * 1.01f, cam.znear * 2.0f);
+
+    glm::mat4 viewFromWorld = glm::inverse(cam.worldFromView);
+    glm::mat4 clipFromView = clipFromViewPerspective(camera_.yfov, camera_.aspect, camera_.znear, camera_.zfar);
+    std::vector<gpu::ViewUniforms> views = {makeViewUniforms(viewFromWorld, clipFromView, eye, config_.width, config_.height)};
+
+    LightSetup lights = buildLightSetup(scene_, config_, 1);
+    views.insert(views.end(), lights.shadowViews.begin(), lights.shadowViews.end());
+    std::memcpy(gpuScene_.views.mapped, views.data(), views.size() * sizeof(gpu::ViewUniforms));
+    if (!lights.lights.empty())
+        std::memcpy(lightsBuffer_.mapped, lights.lights.data(), lights.lights.size() * sizeof(gpu::LightParams));
+
+    frame_.cameraDraws = cullDraws(scene_, views[0].clipFromWorld, config_.frustumCulling);
+    frame_.shadowViews = std::move(lights.views);
+    for (ShadowView& v : frame_.shadowViews) v.draws = cullDraws(scene_, views[v.viewIndex].clipFromWorld, config_.frustumCulling);
+    frame_.lightScissors.clear();
+    for (const Light& light : scene_.lights)
+        frame_.lightScissors.push_back(lightScissor(light, scene_.bounds, views[0].clipFromWorld, config_.width, config_.height));
+
+    tonemapParams_ = gpu::TonemapParams{.op = tonemapOperatorId(config_.tonemapOperator),
+                                        .exposureMode = config_.exposureMode == "manual" ? EXPOSURE_MANUAL : EXPOSURE_AUTO,
+                                        .exposureEv = config_.exposureEv,
+                                        .key = config_.exposureKey,
+                                        .whitePoint = config_.whitePoint,
+                                        .saturation = config_.saturation,
+                                        .width = config_.width,
+                                        .height = config_.height,
+                                        .debugView = debugViewId(config_.debugView),
+                                        .nearPlane = camera_.znear,
+                                        .farPlane = camera_.zfar,
+                                        .pad0 = 0};
+}
+
+void Renderer::recordFrame(VkCommandBuffer cmd) {
+    timer_->reset(cmd);
+    shadowPass_.record(cmd, frame_);
+    gbufferPass_.record(cmd, frame_);
+    lightPrepass_.record(cmd, frame_);
+    composePass_.record(cmd, frame_);
+    tonemapPass_.record(cmd, frame_, tonemapParams_);
+}
+
+void Renderer::renderFrame(bool countTimings) {
+    prepareFrame();
+    VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+    VkCommandBufferBeginInfo begin{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
+                                   .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
+    VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+    recordFrame(cmd_);
+    VK_CHECK(vkEndCommandBuffer(cmd_));
+    VkCommandBufferSubmitInfo cmdInfo{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, .commandBuffer = cmd_};
+    VkSubmitInfo2 submit{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2, .commandBufferInfoCount = 1, .pCommandBufferInfos = &cmdInfo};
+    VK_CHECK(vkQueueSubmit2(ctx_.queue, 1, &submit, fence_));
+    VK_CHECK(vkWaitForFences(ctx_.device, 1, &fence_, VK_TRUE, UINT64_MAX));
+    VK_CHECK(vkResetFences(ctx_.device, 1, &fence_));
+    timer_->collect(countTimings);
+}
+
+HostImage Renderer::readback(const std::string& name) {
+    const Image* image = nullptr;
+    VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    uint32_t channels = 3;
+    if (name == "display") {
+        image = &targets_.display;
+        layout = VK_IMAGE_LAYOUT_GENERAL;
+        channels = 4;
+    } else if (name == "hdr" || name == "direct") {
+        // Without a GI technique the scene radiance is all direct light.
+        image = &targets_.hdr;
+    } else if (name == "albedo") {
+        image = &targets_.albedo;
+    } else if (name == "normal") {
+        image = &targets_.normalSpecPower;
+    } else if (name == "depth") {
+        image = &targets_.depth;
+        layout = VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL;
+        channels = 1;
+    } else {
+        throw InputError("unknown image '" + name + "'");
+    }
+    ctx_.submitAndWait([&](VkCommandBuffer cmd) {
+        imageBarrier(cmd, *image, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                     VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    });
+    uint32_t bytes = image->format == kNormalFormat || image->format == kHdrFormat ? 8 : 4;
+    std::vector<uint8_t> raw = readbackImage(ctx_, *image, bytes);
+    ctx_.submitAndWait([&](VkCommandBuffer cmd) {
+        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                     VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT);
+    });
+
+    HostImage out{targets_.width, targets_.height, channels, {}};
+    size_t pixels = size_t(out.width) * out.height;
+    out.pixels.resize(pixels * channels);
+    for (size_t i = 0; i < pixels; ++i) {
+        if (image->format == kDepthFormat) {
+            float d;
+            std::memcpy(&d, &raw[i * 4], 4);
+            float n = camera_.znear, f = camera_.zfar;
+            out.pixels[i] = d >= 1.0f ? f : n * f / (f - d * (f - n));
+        } else if (bytes == 8) {
+            uint16_t h[4];
+            std::memcpy(h, &raw[i * 8], 8);
+            for (uint32_t c = 0; c < channels; ++c) out.pixels[i * channels + c] = glm::unpackHalf1x16(h[c]);
+        } else {
+            for (uint32_t c = 0; c < channels; ++c) {
+                float v = raw[i * 4 + c] / 255.0f;
+                // sRGB-stored albedo is read back as its linear value, like the shaders see it.
+                out.pixels[i * channels + c] = image->format == kAlbedoFormat ? gpu::srgbDecodeChannel(v) : v;
+            }
+        }
+    }
+    return out;
+}
+
+uint64_t Renderer::gpuMemoryBytes() const {
+    return renderTargetBytes(targets_) + gpuScene_.vertices.size + gpuScene_.indices.size + gpuScene_.textureBytes;
+}
+
+}  // namespace lpv

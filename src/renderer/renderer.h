@@ -1,0 +1,81 @@
+// The deferred-lighting renderer: owns the GPU scene, the targets and the passes, and chains
+// them in recordFrame(). Independent of where the image goes: the headless CLI reads the
+// targets back; the interactive app copies `targets().display` into its swapchain.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "config/config.h"
+#include "core/gpu_timer.h"
+#include "passes/compose_pass.h"
+#include "passes/gbuffer_pass.h"
+#include "passes/light_prepass.h"
+#include "passes/shadow_pass.h"
+#include "passes/tonemap_pass.h"
+#include "renderer/light_setup.h"
+
+namespace lpv {
+
+class VulkanContext;
+
+// The camera the frame was rendered with (glTF's or the fitted one), for the stats JSON and
+// the reference renderer.
+struct CameraState {
+    glm::mat4 worldFromView{1.0f};
+    float yfov = 0.8f, aspect = 1.0f, znear = 0.05f, zfar = 100.0f;
+};
+
+struct HostImage {
+    uint32_t width = 0, height = 0, channels = 0;
+    std::vector<float> pixels;  // row 0 = top
+};
+
+class Renderer {
+public:
+    Renderer(VulkanContext& ctx, const Scene& scene, const Config& config);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // CPU work before recording: camera, culling, shadow views, light bounds.
+    void prepareFrame();
+    // The frame: only chains the passes.
+    void recordFrame(VkCommandBuffer cmd);
+    // prepare + record + submit + wait + collect timestamps (recorded when `countTimings`).
+    void renderFrame(bool countTimings);
+
+    // Read back after renderFrame(). Names: "display" (RGBA8 as 0..1 floats, 4 channels),
+    // "hdr", "direct", "albedo", "normal" (3 channels), "depth" (1 channel, view distance along -Z).
+    HostImage readback(const std::string& name);
+
+    const GpuTimer& timer() const { return *timer_; }
+    const CameraState& camera() const { return camera_; }
+    const RenderTargets& targets() const { return targets_; }
+    gpu::LuminanceStats luminanceStats() const { return tonemapPass_.lastStats(); }
+    uint64_t gpuMemoryBytes() const;
+    const FrameData& frameData() const { return frame_; }
+
+private:
+    VulkanContext& ctx_;
+    const Scene& scene_;
+    Config config_;
+    VkDescriptorPool pool_ = VK_NULL_HANDLE;
+    GpuScene gpuScene_;
+    RenderTargets targets_;
+    Buffer lightsBuffer_;
+    std::unique_ptr<GpuTimer> timer_;
+    ShadowPass shadowPass_;
+    GBufferPass gbufferPass_;
+    LightPrepass lightPrepass_;
+    ComposePass composePass_;
+    TonemapPass tonemapPass_;
+    FrameData frame_;
+    CameraState camera_;
+    gpu::TonemapParams tonemapParams_{};
+    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+    VkFence fence_ = VK_NULL_HANDLE;
+};
+
+}  // namespace lpv
