@@ -263,7 +263,7 @@ def invalid_files():
 
 
 def versions():
-    for name, version, min_version in [("version3", "3.0", None), ("minversion_21", "2.1", "2.1"),
+    for name, version, min_version in [("version3", "3.0", None), ("version_21", "2.1", None), ("minversion_21", "2.1", "2.1"),
                                        ("minversion_22", "2.2", "2.2")]:
         b = single_triangle()
         b.doc["asset"]["version"] = version

@@ -297,8 +297,8 @@ TEST(GltfLoader, PrimitiveWithoutMaterialGetsSpecDefault) {
     EXPECT_EQ(scene.draws[0].materialIndex, 0u);
 }
 
-TEST(GltfLoader, MinVersion21Loads) {
-    EXPECT_EQ(lpv::loadGltfScene(fixture("minversion_21.gltf")).draws.size(), 1u);
+TEST(GltfLoader, Version21WithoutMinVersionLoads) {
+    EXPECT_EQ(lpv::loadGltfScene(fixture("version_21.gltf")).draws.size(), 1u);
 }
 
 // ---- invalid fixtures: InputError whose message starts with the file and says what is wrong
@@ -329,7 +329,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadFile{"unknown_extension.gltf", "EXT_made_up_extension"},
                       BadFile{"index_out_of_range.gltf", "index 7 is out of range"},
                       BadFile{"missing_bin.gltf", "does_not_exist.bin"}, BadFile{"version3.gltf", "version 3.0"},
-                      BadFile{"minversion_22.gltf", "minVersion 2.2"}, BadFile{"points_only.gltf", "no triangles"},
+                      BadFile{"minversion_21.gltf", "minVersion 2.1"}, BadFile{"minversion_22.gltf", "minVersion 2.2"}, BadFile{"points_only.gltf", "no triangles"},
                       BadFile{"oob_accessor.gltf", "past the end"}, BadFile{"nan_position.gltf", "NaN"},
                       BadFile{"sparse.gltf", "sparse"}, BadFile{"does_not_exist.gltf", "not found"}));
 
@@ -382,8 +382,12 @@ TEST(GeneratedScenes, CornellBox) {
     for (size_t d = 0; d < scene.draws.size(); ++d) {
         const std::string& name = scene.materials[scene.draws[d].materialIndex].name;
         const glm::vec3 centre = glm::vec3(viewFromWorld * glm::vec4(scene.drawAabbs[d].center(), 1.0f));
-        if (name == "red") EXPECT_LT(centre.x, -0.2f);
-        if (name == "green") EXPECT_GT(centre.x, 0.2f);
+        if (name == "red") {
+            EXPECT_LT(centre.x, -0.2f);
+        }
+        if (name == "green") {
+            EXPECT_GT(centre.x, 0.2f);
+        }
         if (name == "red" || name == "green") {
             const gpu::Vertex& v = scene.vertices[size_t(scene.draws[d].vertexOffset)];
             EXPECT_GT(glm::dot(v.normal, scene.bounds.center() - v.position), 0.0f) << name;
@@ -440,6 +444,15 @@ TEST(GeneratedScenes, TexturedMask) {
     ASSERT_EQ(scene.lights.size(), 1u);
     EXPECT_EQ(scene.cameras.size(), 1u);
     EXPECT_TRUE(scene.warnings.empty());
+
+    // The light shines on the masked quad from in front, so its shadow falls behind it.
+    const lpv::Light& light = scene.lights[0];
+    for (size_t d = 0; d < scene.draws.size(); ++d) {
+        if (&scene.materials[scene.draws[d].materialIndex] != &mask) continue;
+        const glm::vec3 toQuad = glm::normalize(scene.drawAabbs[d].center() - light.position);
+        EXPECT_LT(std::acos(glm::dot(toQuad, light.direction)), light.innerConeAngle);
+        EXPECT_GT(light.position.z, scene.drawAabbs[d].max.z);
+    }
 }
 
 }  // namespace

@@ -3,8 +3,10 @@
 // - Clip space is Vulkan's: depth z/w in [0, 1] (0 at the near plane, 1 at the far plane) and
 //   y/w = -1 at the TOP of the image. The projections below flip Y (clip y = -view y scaled),
 //   so the renderer uses an ordinary positive-height viewport and world +Y still appears up.
-//   Flipping Y mirrors the screen, so a counter-clockwise triangle in view space becomes
-//   clockwise in framebuffer coordinates: front faces are VK_FRONT_FACE_CLOCKWISE.
+//   Because the image is not mirrored (world +Y up appears up), a triangle that is
+//   counter-clockwise as seen by the viewer stays counter-clockwise on screen: glTF front faces
+//   are VK_FRONT_FACE_COUNTER_CLOCKWISE (the pipelines' setting; the image tests would lose the
+//   single-sided Cornell box walls if this were wrong).
 #pragma once
 
 #include <array>

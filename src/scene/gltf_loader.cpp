@@ -27,9 +27,10 @@ namespace lpv {
 
 namespace {
 
-// Newest minVersion accepted (see gltf_loader.h).
+// Newest minVersion accepted: this is a glTF 2.0 loader, and the spec asks a loader to refuse
+// an asset whose minVersion is newer than the version it implements. `version` 2.x loads.
 constexpr int kMaxMinVersionMajor = 2;
-constexpr int kMaxMinVersionMinor = 1;
+constexpr int kMaxMinVersionMinor = 0;
 const std::set<std::string> kSupportedRequiredExtensions = {"KHR_lights_punctual"};
 
 struct PrimitiveRange {

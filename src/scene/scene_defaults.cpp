@@ -10,7 +10,7 @@ namespace lpv {
 
 namespace {
 
-void warnOnce(Scene& scene, const std::string& text) {
+void warn(Scene& scene, const std::string& text) {
     const std::string line = scene.sourcePath + ": " + text;
     std::cerr << "warning: " << line << "\n";
     scene.warnings.push_back(line);
@@ -43,7 +43,7 @@ void addDefaultCameraAndLights(Scene& scene, const Config& config, float imageAs
         camera.znear = std::max(0.5f * (distance - radius), radius * 1e-3f);
         camera.zfar = 2.0f * (distance + radius);
         scene.cameras.push_back(camera);
-        warnOnce(scene, "no camera in the scene; added one fitted to the scene bounds");
+        warn(scene, "no camera in the scene; added one fitted to the scene bounds");
     }
 
     if (scene.lights.empty()) {
@@ -59,7 +59,7 @@ void addDefaultCameraAndLights(Scene& scene, const Config& config, float imageAs
         sun.direction = -towardsSun;
         sun.position = center + towardsSun * (2.0f * radius);  // only a hint for shadow fitting
         scene.lights.push_back(sun);
-        warnOnce(scene, "no lights in the scene; added a directional sun from the configuration");
+        warn(scene, "no lights in the scene; added a directional sun from the configuration");
     }
 }
 
