@@ -310,16 +310,17 @@ def courtyard(out_dir):
         nodes.append(box_node(b, "column_%d" % i, column_cube, (5.75, 0.0, z - 0.25), (6.25, 4.0, z + 0.25)))
     nodes.append(box_node(b, "architrave", column_cube, (5.6, 4.0, -10.4), (6.4, 4.5, 8.4)))
 
-    # Sun 20 degrees above the horizon in the west-south-west: long shadows of the columns
-    # fall east, towards the lit inner face of the red wall.
-    elevation, azimuth = math.radians(20.0), math.radians(-60.0)
+    # Sun 35 degrees above the horizon in the south-east (+X, +Z): the column shadows fall
+    # across the courtyard towards the north-west, in view of the raised camera, and the red
+    # wall's inner face is lit only indirectly (a bounce for the LPV to carry).
+    elevation, azimuth = math.radians(35.0), math.radians(45.0)
     towards_sun = (math.cos(elevation) * math.sin(azimuth), math.sin(elevation), math.cos(elevation) * math.cos(azimuth))
     sun = b.add_light({"name": "sun", "type": "directional", "color": [1.0, 0.95, 0.85], "intensity": 3.0})
     nodes.append(b.add_node({"name": "sun", "translation": [round(c * 40.0, 6) for c in towards_sun],
                              "rotation": look_rotation(scale(towards_sun, -1.0)),
                              "extensions": {"KHR_lights_punctual": {"light": sun}}}))
-    eye, target = (-11.0, 1.7, 11.0), (4.0, 1.5, -4.0)
-    camera = b.add_camera("eye_height", math.radians(55.0), 16.0 / 9.0, 0.1, 100.0)
+    eye, target = (-12.0, 7.0, 12.0), (3.0, 0.0, -3.0)  # raised, so that the ground shadows show
+    camera = b.add_camera("overlook", math.radians(55.0), 16.0 / 9.0, 0.1, 100.0)
     nodes.append(b.add_node({"name": "camera", "camera": camera, "translation": list(eye),
                              "rotation": look_rotation(sub(target, eye))}))
     b.set_scene(nodes)

@@ -11,10 +11,28 @@ namespace gpu {
 using vec2 = glm::vec2;
 using vec3 = glm::vec3;
 using vec4 = glm::vec4;
+using ivec3 = glm::ivec3;
 using uvec4 = glm::uvec4;
 using ivec4 = glm::ivec4;
 using mat4 = glm::mat4;
 using uint = uint32_t;
+using glm::clamp;
+using glm::dot;
+using glm::exp;
+using glm::exp2;
+using glm::log;
+using glm::log2;
+using glm::max;
+using glm::min;
+using glm::pow;
+#endif
+
+// Qualifier of functions in the shared headers (color.h, sh.h, lpv_constants.h), which reopen
+// namespace gpu in C++ and use the aliases above, so that one source serves C++ and GLSL.
+#ifdef __cplusplus
+#define LPV_INLINE inline
+#else
+#define LPV_INLINE
 #endif
 
 // One vertex in object space, read by vertex pulling from a storage buffer.

@@ -17,18 +17,10 @@
 #ifndef LPV_CONSTANTS_H
 #define LPV_CONSTANTS_H
 
+#include "gpu_types.h"
+
 #ifdef __cplusplus
-#include <glm/glm.hpp>
 namespace gpu {
-using vec3 = glm::vec3;
-using ivec3 = glm::ivec3;
-#ifndef LPV_INLINE
-#define LPV_INLINE inline
-#endif
-#else
-#ifndef LPV_INLINE
-#define LPV_INLINE
-#endif
 #endif
 
 const float LPV_FAR_FACE_SOLID_ANGLE = 0.4006696846f;   // 4 asin(1/10)

@@ -15,22 +15,10 @@
 #ifndef LPV_SH_H
 #define LPV_SH_H
 
+#include "gpu_types.h"
+
 #ifdef __cplusplus
-#include <glm/glm.hpp>
 namespace gpu {
-using vec3 = glm::vec3;
-using vec4 = glm::vec4;
-using glm::clamp;
-using glm::dot;
-using glm::max;
-using glm::min;
-#ifndef LPV_INLINE
-#define LPV_INLINE inline
-#endif
-#else
-#ifndef LPV_INLINE
-#define LPV_INLINE
-#endif
 #endif
 
 struct SH9 {

@@ -104,9 +104,10 @@ void destroyImage(VulkanContext& ctx, Image& image) {
     image = {};
 }
 
-void imageBarrier(VkCommandBuffer cmd, const Image& image, VkImageLayout oldLayout, VkImageLayout newLayout,
-                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
-                  VkAccessFlags2 dstAccess) {
+namespace {
+void subresourceBarrier(VkCommandBuffer cmd, VkImage image, const VkImageSubresourceRange& range, VkImageLayout oldLayout,
+                        VkImageLayout newLayout, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                        VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
     VkImageMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
                                   .srcStageMask = srcStage,
                                   .srcAccessMask = srcAccess,
@@ -116,10 +117,18 @@ void imageBarrier(VkCommandBuffer cmd, const Image& image, VkImageLayout oldLayo
                                   .newLayout = newLayout,
                                   .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
                                   .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                  .image = image.image,
-                                  .subresourceRange = {image.aspect, 0, image.mipLevels, 0, image.layers}};
+                                  .image = image,
+                                  .subresourceRange = range};
     VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier};
     vkCmdPipelineBarrier2(cmd, &dep);
+}
+}  // namespace
+
+void imageBarrier(VkCommandBuffer cmd, const Image& image, VkImageLayout oldLayout, VkImageLayout newLayout,
+                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                  VkAccessFlags2 dstAccess) {
+    subresourceBarrier(cmd, image.image, {image.aspect, 0, image.mipLevels, 0, image.layers}, oldLayout, newLayout, srcStage,
+                       srcAccess, dstStage, dstAccess);
 }
 
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
@@ -141,19 +150,8 @@ namespace {
 void mipBarrier(VkCommandBuffer cmd, const Image& image, uint32_t mip, VkImageLayout oldLayout, VkImageLayout newLayout,
                 VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
                 VkAccessFlags2 dstAccess) {
-    VkImageMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
-                                  .srcStageMask = srcStage,
-                                  .srcAccessMask = srcAccess,
-                                  .dstStageMask = dstStage,
-                                  .dstAccessMask = dstAccess,
-                                  .oldLayout = oldLayout,
-                                  .newLayout = newLayout,
-                                  .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                  .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                  .image = image.image,
-                                  .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, mip, 1, 0, 1}};
-    VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier};
-    vkCmdPipelineBarrier2(cmd, &dep);
+    subresourceBarrier(cmd, image.image, {VK_IMAGE_ASPECT_COLOR_BIT, mip, 1, 0, 1}, oldLayout, newLayout, srcStage, srcAccess,
+                       dstStage, dstAccess);
 }
 }  // namespace
 
