@@ -1,8 +1,11 @@
 // Mapping of glTF pbrMetallicRoughness onto the light pre-pass model (docs/CONVENTIONS.md):
 //   diffuse albedo  = baseColor * (1 - metallic)                      (Lambert, albedo/pi)
-//   specular colour = mix(0.04, baseColor, metallic) * (1 - roughness) (fades out when fully rough)
+//   specular colour = mix(0.04, baseColor, metallic) * mix(1 - roughness, 1, metallic)
+//                     (the dielectric part fades out as it gets fully rough; metals keep it)
 //   specular power  = 2 / alpha^2 - 2 with alpha = roughness^2          (Blinn-Phong, normalised)
-// so metallic 0 with roughness 1 is purely Lambertian, matching a diffuse path-traced reference.
+// so metallic 0 with roughness 1 is purely Lambertian, matching a diffuse path-traced reference,
+// while a fully rough metal (the glTF default material) still reflects like a diffuse surface of
+// albedo F0 instead of going black.
 #ifndef MATERIAL_GLSL
 #define MATERIAL_GLSL
 
@@ -16,7 +19,8 @@ float specularPower(float roughness) {
 vec3 diffuseAlbedo(MaterialParams material, vec3 baseColor) { return baseColor * (1.0 - material.metallic); }
 
 vec3 specularColor(MaterialParams material, vec3 baseColor) {
-    return mix(vec3(0.04), baseColor, material.metallic) * (1.0 - material.roughness);
+    float weight = mix(1.0 - material.roughness, 1.0, material.metallic);
+    return mix(vec3(0.04), baseColor, material.metallic) * weight;
 }
 
 // Geometric normal, flipped towards the viewer on back faces, perturbed by the normal map.
