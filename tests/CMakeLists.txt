@@ -9,6 +9,7 @@ target_compile_definitions(lpv_tests PRIVATE
   LPV_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes"
   LPV_BINARY_DIR="${CMAKE_BINARY_DIR}")
 target_link_libraries(lpv_tests PRIVATE lpv_core GTest::gtest GTest::gtest_main)
+add_dependencies(lpv_tests lpv)  # the CLI tests run the real build/lpv
 # Tests that run the GPU share one device: run them one at a time (lavapipe uses all cores).
 gtest_discover_tests(lpv_tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
 

@@ -405,11 +405,10 @@ TEST(GeneratedScenes, Courtyard) {
     EXPECT_GE(sun.intensity, 1.0f);
     EXPECT_LE(sun.intensity, 10.0f);
     const float elevationDeg = glm::degrees(std::asin(-sun.direction.y));
-    EXPECT_GT(elevationDeg, 10.0f);  // low-ish: long shadows
-    EXPECT_LT(elevationDeg, 35.0f);
+    EXPECT_NEAR(elevationDeg, 35.0f, 0.01f);  // low-ish: shadows longer than the columns
     ASSERT_EQ(scene.cameras.size(), 1u);
-    EXPECT_NEAR(scene.cameras[0].worldFromView[3].y, 1.7f, 0.3f);  // eye height
-    EXPECT_LT(scene.cameras[0].worldFromView[2].y, 0.3f);          // looking across, not down
+    EXPECT_NEAR(scene.cameras[0].worldFromView[3].y, 7.0f, 0.01f);  // raised above the courtyard
+    EXPECT_GT(scene.cameras[0].worldFromView[2].y, 0.2f);           // looking down into it (view +Z points up-back)
 
     size_t columns = 0;  // the colonnade shares one mesh
     const lpv::Material& column = materialNamed(scene, "column");

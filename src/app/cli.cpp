@@ -44,7 +44,8 @@ RenderOptions parseRenderArguments(const std::vector<std::string>& args) {
     std::vector<std::string> overrides;
     std::string configPath;
     auto value = [&](size_t& i) -> const std::string& {
-        if (i + 1 >= args.size()) throw InputError(args[i] + " needs a value");
+        // A following option is not a value: "--camera --out d" is a missing value, not camera "--out".
+        if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) throw InputError(args[i] + " needs a value");
         return args[++i];
     };
     for (size_t i = 0; i < args.size(); ++i) {

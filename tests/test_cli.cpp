@@ -1,0 +1,323 @@
+// End-to-end tests of the `lpv` executable: each bad input exits 1 with exactly one
+// "error: ..." line on stderr naming the file or key at fault; the good path writes the images
+// and a complete stats JSON. The binary runs as a subprocess with a timeout, so a hang fails
+// the test instead of hanging the suite.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "config/config.h"
+#include "io/image_io.h"
+#include "render_test_util.h"
+
+extern char** environ;
+
+namespace lpv::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ProcessResult {
+    int exitCode = -1;  // -1 when killed by a signal or the timeout
+    bool timedOut = false;
+    std::string out, err;
+};
+
+std::string readWholeFile(const fs::path& path) {
+    std::ifstream file(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+}
+
+std::string lpvBinary() { return std::string(LPV_BINARY_DIR) + "/lpv"; }
+
+// Runs build/lpv with `args`, the current environment plus `env` overrides, stdout and stderr
+// captured through files. Everything the child needs is prepared before fork(): the test
+// process may have driver threads, so the child only calls async-signal-safe functions.
+ProcessResult runLpv(const std::vector<std::string>& args, const std::vector<std::pair<std::string, std::string>>& env = {},
+                     std::chrono::seconds timeout = std::chrono::seconds(60)) {
+    static int runCounter = 0;
+    fs::path dir = fs::path(LPV_BINARY_DIR) / "test_output" / "cli_runs";
+    fs::create_directories(dir);
+    std::string stem = (dir / ("run" + std::to_string(getpid()) + "_" + std::to_string(runCounter++))).string();
+    std::string outPath = stem + ".out", errPath = stem + ".err";
+
+    std::string binary = lpvBinary();
+    std::vector<std::string> argStrings = {binary};
+    argStrings.insert(argStrings.end(), args.begin(), args.end());
+    std::vector<std::string> envStrings;
+    for (char** e = environ; *e != nullptr; ++e) {
+        std::string entry = *e;
+        bool overridden = false;
+        for (const auto& [key, value] : env) overridden = overridden || entry.rfind(key + "=", 0) == 0;
+        if (!overridden) envStrings.push_back(entry);
+    }
+    for (const auto& [key, value] : env) envStrings.push_back(key + "=" + value);
+    std::vector<char*> argv, envp;
+    for (std::string& s : argStrings) argv.push_back(s.data());
+    for (std::string& s : envStrings) envp.push_back(s.data());
+    argv.push_back(nullptr);
+    envp.push_back(nullptr);
+
+    int outFd = open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    int errFd = open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ProcessResult result;
+    if (outFd < 0 || errFd < 0) {
+        result.err = "cannot create " + outPath;
+        return result;
+    }
+    pid_t pid = fork();
+    if (pid == 0) {
+        dup2(outFd, STDOUT_FILENO);
+        dup2(errFd, STDERR_FILENO);
+        execve(argv[0], argv.data(), envp.data());
+        _exit(127);
+    }
+    close(outFd);
+    close(errFd);
+    int status = 0;
+    auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (true) {
+        pid_t done = waitpid(pid, &status, WNOHANG);
+        if (done == pid) break;
+        if (done < 0 || std::chrono::steady_clock::now() > deadline) {
+            kill(pid, SIGKILL);
+            waitpid(pid, &status, 0);
+            result.timedOut = true;
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    if (!result.timedOut && WIFEXITED(status)) result.exitCode = WEXITSTATUS(status);
+    result.out = readWholeFile(outPath);
+    result.err = readWholeFile(errPath);
+    return result;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> result;
+    std::istringstream stream(text);
+    for (std::string line; std::getline(stream, line);) result.push_back(line);
+    return result;
+}
+
+// Exit status 1 and exactly one stderr line "error: ..." containing every needle (the file or
+// key at fault); any other stderr line may only be a scene warning.
+::testing::AssertionResult failsWithOneErrorLine(const ProcessResult& r, const std::vector<std::string>& needles) {
+    std::string context = "\nstderr:\n" + r.err;
+    if (r.timedOut) return ::testing::AssertionFailure() << "lpv timed out" << context;
+    if (r.exitCode != 1) return ::testing::AssertionFailure() << "exit code " << r.exitCode << ", expected 1" << context;
+    std::vector<std::string> errors;
+    for (const std::string& line : lines(r.err)) {
+        if (line.rfind("error: ", 0) == 0) errors.push_back(line);
+        else if (line.rfind("warning: ", 0) != 0)
+            return ::testing::AssertionFailure() << "unexpected stderr line '" << line << "'" << context;
+    }
+    if (errors.size() != 1)
+        return ::testing::AssertionFailure() << errors.size() << " error lines, expected 1" << context;
+    for (const std::string& needle : needles)
+        if (errors[0].find(needle) == std::string::npos)
+            return ::testing::AssertionFailure() << "the error line does not name '" << needle << "'" << context;
+    return ::testing::AssertionSuccess();
+}
+
+std::string cornellBox() { return std::string(LPV_SCENES_DIR) + "/cornell_box.gltf"; }
+std::string fixture(const std::string& name) { return std::string(LPV_TEST_DATA_DIR) + "/gltf/" + name; }
+
+// Render arguments that would succeed but for the one thing a test breaks (small and fast).
+std::vector<std::string> renderArgs(const std::string& scene, const fs::path& out, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {"render", "--scene", scene, "--width", "64", "--height", "48",
+                                     "--set", "shadow.resolution=256", "--out", out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+}
+
+fs::path writeTextFile(const fs::path& path, const std::string& text) {
+    std::ofstream(path) << text;
+    return path;
+}
+
+class Cli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(fs::exists(lpvBinary())) << lpvBinary() << " is missing: build the lpv target first";
+        std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        dir_ = scratchDirectory("cli_" + name);
+    }
+    fs::path dir_;
+};
+
+TEST_F(Cli, MissingSceneFile) {
+    std::string missing = (dir_ / "no_such_scene.gltf").string();
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(missing, dir_)), {"no_such_scene.gltf"}));
+}
+
+TEST_F(Cli, MissingSceneOption) {
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv({"render", "--width", "64"}), {"--scene"}));
+}
+
+TEST_F(Cli, MalformedJsonConfig) {
+    fs::path config = writeTextFile(dir_ / "broken.json", "{\"render.width\": 64,\n");
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--config", config.string()})),
+                                      {"broken.json"}));
+}
+
+TEST_F(Cli, MissingConfigFile) {
+    std::string config = (dir_ / "absent.json").string();
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--config", config})), {"absent.json"}));
+}
+
+TEST_F(Cli, UnknownConfigKeyInFileNamesFileAndKey) {
+    fs::path config = writeTextFile(dir_ / "typo.json", "{\"shadow.resolutoin\": 512}\n");
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--config", config.string()})),
+                                      {"typo.json", "shadow.resolutoin"}));
+}
+
+TEST_F(Cli, UnknownConfigKeyInSet) {
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "render.widht=3"})),
+                                      {"render.widht"}));
+}
+
+TEST_F(Cli, OutOfRangeValuesNameTheKey) {
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--width", "-1"})), {"render.width"}));
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--width", "20000"})), {"render.width"}));
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--frames", "0"})), {"render.frames"}));
+    fs::path config = writeTextFile(dir_ / "range.json", "{\"render.height\": 20000}\n");
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--config", config.string()})),
+                                      {"range.json", "render.height"}));
+}
+
+TEST_F(Cli, UnknownOption) {
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--bogus-flag"})), {"--bogus-flag"}));
+}
+
+TEST_F(Cli, UnknownCommand) { EXPECT_TRUE(failsWithOneErrorLine(runLpv({"paint"}), {"paint"})); }
+
+TEST_F(Cli, UnknownAov) {
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--aov", "albedo,shininess"})),
+                                      {"--aov", "shininess"}));
+}
+
+TEST_F(Cli, CameraIndexOutOfRange) {
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--camera", "3"})),
+                                      {"render.camera", "cornell_box.gltf"}));
+}
+
+TEST_F(Cli, MalformedGltfFixtures) {
+    // Fixture -> what the one error line must name besides the file.
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"malformed.gltf", "JSON"},
+        {"unknown_extension.gltf", "EXT_made_up_extension"},
+        {"index_out_of_range.gltf", "index"},
+        {"oob_accessor.gltf", "accessor"},
+        {"missing_bin.gltf", "does_not_exist.bin"},
+        {"version3.gltf", "version"},
+        {"minversion_22.gltf", "minVersion"},
+        {"sparse.gltf", "sparse"},
+        {"nan_position.gltf", "NaN"},
+    };
+    for (const auto& [file, detail] : cases) {
+        if (!fs::exists(fixture(file))) {
+            ADD_FAILURE() << "fixture " << fixture(file) << " is missing";
+            continue;
+        }
+        EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(fixture(file), dir_)), {file, detail})) << file;
+    }
+}
+
+TEST_F(Cli, NoVulkanDriver) {
+    // Point the loader at a driver manifest that does not exist (both the old and the new
+    // variable, since VK_DRIVER_FILES wins when both are set).
+    std::string nowhere = (dir_ / "no_such_icd.json").string();
+    ProcessResult r = runLpv(renderArgs(cornellBox(), dir_), {{"VK_ICD_FILENAMES", nowhere}, {"VK_DRIVER_FILES", nowhere}});
+    EXPECT_TRUE(failsWithOneErrorLine(r, {"no Vulkan"}));
+    EXPECT_FALSE(fs::exists(dir_ / "frame.png"));
+}
+
+TEST_F(Cli, HelpListsTheOptions) {
+    ProcessResult r = runLpv({"--help"});
+    EXPECT_EQ(r.exitCode, 0);
+    EXPECT_TRUE(r.err.empty()) << r.err;
+    for (const char* option : {"render", "--scene", "--config", "--set", "--width", "--height", "--frames", "--camera",
+                               "--out", "--stats", "--aov", "--device", "--validate"})
+        EXPECT_NE(r.out.find(option), std::string::npos) << option;
+    for (const std::string& key : configKeys()) EXPECT_NE(r.out.find(key), std::string::npos) << key;
+    // Without arguments the usage goes to stderr and the exit status says it did not run.
+    ProcessResult bare = runLpv({});
+    EXPECT_EQ(bare.exitCode, 1);
+    EXPECT_NE(bare.err.find("--scene"), std::string::npos);
+}
+
+TEST_F(Cli, GoodRenderWritesImagesAndStats) {
+    fs::path stats = dir_ / "stats.json";
+    ProcessResult r = runLpv(renderArgs(cornellBox(), dir_,
+                                        {"--frames", "3", "--warmup", "1", "--validate", "--stats", stats.string(),
+                                         "--aov", "albedo,depth"}));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;  // the Cornell box has its own camera and light: no warnings
+
+    Rgba8Image png = readPng((dir_ / "frame.png").string());
+    EXPECT_EQ(png.width, 64u);
+    EXPECT_EQ(png.height, 48u);
+    FloatRgbImage exr = readExr((dir_ / "frame.exr").string());
+    EXPECT_EQ(exr.width, 64u);
+    EXPECT_EQ(exr.height, 48u);
+    EXPECT_TRUE(fs::exists(dir_ / "albedo.exr"));
+    EXPECT_TRUE(fs::exists(dir_ / "depth.exr"));
+    EXPECT_NE(r.out.find("frame.png"), std::string::npos);
+
+    nlohmann::json s = nlohmann::json::parse(std::ifstream(stats));
+    ASSERT_TRUE(s["passes"].is_array());
+    ASSERT_FALSE(s["passes"].empty());
+    for (const auto& pass : s["passes"]) {
+        SCOPED_TRACE(pass.dump());
+        EXPECT_TRUE(pass["name"].is_string());
+        double lo = pass.at("min_ms"), median = pass.at("median_ms"), hi = pass.at("max_ms");
+        EXPECT_GE(lo, 0.0);
+        EXPECT_LE(lo, median);
+        EXPECT_LE(median, hi);
+        EXPECT_EQ(pass.value("samples", 0), 3);  // the warm-up frame is not counted
+    }
+    EXPECT_GT(s.at("frame_gpu_ms_median").get<double>(), 0.0);
+    EXPECT_FALSE(s.at("device").get<std::string>().empty());
+    // The resolved config: every key, with the command line's values applied.
+    const nlohmann::json& config = s.at("config");
+    for (const std::string& key : configKeys()) EXPECT_TRUE(config.contains(key)) << key;
+    EXPECT_EQ(config.at("render.width"), 64);
+    EXPECT_EQ(config.at("render.height"), 48);
+    EXPECT_EQ(config.at("render.frames"), 3);
+    EXPECT_EQ(config.at("shadow.resolution"), 256);
+}
+
+TEST_F(Cli, MissingTextureRendersWithOneWarning) {
+    // A textured floor whose image file does not exist, with its own camera and light so that
+    // the texture fallback is the only thing to warn about.
+    TestQuad floor{.corners = {glm::vec3(-1, 0, 1), glm::vec3(1, 0, 1), glm::vec3(1, 0, -1), glm::vec3(-1, 0, -1)},
+                   .baseColorTextureUri = "missing_texture.png"};
+    TestLight sun{.type = LightType::Directional, .direction = {0, -1, 0}, .intensity = 1.0f};
+    TestCamera camera{.eye = {0.0f, 2.0f, 0.0f}};
+    fs::path scene = writeTestScene(dir_, "missing_texture", TestScene{.quads = {floor}, .lights = {sun}, .cameras = {camera}});
+    ProcessResult r = runLpv(renderArgs(scene.string(), dir_, {"--validate"}));
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    std::vector<std::string> errLines = lines(r.err);
+    ASSERT_EQ(errLines.size(), 1u) << r.err;
+    EXPECT_EQ(errLines[0].rfind("warning: ", 0), 0u) << errLines[0];
+    EXPECT_NE(errLines[0].find("missing_texture.png"), std::string::npos) << errLines[0];
+    EXPECT_TRUE(fs::exists(dir_ / "frame.png"));
+}
+
+}  // namespace
+}  // namespace lpv::test
