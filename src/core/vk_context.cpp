@@ -197,14 +197,40 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
     features.features.imageCubeArray = supported.imageCubeArray;
     features.features.shaderInt16 = supported.shaderInt16;
     features.features.fragmentStoresAndAtomics = supported.fragmentStoresAndAtomics;
+    // LPV passes write RGBA16F or RGBA32F volumes from one shader (format-less storage writes).
+    features.features.shaderStorageImageWriteWithoutFormat = supported.shaderStorageImageWriteWithoutFormat;
+    // LPV injection adds floats atomically (VK_EXT_shader_atomic_float), where the device has it.
+    std::vector<const char*> deviceExtensions = options.deviceExtensions;
+    VkPhysicalDeviceShaderAtomicFloatFeaturesEXT atomicFloat{
+        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_ATOMIC_FLOAT_FEATURES_EXT};
+    {
+        uint32_t extensionCount = 0;
+        vkEnumerateDeviceExtensionProperties(physicalDevice, nullptr, &extensionCount, nullptr);
+        std::vector<VkExtensionProperties> available(extensionCount);
+        vkEnumerateDeviceExtensionProperties(physicalDevice, nullptr, &extensionCount, available.data());
+        bool hasAtomicFloat = std::any_of(available.begin(), available.end(), [](const VkExtensionProperties& e) {
+            return std::strcmp(e.extensionName, VK_EXT_SHADER_ATOMIC_FLOAT_EXTENSION_NAME) == 0;
+        });
+        if (hasAtomicFloat) {
+            VkPhysicalDeviceShaderAtomicFloatFeaturesEXT query{
+                .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_ATOMIC_FLOAT_FEATURES_EXT};
+            VkPhysicalDeviceFeatures2 queryFeatures{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &query};
+            vkGetPhysicalDeviceFeatures2(physicalDevice, &queryFeatures);
+            if (query.shaderBufferFloat32AtomicAdd) {
+                atomicFloat.shaderBufferFloat32AtomicAdd = VK_TRUE;
+                features13.pNext = &atomicFloat;
+                deviceExtensions.push_back(VK_EXT_SHADER_ATOMIC_FLOAT_EXTENSION_NAME);
+            }
+        }
+    }
     if (!supported.imageCubeArray)
         throw InputError("Vulkan device '" + deviceName + "' lacks imageCubeArray (needed for point-light shadows)");
     VkDeviceCreateInfo deviceInfo{.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
                                   .pNext = &features,
                                   .queueCreateInfoCount = 1,
                                   .pQueueCreateInfos = &queueInfo,
-                                  .enabledExtensionCount = uint32_t(options.deviceExtensions.size()),
-                                  .ppEnabledExtensionNames = options.deviceExtensions.data()};
+                                  .enabledExtensionCount = uint32_t(deviceExtensions.size()),
+                                  .ppEnabledExtensionNames = deviceExtensions.data()};
     VK_CHECK(vkCreateDevice(physicalDevice, &deviceInfo, nullptr, &device));
     vkGetDeviceQueue(device, queueFamily, 0, &queue);
 

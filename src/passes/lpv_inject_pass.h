@@ -1,0 +1,47 @@
+// LPV injection (shaders/lpv_inject.comp.glsl): VPLs from a storage buffer of gpu::LpvVpl into a
+// volume's propagation[0] and accumulated images, surfels (gpu::LpvSurfel) into its geometry
+// image, both exactly as the CPU reference injects them (src/lpv/lpv_reference.h). Each record
+// clears the volume's injection buffer, adds with float atomics, then resolves into the images.
+// Needs shaderBufferFloat32AtomicAdd (VK_EXT_shader_atomic_float), which VulkanContext enables
+// where the device has it.
+#pragma once
+
+#include "core/vk_resources.h"
+#include "lpv/lpv_reference.h"
+#include "lpv/lpv_volume.h"
+
+namespace lpv {
+
+class GpuTimer;
+class VulkanContext;
+
+// Whether the device can run the injection (float atomic add on storage buffers).
+bool supportsLpvInjection(VulkanContext& ctx);
+
+struct LpvInjectPass {
+    // One descriptor set per volume and pair of input buffers.
+    struct Bindings {
+        VkDescriptorSet set = VK_NULL_HANDLE;
+    };
+
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    Buffer emptyInput;  // bound in place of an input buffer the caller does not have
+
+    // Throws InputError when the device lacks float atomics. maxBindings: how many bind() calls.
+    void create(VulkanContext& ctx, uint32_t maxBindings = 8);
+    // vpls / surfels may be VK_NULL_HANDLE when that injection is not used with these bindings.
+    Bindings bind(VulkanContext& ctx, const LpvVolume& volume, VkBuffer vpls, VkBuffer surfels) const;
+
+    // Replaces propagation[0] and accumulated with the injected VPLs (timer scope "lpv_inject").
+    void recordVpls(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings, const GridPlacement& placement,
+                    uint32_t vplCount, float normalOffsetCells = 0.5f, GpuTimer* timer = nullptr) const;
+    // Replaces the geometry image with the surfels' clamped blocking (timer scope "lpv_geometry").
+    void recordSurfels(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings,
+                       const GridPlacement& placement, uint32_t surfelCount, GpuTimer* timer = nullptr) const;
+    void destroy(VulkanContext& ctx);
+};
+
+}  // namespace lpv
