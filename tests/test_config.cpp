@@ -11,6 +11,10 @@
 
 #include "config/config.h"
 
+#include "test_support.h"
+
+using lpv::test::errorOf;
+
 namespace {
 
 // configs/ sits next to scenes/ at the repository root.
@@ -36,17 +40,6 @@ protected:
     std::filesystem::path dir;
 };
 
-// Runs `action`, expects an InputError, and returns its message (empty if none was thrown).
-template <typename Action>
-std::string errorOf(Action&& action) {
-    try {
-        action();
-    } catch (const lpv::InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "expected lpv::InputError";
-    return {};
-}
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 

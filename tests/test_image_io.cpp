@@ -17,6 +17,10 @@
 
 #include "io/image_io.h"
 
+#include "test_support.h"
+
+using lpv::test::errorOf;
+
 namespace {
 
 class ImageIoTest : public ::testing::Test {
@@ -36,16 +40,6 @@ protected:
     std::filesystem::path dir;
 };
 
-template <typename Action>
-std::string errorOf(Action&& action) {
-    try {
-        action();
-    } catch (const lpv::InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "expected lpv::InputError";
-    return {};
-}
 
 bool startsWith(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
 

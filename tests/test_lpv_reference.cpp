@@ -11,25 +11,15 @@
 #include "lpv/lpv_reference.h"
 #include "lpv_constants.h"
 #include "sh.h"
+#include "test_support.h"
 
 namespace {
+
+using lpv::test::integrateSphere;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kBand1Gain = 0.36864318;  // TECHNIQUES 4, derived again in UniformField tests
 
-// Midpoint rule over the sphere in (t = cos theta, phi); dOmega = dt dphi.
-double integrateSphere(const std::function<double(glm::vec3)>& f, int tSteps = 1000, int phiSteps = 400) {
-    double sum = 0.0;
-    for (int i = 0; i < tSteps; ++i) {
-        double t = -1.0 + (i + 0.5) * 2.0 / tSteps;
-        double s = std::sqrt(1.0 - t * t);
-        for (int j = 0; j < phiSteps; ++j) {
-            double phi = (j + 0.5) * 2.0 * kPi / phiSteps;
-            sum += f(glm::vec3(float(s * std::cos(phi)), float(s * std::sin(phi)), float(t)));
-        }
-    }
-    return sum * (2.0 / tSteps) * (2.0 * kPi / phiSteps);
-}
 
 // Solid angle of a unit square centred at `centre` with unit normal `normal` (an axis), seen from
 // the origin: the integral of |normal . r| / |r|^3 over the square, midpoint rule in double.

@@ -10,24 +10,14 @@
 #include "core/input_error.h"
 #include "lpv/sh_environment.h"
 #include "sh.h"
+#include "test_support.h"
 
 namespace {
 
+using lpv::test::integrateSphere;
+
 constexpr double kPi = std::numbers::pi;
 
-// Midpoint rule over the sphere in (t = cos theta, phi) with the polar axis +Z; dOmega = dt dphi.
-double integrateSphere(const std::function<double(glm::vec3)>& f, int tSteps = 1000, int phiSteps = 400) {
-    double sum = 0.0;
-    for (int i = 0; i < tSteps; ++i) {
-        double t = -1.0 + (i + 0.5) * 2.0 / tSteps;
-        double s = std::sqrt(1.0 - t * t);
-        for (int j = 0; j < phiSteps; ++j) {
-            double phi = (j + 0.5) * 2.0 * kPi / phiSteps;
-            sum += f(glm::vec3(float(s * std::cos(phi)), float(s * std::sin(phi)), float(t)));
-        }
-    }
-    return sum * (2.0 / tSteps) * (2.0 * kPi / phiSteps);
-}
 
 // 1-D integral of g(t) over t in [a, b] times 2 pi: a zonal function over its polar cap.
 double integrateZonal(const std::function<double(double)>& g, double a, double b, int steps = 20000) {
