@@ -24,6 +24,7 @@
 #include "passes/lpv_inject_pass.h"
 #include "passes/lpv_propagate_pass.h"
 #include "sh.h"
+#include "test_support.h"
 
 namespace {
 
@@ -38,13 +39,7 @@ double band1GainOracle() {
     return 0.5 / kPi * 6.0 * (far + 4.0 * side / std::sqrt(5.0)) / 3.0;
 }
 
-lpv::GridPlacement placement(int size, float cellSize = 1.0f, glm::vec3 origin = glm::vec3(0.0f)) {
-    lpv::GridPlacement p;
-    p.origin = origin;
-    p.cellSize = cellSize;
-    p.size = size;
-    return p;
-}
+using lpv::test::placement;
 
 lpv::ShGrid randomShGrid(const lpv::GridPlacement& p, unsigned seed) {
     std::mt19937 rng(seed);

@@ -38,13 +38,7 @@ double squareSolidAngle(glm::dvec3 centre, glm::dvec3 normal, int steps = 1000) 
     return sum * h * h;
 }
 
-lpv::GridPlacement placement(int size, float cellSize = 1.0f, glm::vec3 origin = glm::vec3(0.0f)) {
-    lpv::GridPlacement p;
-    p.origin = origin;
-    p.cellSize = cellSize;
-    p.size = size;
-    return p;
-}
+using lpv::test::placement;
 
 void fillUniform(lpv::ShGrid& grid, glm::vec4 coefficients) {
     for (int c = 0; c < 3; ++c) {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "core/input_error.h"
+#include "lpv/lpv_reference.h"
 
 namespace lpv::test {
 
@@ -38,6 +39,15 @@ inline double integrateSphere(const std::function<double(glm::vec3)>& f, int tSt
         }
     }
     return sum * (2.0 / tSteps) * (2.0 * pi / phiSteps);
+}
+
+// An LPV grid of size^3 cells of cellSize metres with its min corner at origin.
+inline lpv::GridPlacement placement(int size, float cellSize = 1.0f, glm::vec3 origin = glm::vec3(0.0f)) {
+    lpv::GridPlacement p;
+    p.origin = origin;
+    p.cellSize = cellSize;
+    p.size = size;
+    return p;
 }
 
 }  // namespace lpv::test

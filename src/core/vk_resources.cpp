@@ -204,4 +204,21 @@ std::vector<uint8_t> readbackImage(VulkanContext& ctx, const Image& image, uint3
     return result;
 }
 
+VkSampler createClampSampler(VulkanContext& ctx, bool compare) {
+    VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
+                             .magFilter = compare ? VK_FILTER_LINEAR : VK_FILTER_NEAREST,
+                             .minFilter = compare ? VK_FILTER_LINEAR : VK_FILTER_NEAREST,
+                             .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                             .addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                             .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                             .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                             .compareEnable = compare,
+                             .compareOp = VK_COMPARE_OP_LESS_OR_EQUAL,
+                             .maxLod = 0.0f,
+                             .borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE};
+    VkSampler sampler;
+    VK_CHECK(vkCreateSampler(ctx.device, &info, nullptr, &sampler));
+    return sampler;
+}
+
 }  // namespace lpv

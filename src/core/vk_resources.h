@@ -69,4 +69,8 @@ std::vector<uint8_t> readbackImage(VulkanContext& ctx, const Image& image, uint3
 
 uint32_t mipCountFor(uint32_t width, uint32_t height);
 
+// A clamp-to-edge sampler without mips: nearest for texel reads, or bilinear with a
+// LESS_OR_EQUAL depth comparison (`compare`) for shadow-map PCF.
+VkSampler createClampSampler(VulkanContext& ctx, bool compare);
+
 }  // namespace lpv

@@ -191,12 +191,12 @@ void destroyLpvVolume(VulkanContext& ctx, LpvVolume& volume) {
 }
 
 void uploadShGrid(VulkanContext& ctx, const std::array<Image, 3>& images, const ShGrid& grid) {
-    for (const Image& image : images) assert(int(image.extent.width) == grid.placement.size);
+    for ([[maybe_unused]] const Image& image : images) assert(int(image.extent.width) == grid.placement.size);
     uploadTexels(ctx, {{&images[0], &grid.channels[0]}, {&images[1], &grid.channels[1]}, {&images[2], &grid.channels[2]}});
 }
 
 ShGrid readbackShGrid(VulkanContext& ctx, const std::array<Image, 3>& images, const GridPlacement& placement) {
-    for (const Image& image : images) assert(int(image.extent.width) == placement.size);
+    for ([[maybe_unused]] const Image& image : images) assert(int(image.extent.width) == placement.size);
     std::vector<std::vector<glm::vec4>> texels = readbackTexels(ctx, {&images[0], &images[1], &images[2]});
     ShGrid grid(placement);
     for (int c = 0; c < 3; ++c) grid.channels[c] = std::move(texels[c]);

@@ -58,15 +58,7 @@ void LpvPropagatePass::create(VulkanContext& ctx, uint32_t maxVolumes) {
     layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::LpvPropagateParams), comp);
     pipelineRgba32f = createComputePipeline(ctx, "lpv_propagate.comp", layout);
     pipelineRgba16f = createComputePipeline(ctx, "lpv_propagate_rgba16f.comp", layout);
-    VkSamplerCreateInfo samplerInfo{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
-                                    .magFilter = VK_FILTER_NEAREST,
-                                    .minFilter = VK_FILTER_NEAREST,
-                                    .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
-                                    .addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                    .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                    .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                    .maxLod = 0.0f};
-    VK_CHECK(vkCreateSampler(ctx.device, &samplerInfo, nullptr, &pointSampler));
+    pointSampler = createClampSampler(ctx, false);
 }
 
 LpvPropagatePass::Bindings LpvPropagatePass::bind(VulkanContext& ctx, const LpvVolume& volume) const {

@@ -27,23 +27,6 @@ uint64_t imageBytes(const Image& image) {
     return uint64_t(image.extent.width) * image.extent.height * image.extent.depth * image.layers * bytesPerTexel(image.format);
 }
 
-VkSampler createSampler(VulkanContext& ctx, bool compare) {
-    VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
-                             .magFilter = compare ? VK_FILTER_LINEAR : VK_FILTER_NEAREST,
-                             .minFilter = compare ? VK_FILTER_LINEAR : VK_FILTER_NEAREST,
-                             .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
-                             .addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                             .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                             .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                             .compareEnable = compare,
-                             .compareOp = VK_COMPARE_OP_LESS_OR_EQUAL,
-                             .maxLod = 0.0f,
-                             .borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE};
-    VkSampler sampler;
-    VK_CHECK(vkCreateSampler(ctx.device, &info, nullptr, &sampler));
-    return sampler;
-}
-
 }  // namespace
 
 RenderTargets createRenderTargets(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t shadowLayers,
@@ -77,8 +60,8 @@ RenderTargets createRenderTargets(VulkanContext& ctx, uint32_t width, uint32_t h
                                                    .flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT});
     for (uint32_t i = 0; i < cubes * 6; ++i)
         t.pointShadowLayerViews.push_back(createImageView(ctx, t.pointShadowMaps, VK_IMAGE_VIEW_TYPE_2D, i, 1));
-    t.pointSampler = createSampler(ctx, false);
-    t.shadowSampler = createSampler(ctx, true);
+    t.pointSampler = createClampSampler(ctx, false);
+    t.shadowSampler = createClampSampler(ctx, true);
     // Shadow maps of absent lights are never rendered: give them a defined layout once.
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
         for (Image* image : {&t.shadowMaps, &t.pointShadowMaps})
