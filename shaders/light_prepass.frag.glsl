@@ -7,6 +7,7 @@
 // E is the radiometric irradiance of TECHNIQUES/CONVENTIONS: I cos / d^2 for spot and point
 // lights (cd read as W/sr), lux * cos for directional lights (read as W/m^2), times the shadow term.
 #include "gpu_types.h"
+#include "include/light_falloff.glsl"
 
 layout(set = 0, binding = 0, std430) readonly buffer Views { ViewUniforms views[]; };
 layout(set = 0, binding = 1, std430) readonly buffer Lights { LightParams lights[]; };
@@ -74,18 +75,8 @@ void main() {
         vec3 d = light.positionRange.xyz - position;
         float distanceSquared = max(dot(d, d), 1e-8);
         toLight = d * inversesqrt(distanceSquared);
-        attenuation = 1.0 / distanceSquared;
-        float range = light.positionRange.w;
-        if (range > 0.0) {  // glTF's recommended smooth window to zero at the range
-            float ratio = distanceSquared / (range * range);
-            float window = clamp(1.0 - ratio * ratio, 0.0, 1.0);
-            attenuation *= window * window;
-        }
-        if (type == LIGHT_SPOT) {
-            float cosAngle = dot(-toLight, light.directionType.xyz);
-            float t = clamp((cosAngle - light.spotShadow.x) * light.spotShadow.y, 0.0, 1.0);
-            attenuation *= t * t;
-        }
+        attenuation = rangeWindow(light, distanceSquared) / distanceSquared;
+        if (type == LIGHT_SPOT) attenuation *= spotCone(light, -toLight);
     }
     float nDotL = dot(normal, toLight);
     if (nDotL <= 0.0 || attenuation <= 0.0) discard;

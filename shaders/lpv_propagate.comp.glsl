@@ -1,5 +1,157 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// One LPV propagation step on RGBA32F volumes; the kernel is in include/lpv_propagate.glsl.
-#define LPV_SH_FORMAT rgba32f
-#include "include/lpv_propagate.glsl"
+// One LPV propagation step (gather form, TECHNIQUES section 4), the CPU reference's propagateStep
+// (src/lpv/lpv_reference.cpp) per receiving cell: from each of the 6 axial neighbours, through
+// each of the 5 faces of the receiving cell that do not touch it,
+//   Phi_f = omega_f * I_src(w_f) * (1 - occlusion_f),  re-emitted as Phi_f / pi * clampedCos(n_f),
+// I_src not clamped (the kernel is linear). occlusion_f is the geometry volume at the centre of the
+// face shared with the neighbour, evaluated towards w_f, clamped to [0, 1]; off on the first step.
+// The output goes to the next ping-pong buffer and is added to the accumulation.
+// With multiple bounces (params.applyBounces), the light this cell sends towards each neighbour
+// that the shared face blocks comes back, times the face's reflectance (albedo * blocking), as a
+// clamped-cosine lobe facing against the propagation direction: the reference's bounce term, seen
+// from the source cell.
+#include "sh.h"
+#include "lpv_constants.h"
+#include "lpv_types.h"
+
+// x runs along the SIMD lanes (lavapipe runs 8 invocations at once): neighbouring lanes read
+// neighbouring cells.
+layout(local_size_x = 8, local_size_y = 4, local_size_z = 2) in;
+
+// Volumes are buffers of vec4, [cell][channel] for SH (lpv_volume.h).
+layout(set = 0, binding = 0, std430) readonly buffer Source { vec4 source[]; };  // this step's input
+layout(set = 0, binding = 1, std430) writeonly buffer Destination { vec4 destination[]; };
+layout(set = 0, binding = 2, std430) buffer Accumulated { vec4 accumulated[]; };
+layout(set = 0, binding = 3, std430) readonly buffer Geometry { vec4 geometry[]; };
+layout(set = 0, binding = 4, std430) readonly buffer Reflectance { vec4 reflectance[]; };  // rgb: albedo * mean blocking
+
+layout(push_constant) uniform Push { LpvPropagateParams params; };
+
+int linearIndex(ivec3 cell) { return cell.x + params.gridSize * (cell.y + params.gridSize * cell.z); }
+
+bool insideGrid(ivec3 cell) {
+    return all(greaterThanEqual(cell, ivec3(0))) && all(lessThan(cell, ivec3(params.gridSize)));
+}
+
+// Per neighbour the 5 face transfers are written out by hand, using that every face normal and
+// every propagation direction is an axis (the tables in lpv_constants.h, term by term):
+//   far face:  w = sign e_a,                      n = sign e_a,
+//   side face: w = A sign e_a + L side e_j (j != a, side = +-1),  n = side e_j,
+// so I(w) = Y00 c00 + Y1 (b . w) needs two band-1 components, and the re-emitted lobe
+// Phi / pi * clampedCos(n) adds to band 0 and to one band-1 component. Occlusion stays per face
+// (the blocking SH may have a band 1), so the 5 terms do not collapse into one per neighbour.
+const float REEMIT_BAND0 = SH_ROTATE_L0 * SH_COSINE_Z0 * SH_Y00 / SH_PI;  // clampedCos(n) / pi, c00
+const float REEMIT_BAND1 = SH_ROTATE_L1 * SH_COSINE_Z1 * SH_Y1 / SH_PI;   // its band-1 length
+
+// Band-1 coefficients as an xyz vector (sh.h stores them in the order y, z, x).
+vec3 band1(vec4 sh) { return vec3(sh.w, sh.y, sh.z); }
+
+// Light from the neighbour at cell - sign * e_axis into this cell. intensity: the neighbour's
+// three channels; blocking: the geometry at the shared face (zero without occlusion).
+void gatherFromNeighbour(int axis, float sign, vec4 intensity[3], vec4 blocking, inout float out0[3],
+                         inout vec3 out1[3]) {
+    int sideA = axis == 0 ? 1 : 0;
+    int sideB = axis == 2 ? 1 : 2;
+    vec3 b = band1(blocking);
+    float blockingMean = SH_Y00 * blocking.x;
+    float blockingAxial = SH_Y1 * sign * b[axis];
+    // Transmittance 1 - B(w_f) per face: far, then sides +sideA, -sideA, +sideB, -sideB.
+    float farT = 1.0 - clamp(blockingMean + blockingAxial, 0.0, 1.0);
+    float sideAxial = blockingMean + LPV_SIDE_AXIAL * blockingAxial;
+    float latA = SH_Y1 * LPV_SIDE_LATERAL * b[sideA];
+    float latB = SH_Y1 * LPV_SIDE_LATERAL * b[sideB];
+    vec4 sideT = 1.0 - clamp(vec4(sideAxial + latA, sideAxial - latA, sideAxial + latB, sideAxial - latB), 0.0, 1.0);
+    float farWeight = LPV_FAR_FACE_SOLID_ANGLE * farT;
+    vec4 sideWeight = LPV_SIDE_FACE_SOLID_ANGLE * sideT;
+    for (int c = 0; c < 3; ++c) {
+        vec3 i1 = band1(intensity[c]);
+        float mean = SH_Y00 * intensity[c].x;
+        float axial = SH_Y1 * sign * i1[axis];
+        float lateralA = SH_Y1 * LPV_SIDE_LATERAL * i1[sideA];
+        float lateralB = SH_Y1 * LPV_SIDE_LATERAL * i1[sideB];
+        float sideAxialI = mean + LPV_SIDE_AXIAL * axial;
+        // Flux through each face, then re-emitted from this cell's centre.
+        float farFlux = farWeight * (mean + axial);
+        vec4 sideFlux = sideWeight * vec4(sideAxialI + lateralA, sideAxialI - lateralA, sideAxialI + lateralB,
+                                          sideAxialI - lateralB);
+        out0[c] += REEMIT_BAND0 * (farFlux + sideFlux.x + sideFlux.y + sideFlux.z + sideFlux.w);
+        out1[c][axis] += REEMIT_BAND1 * sign * farFlux;
+        out1[c][sideA] += REEMIT_BAND1 * (sideFlux.x - sideFlux.y);
+        out1[c][sideB] += REEMIT_BAND1 * (sideFlux.z - sideFlux.w);
+    }
+}
+
+// Flux this cell sends in direction sign * e_axis through the 5 faces of that neighbour (no
+// occlusion): far face plus 4 side faces, whose lateral band-1 terms cancel in pairs.
+float fluxTowards(int axis, float sign, vec4 intensity) {
+    float mean = SH_Y00 * intensity.x;
+    float axial = SH_Y1 * sign * band1(intensity)[axis];
+    return LPV_FAR_FACE_SOLID_ANGLE * (mean + axial) + 4.0 * LPV_SIDE_FACE_SOLID_ANGLE * (mean + LPV_SIDE_AXIAL * axial);
+}
+
+void main() {
+    ivec3 cell = ivec3(gl_GlobalInvocationID);
+    if (!insideGrid(cell)) return;
+    bool occlusion = params.applyOcclusion != 0u;
+    bool bounces = occlusion && params.applyBounces != 0u;
+
+    // The reference samples the geometry trilinearly at the centre of the face shared with each
+    // neighbour. Geometry cell g is centred at light-cell coordinate g + 1, so that face centre
+    // lies on the geometry cells' plane along the neighbour's axis and half way between them on
+    // the other two: the mean of 4 geometry cells, all among the 8 at cell - 1 .. cell. Fetch
+    // those 8 once.
+    vec4 corner[8];
+    vec3 cornerReflectance[8];
+    for (int i = 0; i < 8; ++i) {
+        ivec3 offset = ivec3(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+        ivec3 g = cell - 1 + offset;
+        bool present = occlusion && insideGrid(g);
+        corner[i] = present ? geometry[linearIndex(g)] : vec4(0.0);
+        cornerReflectance[i] = present && bounces ? reflectance[linearIndex(g)].rgb : vec3(0.0);
+    }
+
+    float out0[3] = float[3](0.0, 0.0, 0.0);
+    vec3 out1[3] = vec3[3](vec3(0.0), vec3(0.0), vec3(0.0));
+    vec4 own[3];
+    if (bounces) {
+        for (int c = 0; c < 3; ++c) own[c] = source[linearIndex(cell) * 3 + c];
+    }
+    for (int d = 0; d < LPV_DIRECTION_COUNT; ++d) {
+        ivec3 direction = LPV_DIRECTIONS[d];
+        ivec3 neighbour = cell - direction;
+        int axis = d / 2;
+        float sign = (d & 1) == 0 ? 1.0 : -1.0;  // LPV_DIRECTIONS alternates +axis, -axis
+        // The face towards the neighbour: corners on the neighbour's side of this cell's min corner.
+        int sideBit = (d & 1) << axis;  // 0 for a +direction (geometry index cell - 1), else 1
+        vec4 blocking = vec4(0.0);
+        vec3 faceReflectance = vec3(0.0);
+        for (int i = 0; i < 8; ++i) {
+            if ((i & (1 << axis)) == sideBit) {
+                blocking += corner[i];
+                faceReflectance += cornerReflectance[i];
+            }
+        }
+        blocking *= 0.25;
+        if (bounces) {
+            // Light this cell sends towards that neighbour (direction -sign e_axis) and the face
+            // reflects comes back facing +sign e_axis. The neighbour may lie outside the grid.
+            faceReflectance *= 0.25;
+            for (int c = 0; c < 3; ++c) {
+                float reflected = faceReflectance[c] * fluxTowards(axis, -sign, own[c]);
+                out0[c] += REEMIT_BAND0 * reflected;
+                out1[c][axis] += REEMIT_BAND1 * sign * reflected;
+            }
+        }
+        if (!insideGrid(neighbour)) continue;  // cells outside the grid are empty
+        vec4 intensity[3];
+        for (int c = 0; c < 3; ++c) intensity[c] = source[linearIndex(neighbour) * 3 + c];
+        gatherFromNeighbour(axis, sign, intensity, blocking, out0, out1);
+    }
+    int base = linearIndex(cell) * 3;
+    for (int c = 0; c < 3; ++c) {
+        vec4 gathered = vec4(out0[c], out1[c].y, out1[c].z, out1[c].x);
+        destination[base + c] = gathered;
+        accumulated[base + c] += gathered;
+    }
+}

@@ -105,6 +105,8 @@ RenderedFrame renderSceneForTest(const std::string& scenePath, uint32_t width, u
         for (uint32_t i = 0; i < config.warmup + config.frames; ++i) renderer.renderFrame(i >= config.warmup);
         frame.display = toRgba8(renderer.readback("display"));
         frame.hdr = renderer.readback("hdr");
+        frame.direct = renderer.readback("direct");
+        frame.indirect = renderer.readback("indirect");
         frame.albedo = renderer.readback("albedo");
         frame.normal = renderer.readback("normal");
         frame.depth = renderer.readback("depth");

@@ -25,6 +25,8 @@ namespace lpv::test {
 struct RenderedFrame {
     Rgba8Image display;  // the 8-bit output (tone-mapped, or the configured debug view)
     HostImage hdr;       // linear radiance, 3 channels
+    HostImage direct;    // hdr minus indirect
+    HostImage indirect;  // the GI technique's radiance alone
     HostImage albedo;    // linear diffuse albedo, 3 channels
     HostImage normal;    // world-space shading normal, 3 channels
     HostImage depth;     // view distance along -Z, 1 channel

@@ -200,6 +200,21 @@ TEST_F(Cli, OutOfRangeValuesNameTheKey) {
                                       {"range.json", "render.height"}));
 }
 
+TEST_F(Cli, OutOfRangeLpvKeysAreRejected) {
+    for (const char* bad : {"lpv.cells=65", "lpv.cells=4", "lpv.cascades=0", "lpv.cascades=7", "lpv.iterations=0",
+                            "lpv.rsm_resolution=32", "lpv.rsm_resolution=4096", "lpv.injection_offset=-1",
+                            "lpv.blend=0.9", "lpv.intensity=-2"}) {
+        std::string key = std::string(bad).substr(0, std::string(bad).find('='));
+        EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", bad})), {key})) << bad;
+    }
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "lpv.mode=fast"})), {"lpv.mode"}));
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=magic"})), {"gi.method"}));
+    EXPECT_TRUE(failsWithOneErrorLine(
+        runLpv(renderArgs(cornellBox(), dir_, {"--set", "lpv.mode=manual", "--set", "lpv.cascades=2", "--set",
+                                               "lpv.debug_cascade=3"})),
+        {"lpv.debug_cascade"}));
+}
+
 TEST_F(Cli, UnknownOption) {
     EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--bogus-flag"})), {"--bogus-flag"}));
 }
@@ -300,6 +315,19 @@ TEST_F(Cli, GoodRenderWritesImagesAndStats) {
     EXPECT_EQ(config.at("render.height"), 48);
     EXPECT_EQ(config.at("render.frames"), 3);
     EXPECT_EQ(config.at("shadow.resolution"), 256);
+    // What the LPV chose and holds (auto mode by default).
+    EXPECT_EQ(s.at("gi_method"), "lpv");
+    const nlohmann::json& lpvStats = s.at("lpv");
+    EXPECT_EQ(lpvStats.at("mode"), "auto");
+    ASSERT_FALSE(lpvStats.at("cascades").empty());
+    for (const auto& cascade : lpvStats.at("cascades")) {
+        EXPECT_GT(cascade.at("cell_size").get<double>(), 0.0);
+        EXPECT_GE(cascade.at("iterations").get<int>(), 1);
+    }
+    EXPECT_GT(lpvStats.at("memory_bytes").get<double>(), 0.0);
+    bool hasPropagation = false;
+    for (const auto& pass : s["passes"]) hasPropagation = hasPropagation || pass["name"] == "lpv_propagate_c0";
+    EXPECT_TRUE(hasPropagation);
 }
 
 TEST_F(Cli, MissingTextureRendersWithOneWarning) {

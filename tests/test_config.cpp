@@ -52,9 +52,9 @@ std::string overrideError(const std::string& keyEqualsValue) {
 
 TEST(Config, KeysAreUniqueDottedAndInDeclarationOrder) {
     std::vector<std::string> keys = lpv::configKeys();
-    EXPECT_EQ(keys.size(), 24u);
+    EXPECT_EQ(keys.size(), 43u);
     EXPECT_EQ(keys.front(), "render.width");
-    EXPECT_EQ(keys.back(), "tonemap.saturation");
+    EXPECT_EQ(keys.back(), "lpv.debug_slice");
     std::set<std::string> unique(keys.begin(), keys.end());
     EXPECT_EQ(unique.size(), keys.size());
     for (const std::string& key : keys) {

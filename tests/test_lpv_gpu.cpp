@@ -4,10 +4,7 @@
 // Tolerance: float32 storage, differences only from the order of float additions (atomics, the
 // shader compiler's contraction and reassociation). Compared per value against the largest
 // magnitude in the reference grid: |gpu - cpu| <= 1e-5 * max|cpu| (kRelativeTolerance).
-// RGBA16F storage: 4e-3 of the largest magnitude (half precision has 11 significant bits).
 #include <gtest/gtest.h>
-
-#include <glm/gtc/packing.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -94,7 +91,7 @@ std::vector<gpu::LpvVpl> toGpu(const std::vector<lpv::Vpl>& vpls) {
 
 std::vector<gpu::LpvSurfel> toGpu(const std::vector<lpv::Surfel>& surfels) {
     std::vector<gpu::LpvSurfel> result;
-    for (const lpv::Surfel& s : surfels) result.push_back({s.position, s.area, s.normal, 0.0f});
+    for (const lpv::Surfel& s : surfels) result.push_back({s.position, s.area, s.normal, LPV_SURFEL_FROM_RSM, glm::vec3(0.0f), 0.0f});
     return result;
 }
 
@@ -131,9 +128,9 @@ protected:
         lpv::LpvVolume volume;
         lpv::LpvPropagatePass::Bindings propagation;
     };
-    static Volume makeVolume(int size, VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT) {
+    static Volume makeVolume(int size) {
         Volume v;
-        v.volume = lpv::createLpvVolume(*ctx_, {size, format, format});
+        v.volume = lpv::createLpvVolume(*ctx_, size);
         v.propagation = propagate_.bind(*ctx_, v.volume);
         return v;
     }
@@ -143,7 +140,7 @@ protected:
                                  int occlusionFromStep) {
         lpv::uploadShGrid(*ctx_, v.volume.propagation[0], injected);
         lpv::uploadShGrid(*ctx_, v.volume.accumulated, injected);
-        lpv::uploadGeometryGrid(*ctx_, v.volume.geometry, geometry);
+        lpv::uploadGeometryGrid(*ctx_, v.volume, geometry);
         ctx_->submitAndWait([&](VkCommandBuffer cmd) {
             propagate_.record(cmd, v.volume, v.propagation, steps, occlusionFromStep);
         });
@@ -192,10 +189,11 @@ std::string LpvGpu::skipReason_;
 
 TEST_F(LpvGpu, VolumeByteCountsAndRoundTrip) {
     Volume v = makeVolume(8);
-    // 9 RGBA32F images of 8^3 texels: 9 * 512 * 16 bytes; geometry 512 * 16; buffers 4 * 512 * 16.
-    EXPECT_EQ(v.volume.shImageBytes(), 9u * 512u * 16u);
-    EXPECT_EQ(v.volume.geometryImageBytes(), 512u * 16u);
-    EXPECT_EQ(v.volume.injectionBufferBytes(), 4u * 512u * 16u);
+    // Three SH grids of 8^3 cells x 3 channels x vec4: 3 * 512 * 48 bytes; geometry and
+    // reflectance 2 * 512 * 16; surfel sums 2 sources * 512 * 8 floats.
+    EXPECT_EQ(v.volume.shBytes(), 3u * 512u * 48u);
+    EXPECT_EQ(v.volume.geometryBytes(), 2u * 512u * 16u);
+    EXPECT_EQ(v.volume.injectionBufferBytes(), 2u * 512u * 8u * 4u);
     lpv::GridPlacement p = placement(8);
     // Created cleared.
     EXPECT_EQ(maxAbs(lpv::readbackShGrid(*ctx_, v.volume.accumulated, p)), 0.0f);
@@ -204,11 +202,7 @@ TEST_F(LpvGpu, VolumeByteCountsAndRoundTrip) {
     lpv::ShGrid back = lpv::readbackShGrid(*ctx_, v.volume.propagation[1], p);
     EXPECT_EQ(relativeMaxError(back, grid), 0.0);
     lpv::destroyLpvVolume(*ctx_, v.volume);
-
-    Volume half = makeVolume(4, VK_FORMAT_R16G16B16A16_SFLOAT);
-    EXPECT_EQ(half.volume.shImageBytes(), 9u * 64u * 8u);
-    lpv::destroyLpvVolume(*ctx_, half.volume);
-    EXPECT_THROW(lpv::createLpvVolume(*ctx_, {1}), lpv::InputError);
+    EXPECT_THROW(lpv::createLpvVolume(*ctx_, 1), lpv::InputError);
 }
 
 // ---- propagation against the CPU reference
@@ -252,22 +246,27 @@ TEST_F(LpvGpu, EightStepsMatchReference) {
     }
 }
 
-TEST_F(LpvGpu, Rgba16fStorageMatchesWithinHalfPrecision) {
+TEST_F(LpvGpu, MultipleBouncesMatchReference) {
     lpv::GridPlacement p = placement(8);
     lpv::ShGrid injected = randomShGrid(p, 41);
     lpv::GeometryGrid geometry = randomGeometry(p, 43);
-    Volume v = makeVolume(8, VK_FORMAT_R16G16B16A16_SFLOAT);
-    seedAndPropagate(v, injected, geometry, 3, 2);
-    // The reference runs on the half-rounded inputs, so only the roundings of each step remain.
-    lpv::GeometryGrid roundedGeometry = lpv::readbackGeometryGrid(*ctx_, v.volume.geometry, p);
-    lpv::ShGrid halfInjected(p);
-    for (int c = 0; c < 3; ++c)
-        for (size_t i = 0; i < injected.channels[c].size(); ++i)
-            halfInjected.channels[c][i] = glm::vec4(glm::unpackHalf4x16(glm::packHalf4x16(injected.channels[c][i])));
-    lpv::ShGrid expected = lpv::propagate(halfInjected, &roundedGeometry, 3, 2);
-    double error = relativeMaxError(lpv::readbackShGrid(*ctx_, v.volume.accumulated, p), expected);
-    EXPECT_LE(error, 4e-3);
-    EXPECT_GT(error, 0.0);  // it really is stored in half precision
+    std::mt19937 rng(47);
+    std::uniform_real_distribution<float> albedo(0.0f, 1.0f);
+    std::vector<glm::vec3> albedos(geometry.blocking.size());
+    for (glm::vec3& a : albedos) a = glm::vec3(albedo(rng), albedo(rng), albedo(rng));
+    lpv::setReflectanceFromAlbedo(geometry, albedos);
+    const int steps = 4;
+    Volume v = makeVolume(8);
+    lpv::uploadShGrid(*ctx_, v.volume.propagation[0], injected);
+    lpv::uploadShGrid(*ctx_, v.volume.accumulated, injected);
+    lpv::uploadGeometryGrid(*ctx_, v.volume, geometry);
+    ctx_->submitAndWait([&](VkCommandBuffer cmd) {
+        propagate_.record(cmd, v.volume, v.propagation, steps, 2, nullptr, false, true);
+    });
+    lpv::ShGrid expected = lpv::propagate(injected, &geometry, steps, 2, true);
+    lpv::ShGrid withoutBounces = lpv::propagate(injected, &geometry, steps, 2, false);
+    EXPECT_LE(relativeMaxError(lpv::readbackShGrid(*ctx_, v.volume.accumulated, p), expected), kRelativeTolerance);
+    EXPECT_GT(relativeMaxError(withoutBounces, expected), 1e-3);  // the bounce term is really there
     lpv::destroyLpvVolume(*ctx_, v.volume);
 }
 
@@ -413,7 +412,7 @@ TEST_F(LpvGpu, SurfelInjectionMatchesReference) {
     EXPECT_GT(saturated, 10);
 
     Volume v = injectOnGpu(p, {vplInCell(p, {1, 1, 1}, {0, 0, 1}, glm::vec3(1.0f))}, surfels);
-    lpv::GeometryGrid geometry = lpv::readbackGeometryGrid(*ctx_, v.volume.geometry, p);
+    lpv::GeometryGrid geometry = lpv::readbackGeometryGrid(*ctx_, v.volume, p);
     float worst = 0.0f;
     for (size_t i = 0; i < expected.blocking.size(); ++i) {
         for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(geometry.blocking[i][k] - expected.blocking[i][k]));

@@ -34,7 +34,7 @@ float srgbToLinear(float encoded) {
     return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
 }
 
-// Radiance divided by albedo at a pixel, averaged over a window: E/pi for a Lambertian
+// Direct radiance divided by albedo at a pixel, averaged over a window: E/pi for a Lambertian
 // surface, independent of a texture's pattern.
 float diffuseLightAt(const RenderedFrame& frame, glm::vec2 pixel, int radius) {
     float sum = 0.0f;
@@ -42,7 +42,7 @@ float diffuseLightAt(const RenderedFrame& frame, glm::vec2 pixel, int radius) {
     for (int dy = -radius; dy <= radius; ++dy) {
         for (int dx = -radius; dx <= radius; ++dx) {
             glm::vec2 p = pixel + glm::vec2(dx, dy);
-            glm::vec3 radiance = meanRgb(frame.hdr, p, 0), albedo = meanRgb(frame.albedo, p, 0);
+            glm::vec3 radiance = meanRgb(frame.direct, p, 0), albedo = meanRgb(frame.albedo, p, 0);
             sum += (radiance.r + radiance.g + radiance.b) / (albedo.r + albedo.g + albedo.b);
             ++count;
         }
@@ -236,7 +236,7 @@ TEST(AnalyticRadiance, DirectionalLightGivesAlbedoOverPiTimesIlluminance) {
     // Every pixel sees the floor under the same sun: check a grid across the whole image.
     for (uint32_t y = 5; y < frame.hdr.height; y += 22) {
         for (uint32_t x = 5; x < frame.hdr.width; x += 30) {
-            glm::vec3 radiance = meanRgb(frame.hdr, glm::vec2(x, y), 0);
+            glm::vec3 radiance = meanRgb(frame.direct, glm::vec2(x, y), 0);
             EXPECT_NEAR(radiance.r, expected, 0.01f * expected) << "pixel " << x << ", " << y;
             EXPECT_NEAR(radiance.b, expected, 0.01f * expected) << "pixel " << x << ", " << y;
         }
@@ -260,13 +260,13 @@ TEST(AnalyticRadiance, SpotLightFollowsInverseSquareAndCosine) {
         glm::vec3 point = floorPointAtPixelCentre(frame, pixel);  // where the pixel was shaded
         float cosTheta = height / glm::length(point - spot.position);
         float expected = albedo / kPi * intensity * std::pow(cosTheta, 3.0f) / (height * height);
-        glm::vec3 radiance = meanRgb(frame.hdr, pixel, 0);
+        glm::vec3 radiance = meanRgb(frame.direct, pixel, 0);
         EXPECT_NEAR(radiance.g, expected, 0.01f * expected) << "theta " << theta;
     }
     // Outside the outer cone the spot gives nothing.
     glm::vec3 outside(height * std::tan(outer + 0.1f), 0.0f, 0.0f);
     ASSERT_TRUE(showsSurface(frame, outside, {0, 1, 0}));
-    EXPECT_EQ(meanRgb(frame.hdr, projectWorldPoint(frame, outside).pixel, 0).g, 0.0f);
+    EXPECT_EQ(meanRgb(frame.direct, projectWorldPoint(frame, outside).pixel, 0).g, 0.0f);
 }
 
 }  // namespace

@@ -95,8 +95,8 @@ struct ObjectTransform {
 struct DrawPushConstants {
     uint transformIndex;
     uint materialIndex;
-    uint viewIndex;  // into the views buffer: 0 = camera, then shadow views
-    uint pad0;
+    uint viewIndex;  // into the views buffer: 0 = camera, then shadow views, then RSM views
+    uint passIndex;  // per-pass meaning: the RSM layer in the RSM pass, else 0
 };
 
 // Push constants for the per-light pre-pass.

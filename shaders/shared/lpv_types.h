@@ -25,19 +25,28 @@ struct LpvVpl {
     float pad2;
 };
 
-// A surface element that blocks light.
+// A surface element that blocks light (and, with multiple bounces, reflects it).
 struct LpvSurfel {
     vec3 position;  // world
     float area;     // world area
     vec3 normal;    // unit (unused by the isotropic 2-band blocking, kept for the record)
+    uint source;    // LPV_SURFEL_FROM_RSM or LPV_SURFEL_FROM_GBUFFER: each has its own sum
+    vec3 albedo;    // diffuse albedo, for re-emitting blocked light
     float pad0;
 };
 
+// Surfels from the RSMs and from the camera's G-buffer see the same surfaces twice where both
+// views overlap; summing them would double the blocking. Each source is summed on its own and the
+// geometry volume keeps, per cell, the source that blocks more (docs/LPV.md).
+#define LPV_SURFEL_FROM_RSM 0u
+#define LPV_SURFEL_FROM_GBUFFER 1u
+#define LPV_SURFEL_SOURCES 2
+#define LPV_GEOMETRY_SUM_FLOATS 8  // per source and cell: blocking SH (4), albedo * area (3), area
+
 // Injection modes (LpvInjectParams.mode), one dispatch each.
-#define LPV_INJECT_VPLS 0u          // VPL lobes -> light accumulation buffer (float atomics)
-#define LPV_INJECT_SURFELS 1u       // surfel blocking -> geometry accumulation buffer
-#define LPV_RESOLVE_LIGHT 2u        // light buffer -> propagation[0] and accumulated images
-#define LPV_RESOLVE_GEOMETRY 3u     // geometry buffer, clamped to [0, 1] -> geometry image
+#define LPV_INJECT_VPLS 0u          // VPL lobes -> propagation[0] (float atomics)
+#define LPV_INJECT_SURFELS 1u       // surfel blocking -> geometry sums (float atomics)
+#define LPV_RESOLVE_GEOMETRY 2u     // geometry sums, clamped to [0, 1] -> geometry and reflectance
 
 struct LpvInjectParams {
     vec3 origin;      // world position of the light grid's min corner
@@ -51,8 +60,51 @@ struct LpvInjectParams {
 struct LpvPropagateParams {
     int gridSize;
     uint applyOcclusion;  // 0 on the first step: the injected light still sits on its surface
-    uint pad0;
+    uint applyBounces;    // blocked light re-emitted with the geometry's albedo (needs applyOcclusion)
     uint pad1;
+};
+
+// One RSM layer (one light) of the RSM pass, indexed by DrawPushConstants.passIndex.
+struct RsmLayerParams {
+    uint lightIndex;     // into the lights buffer
+    float texelMeasure;  // directional: world area of one texel; spot: tan(fov / 2) of the RSM frustum
+    uint resolution;     // texels per side
+    uint pad0;
+};
+
+// VPL and surfel extraction (lpv_vpls.comp): RSM texels or G-buffer pixels to records.
+#define LPV_EXTRACT_RSM 0u
+#define LPV_EXTRACT_GBUFFER 1u
+
+struct LpvExtractParams {
+    uint mode;          // LPV_EXTRACT_*
+    uint layer;         // RSM layer (RSM mode)
+    uint firstRecord;   // output index of this dispatch's first record
+    uint width;         // RSM resolution, or the G-buffer's width in surfels
+    uint height;
+    uint stride;        // G-buffer pixels per surfel along each axis
+    float texelMeasure; // G-buffer: 2 tan(yfov / 2) / height, the angle one pixel spans
+    uint pad0;
+};
+
+// Resolve (lpv_resolve.comp): LPV irradiance / pi into the indirect light buffer.
+#define LPV_MAX_CASCADES 6
+
+struct LpvCascadeParams {
+    vec3 origin;     // world min corner of the light grid
+    float cellSize;
+};
+
+struct LpvResolveParams {
+    LpvCascadeParams cascades[LPV_MAX_CASCADES];
+    int cascadeCount;
+    int gridSize;
+    float sampleOffsetCells;  // lookup point moved this many cells along the normal
+    float blendBand;          // blend band width, in cells of the inner cascade of each pair
+    float intensity;          // 1 = physical
+    uint width;               // output size
+    uint height;
+    uint fadeOutermost;       // 0 when the outermost cascade holds the whole scene
 };
 
 #ifdef __cplusplus

@@ -6,7 +6,7 @@
 namespace lpv {
 
 const std::vector<std::string>& knownAovs() {
-    static const std::vector<std::string> names = {"direct", "albedo", "normal", "depth"};
+    static const std::vector<std::string> names = {"direct", "indirect", "albedo", "normal", "depth"};
     return names;
 }
 
@@ -29,7 +29,7 @@ std::string usageText() {
          "  --camera I            glTF camera index (render.camera)\n"
          "  --out DIR             output folder (default out/): frame.png, frame.exr, <aov>.exr\n"
          "  --stats FILE.json     write device, config, per-pass GPU times and scene stats\n"
-         "  --aov LIST            comma-separated extra EXR outputs: direct, albedo, normal, depth\n"
+         "  --aov LIST            comma-separated extra EXR outputs: direct, indirect, albedo, normal, depth\n"
          "  --device NAME|INDEX   pick a Vulkan device (default: a discrete GPU, else the first one)\n"
          "  --validate            enable the Vulkan validation layer; any message fails the run (exit 2)\n"
          "\n"
@@ -69,7 +69,7 @@ RenderOptions parseRenderArguments(const std::vector<std::string>& args) {
                 if (name.empty()) continue;
                 const auto& known = knownAovs();
                 if (std::find(known.begin(), known.end(), name) == known.end())
-                    throw InputError("--aov: unknown AOV '" + name + "' (known: direct, albedo, normal, depth)");
+                    throw InputError("--aov: unknown AOV '" + name + "' (known: direct, indirect, albedo, normal, depth)");
                 if (std::find(options.aovs.begin(), options.aovs.end(), name) == options.aovs.end())
                     options.aovs.push_back(name);
             }

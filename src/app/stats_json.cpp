@@ -14,6 +14,27 @@ const char* lightTypeName(LightType t) {
         default: return "point";
     }
 }
+// What the LPV chose (auto mode's cascades and iterations included) and what it holds.
+nlohmann::json lpvJson(const Config& config, const LpvGi* lpv) {
+    if (!lpv) return nullptr;
+    const LpvFrameInfo& info = lpv->info();
+    nlohmann::json cascades = nlohmann::json::array();
+    for (const LpvCascade& c : info.plan.cascades)
+        cascades.push_back({{"origin", vec3Json(c.placement.origin)},
+                            {"cell_size", c.placement.cellSize},
+                            {"extent", c.placement.cellSize * float(c.placement.size)},
+                            {"iterations", c.iterations}});
+    return {{"mode", config.lpvMode},
+            {"scene_centred", info.plan.sceneCentred},
+            {"cells", config.lpvCells},
+            {"cascades", cascades},
+            {"rsm_resolution", config.lpvRsmResolution},
+            {"vpls", info.vplCount},
+            {"surfels", info.surfelCount},
+            {"storage", "float32 buffers"},
+            {"memory_bytes", info.memoryBytes}};
+}
+
 }  // namespace
 
 nlohmann::json cameraJson(const CameraState& camera) {
@@ -83,6 +104,8 @@ nlohmann::json buildStatsJson(const RenderOptions& options, const VulkanContext&
           {"min_luminance", lum.minLum},
           {"max_luminance", lum.maxLum},
           {"scale", lum.exposureScale}}},
+        {"gi_method", c.giMethod},
+        {"lpv", lpvJson(c, renderer.lpv())},
         {"gpu_memory_bytes", renderer.gpuMemoryBytes()},
         {"validation_messages", ctx.validationMessageCount()},
     };

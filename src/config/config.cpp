@@ -68,6 +68,25 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "tonemap.key", .member = &Config::exposureKey, .minValue = 0.001, .maxValue = 10},
         {.name = "tonemap.white_point", .member = &Config::whitePoint, .minValue = 0.01, .maxValue = 1e6},
         {.name = "tonemap.saturation", .member = &Config::saturation, .minValue = 0, .maxValue = 1},
+        {.name = "gi.method", .member = &Config::giMethod, .allowed = {"none", "lpv"}},
+        {.name = "lpv.mode", .member = &Config::lpvMode, .allowed = {"auto", "manual"}},
+        {.name = "lpv.cascades", .member = &Config::lpvCascades, .minValue = 1, .maxValue = 6},
+        {.name = "lpv.cells", .member = &Config::lpvCells, .minValue = 8, .maxValue = 64},
+        {.name = "lpv.iterations", .member = &Config::lpvIterations, .minValue = 1, .maxValue = 128},
+        {.name = "lpv.extent", .member = &Config::lpvExtent, .minValue = 0.01, .maxValue = 1e5},
+        {.name = "lpv.view_offset", .member = &Config::lpvViewOffset, .minValue = 0, .maxValue = 0.5},
+        {.name = "lpv.rsm_resolution", .member = &Config::lpvRsmResolution, .minValue = 64, .maxValue = 2048},
+        {.name = "lpv.occlusion", .member = &Config::lpvOcclusion},
+        {.name = "lpv.gbuffer_occlusion", .member = &Config::lpvGbufferOcclusion},
+        {.name = "lpv.gbuffer_stride", .member = &Config::lpvGbufferStride, .minValue = 1, .maxValue = 16},
+        {.name = "lpv.multiple_bounces", .member = &Config::lpvMultipleBounces},
+        {.name = "lpv.injection_offset", .member = &Config::lpvInjectionOffset, .minValue = 0, .maxValue = 2},
+        {.name = "lpv.sample_offset", .member = &Config::lpvSampleOffset, .minValue = 0, .maxValue = 2},
+        {.name = "lpv.blend", .member = &Config::lpvBlend, .minValue = 0, .maxValue = 0.5},
+        {.name = "lpv.intensity", .member = &Config::lpvIntensity, .minValue = 0, .maxValue = 100},
+        {.name = "lpv.debug_cascade", .member = &Config::lpvDebugCascade, .minValue = 0, .maxValue = 5},
+        {.name = "lpv.debug_coefficient", .member = &Config::lpvDebugCoefficient, .minValue = 0, .maxValue = 3},
+        {.name = "lpv.debug_slice", .member = &Config::lpvDebugSlice, .minValue = 0, .maxValue = 1},
     };
     return table;
 }
@@ -417,6 +436,10 @@ void validateConfig(const Config& config) {
         assignValue(scratch, key, valueToJson(config, key));
     }
     // Cross-key rules go here.
+    if (config.lpvDebugCascade >= config.lpvCascades && config.lpvMode == "manual") {
+        throw InputError("lpv.debug_cascade = " + std::to_string(config.lpvDebugCascade) + " is not below lpv.cascades = " +
+                         std::to_string(config.lpvCascades));
+    }
     const uint64_t maxPixels = uint64_t(16384) * 16384;
     if (uint64_t(config.width) * config.height > maxPixels) {
         throw InputError("render.width x render.height = " + std::to_string(uint64_t(config.width) * config.height) +

@@ -50,6 +50,30 @@ struct Config {
     float exposureKey = 0.18f;                    // tonemap.key         [0.001, 10]
     float whitePoint = 11.2f;                     // tonemap.white_point [0.01, 1e6]
     float saturation = 1.0f;                      // tonemap.saturation  [0, 1]
+
+    // gi.*
+    std::string giMethod = "lpv";  // gi.method: none, lpv
+
+    // lpv.* (docs/LPV.md). In auto mode the cascade count, extents and iterations come from the
+    // scene bounds and the camera (src/lpv/lpv_cascades.h); the manual keys are then ignored.
+    std::string lpvMode = "auto";        // lpv.mode: auto, manual
+    uint32_t lpvCascades = 3;            // lpv.cascades        [1, 6] (manual)
+    uint32_t lpvCells = 32;              // lpv.cells           [8, 64] cells per axis of every cascade
+    uint32_t lpvIterations = 8;          // lpv.iterations      [1, 128] propagation steps (manual)
+    float lpvExtent = 8.0f;              // lpv.extent          [0.01, 1e5] world edge of the innermost cascade (manual)
+    float lpvViewOffset = 0.0f;          // lpv.view_offset     [0, 0.5] cascade centres pushed ahead along the view, in extents
+    uint32_t lpvRsmResolution = 256;     // lpv.rsm_resolution  [64, 2048] RSM texels per side, per light
+    bool lpvOcclusion = true;            // lpv.occlusion       geometry volume blocks propagation
+    bool lpvGbufferOcclusion = true;     // lpv.gbuffer_occlusion camera G-buffer surfels join the geometry volume
+    uint32_t lpvGbufferStride = 4;       // lpv.gbuffer_stride  [1, 16] one surfel per stride x stride pixels
+    bool lpvMultipleBounces = false;     // lpv.multiple_bounces blocked light is re-emitted with the blocker's albedo
+    float lpvInjectionOffset = 0.5f;     // lpv.injection_offset [0, 2] VPLs move this many cells along their normal
+    float lpvSampleOffset = 0.5f;        // lpv.sample_offset   [0, 2] lookup this many cells along the surface normal
+    float lpvBlend = 0.25f;              // lpv.blend           [0, 0.5] cascade blend band, in inner-cascade extents
+    float lpvIntensity = 1.0f;           // lpv.intensity       [0, 100] scale of the indirect light (1 = physical)
+    uint32_t lpvDebugCascade = 0;        // lpv.debug_cascade   [0, 5] cascade shown by the LPV debug views
+    uint32_t lpvDebugCoefficient = 0;    // lpv.debug_coefficient [0, 3] SH coefficient shown by debug_view lpv_slice
+    float lpvDebugSlice = 0.5f;          // lpv.debug_slice     [0, 1] z slice (fraction of the grid) shown
 };
 
 // Applies every key of a flat JSON object file to `config` (keys missing from the file keep

@@ -196,9 +196,9 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
     features.features.samplerAnisotropy = supported.samplerAnisotropy;
     features.features.imageCubeArray = supported.imageCubeArray;
     features.features.shaderInt16 = supported.shaderInt16;
+    // The LPV resolve indexes its array of cascade buffers with a (dynamically uniform) loop index.
+    features.features.shaderStorageBufferArrayDynamicIndexing = supported.shaderStorageBufferArrayDynamicIndexing;
     features.features.fragmentStoresAndAtomics = supported.fragmentStoresAndAtomics;
-    // LPV passes write RGBA16F or RGBA32F volumes from one shader (format-less storage writes).
-    features.features.shaderStorageImageWriteWithoutFormat = supported.shaderStorageImageWriteWithoutFormat;
     // LPV injection adds floats atomically (VK_EXT_shader_atomic_float), where the device has it.
     std::vector<const char*> deviceExtensions = options.deviceExtensions;
     VkPhysicalDeviceShaderAtomicFloatFeaturesEXT atomicFloat{

@@ -204,10 +204,10 @@ std::vector<uint8_t> readbackImage(VulkanContext& ctx, const Image& image, uint3
     return result;
 }
 
-VkSampler createClampSampler(VulkanContext& ctx, bool compare) {
+VkSampler createClampSampler(VulkanContext& ctx, bool compare, VkFilter filter) {
     VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
-                             .magFilter = compare ? VK_FILTER_LINEAR : VK_FILTER_NEAREST,
-                             .minFilter = compare ? VK_FILTER_LINEAR : VK_FILTER_NEAREST,
+                             .magFilter = compare ? VK_FILTER_LINEAR : filter,
+                             .minFilter = compare ? VK_FILTER_LINEAR : filter,
                              .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
                              .addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                              .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,

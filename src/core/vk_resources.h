@@ -71,6 +71,6 @@ uint32_t mipCountFor(uint32_t width, uint32_t height);
 
 // A clamp-to-edge sampler without mips: nearest for texel reads, or bilinear with a
 // LESS_OR_EQUAL depth comparison (`compare`) for shadow-map PCF.
-VkSampler createClampSampler(VulkanContext& ctx, bool compare);
+VkSampler createClampSampler(VulkanContext& ctx, bool compare, VkFilter filter = VK_FILTER_NEAREST);
 
 }  // namespace lpv

@@ -17,10 +17,6 @@ bool isInRange(glm::ivec3 cell, int size) {
     return cell.x >= 0 && cell.y >= 0 && cell.z >= 0 && cell.x < size && cell.y < size && cell.z < size;
 }
 
-glm::vec4 geometryCellOrEmpty(const GeometryGrid& geometry, glm::ivec3 cell) {
-    return isInRange(cell, geometry.placement.size) ? geometry.at(cell) : glm::vec4(0.0f);
-}
-
 // The occlusion a face transfer sees: the geometry volume sampled at the centre of the face
 // shared by the two cells, evaluated in the transfer's direction, kept in [0, 1] against rounding.
 float occlusionAt(const GeometryGrid& geometry, glm::vec3 sharedFaceCentre, glm::vec3 direction) {
@@ -53,6 +49,7 @@ ShGrid::ShGrid(GridPlacement placement_) : placement(placement_) {
 GeometryGrid::GeometryGrid(GridPlacement placement_) : placement(placement_) {
     assert(placement.size > 0 && placement.cellSize > 0.0f);
     blocking.assign(placement.cellCount(), glm::vec4(0.0f));
+    reflectance.assign(placement.cellCount(), glm::vec4(0.0f));
 }
 
 // ---- injection
@@ -114,7 +111,11 @@ void clampBlocking(GeometryGrid& geometry) {
     }
 }
 
-glm::vec4 sampleGeometry(const GeometryGrid& geometry, glm::vec3 lightCellCoords) {
+namespace {
+
+// Trilinear sample of one per-geometry-cell field (blocking or reflectance), zero outside.
+glm::vec4 sampleGeometryField(const GeometryGrid& geometry, const std::vector<glm::vec4>& field,
+                              glm::vec3 lightCellCoords) {
     // Geometry cell g is centred at light-cell coordinate g + 1.
     glm::vec3 t = lightCellCoords - 1.0f;
     glm::vec3 base = glm::floor(t);
@@ -125,11 +126,29 @@ glm::vec4 sampleGeometry(const GeometryGrid& geometry, glm::vec3 lightCellCoords
         glm::ivec3 offset(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
         float weight = (offset.x ? f.x : 1.0f - f.x) * (offset.y ? f.y : 1.0f - f.y) *
                        (offset.z ? f.z : 1.0f - f.z);
-        if (weight != 0.0f) {
-            sum += weight * geometryCellOrEmpty(geometry, i0 + offset);
+        glm::ivec3 cell = i0 + offset;
+        if (weight != 0.0f && geometry.placement.contains(cell)) {
+            sum += weight * field[geometry.placement.linearIndex(cell)];
         }
     }
     return sum;
+}
+
+}  // namespace
+
+glm::vec4 sampleGeometry(const GeometryGrid& geometry, glm::vec3 lightCellCoords) {
+    return sampleGeometryField(geometry, geometry.blocking, lightCellCoords);
+}
+
+glm::vec3 sampleReflectance(const GeometryGrid& geometry, glm::vec3 lightCellCoords) {
+    return glm::vec3(sampleGeometryField(geometry, geometry.reflectance, lightCellCoords));
+}
+
+void setReflectanceFromAlbedo(GeometryGrid& geometry, const std::vector<glm::vec3>& albedo) {
+    assert(albedo.size() == geometry.blocking.size());
+    for (size_t i = 0; i < albedo.size(); ++i) {
+        geometry.reflectance[i] = glm::vec4(albedo[i] * (gpu::SH_Y00 * geometry.blocking[i].x), 0.0f);
+    }
 }
 
 // ---- propagation
@@ -142,7 +161,7 @@ glm::vec4 sampleGeometry(const GeometryGrid& geometry, glm::vec3 lightCellCoords
 // the kernel would stop being linear. Unclamped, each neighbour's flux splits exactly among its 6
 // receivers (the band-1 terms cancel over the 30 faces), which gives the uniform-field band-0 gain
 // of exactly 1 and band-1 gain 0.36864318, and makes injected = remaining + left + absorbed.
-StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry) {
+StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool bounces) {
     const GridPlacement& placement = input.placement;
     assert(geometry == nullptr || geometry->placement.size == placement.size);
     StepResult result{ShGrid(placement)};
@@ -163,6 +182,11 @@ StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry) {
                         continue;  // cells outside the grid are empty
                     }
                     glm::vec3 sharedFaceCentre = glm::vec3(receiver) + 0.5f - 0.5f * glm::vec3(direction);
+                    // Multiple bounces: the fraction `reflectance` of the light arriving at the
+                    // shared face goes back into the source cell, facing where it came from.
+                    glm::vec3 reflectance =
+                        bounces && geometry ? sampleReflectance(*geometry, sharedFaceCentre) : glm::vec3(0.0f);
+                    glm::vec4 bounceLobe = gpu::shClampedCosine2(-glm::vec3(direction)) / gpu::SH_PI;
                     for (int f = 0; f < gpu::LPV_FACES_PER_DIRECTION; ++f) {
                         int face = d * gpu::LPV_FACES_PER_DIRECTION + f;
                         glm::vec3 evalDirection = gpu::LPV_FACE_EVAL_DIRECTIONS[face];
@@ -173,16 +197,18 @@ StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry) {
                         for (int c = 0; c < 3; ++c) {
                             float incoming = solidAngle * gpu::shEvaluate2(input.at(c, source), evalDirection);
                             float transmitted = incoming * (1.0f - occlusion);
+                            float reflected = incoming * reflectance[c];
                             gathered[c] += transmitted * reemitLobe;
                             received[c] += transmitted;
-                            result.fluxAbsorbed[c] += double(incoming) * double(occlusion);
+                            result.output.at(c, source) += reflected * bounceLobe;
+                            result.fluxAbsorbed[c] += double(incoming) * double(occlusion) - double(reflected);
                         }
                     }
                 }
 
                 if (receiverInside) {
                     for (int c = 0; c < 3; ++c) {
-                        result.output.at(c, receiver) = gathered[c];
+                        result.output.at(c, receiver) += gathered[c];
                     }
                 } else {
                     result.fluxLeft += received;
@@ -202,12 +228,12 @@ void accumulate(ShGrid& sum, const ShGrid& add) {
     }
 }
 
-ShGrid propagate(const ShGrid& injected, const GeometryGrid* geometry, int steps, int occlusionFromStep) {
+ShGrid propagate(const ShGrid& injected, const GeometryGrid* geometry, int steps, int occlusionFromStep, bool bounces) {
     ShGrid accumulated = injected;  // step 0
     ShGrid current = injected;
     for (int step = 1; step <= steps; ++step) {
         const GeometryGrid* stepGeometry = step >= occlusionFromStep ? geometry : nullptr;
-        StepResult result = propagateStep(current, stepGeometry);
+        StepResult result = propagateStep(current, stepGeometry, bounces);
         accumulate(accumulated, result.output);
         current = std::move(result.output);
     }

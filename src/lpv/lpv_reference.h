@@ -65,6 +65,9 @@ struct GeometryGrid {
 
     GridPlacement placement;          // the light grid's placement (see the offset above)
     std::vector<glm::vec4> blocking;  // [linear index]
+    // Multiple bounces: rgb = albedo * mean blocking, the fraction of the light arriving at the
+    // cell that it reflects (w unused). Zero unless set.
+    std::vector<glm::vec4> reflectance;
 };
 
 // A virtual point light: a diffuse emitter of radiant flux `flux` (W per channel).
@@ -112,6 +115,12 @@ void clampBlocking(GeometryGrid& geometry);
 // Trilinear sample of the geometry volume at continuous light-cell coordinates u (zero outside).
 glm::vec4 sampleGeometry(const GeometryGrid& geometry, glm::vec3 lightCellCoords);
 
+// Trilinear sample of the reflectance at continuous light-cell coordinates u (zero outside).
+glm::vec3 sampleReflectance(const GeometryGrid& geometry, glm::vec3 lightCellCoords);
+
+// reflectance = albedo * mean blocking, cell by cell (after clampBlocking).
+void setReflectanceFromAlbedo(GeometryGrid& geometry, const std::vector<glm::vec3>& albedo);
+
 // ---- propagation
 
 struct StepResult {
@@ -122,7 +131,10 @@ struct StepResult {
 
 // One gather step. geometry == nullptr: no occlusion. Per face the transferred flux is
 // omega_f * I_src(w_f) * (1 - occlusion), linear (negative values are kept, see the .cpp).
-StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry);
+// bounces: the blocked flux times the face's reflectance goes back into the source cell as a
+// clamped-cosine lobe facing against the propagation direction (the blocker faces the light); only
+// (occlusion - reflectance) of it is absorbed.
+StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool bounces = false);
 
 // sum += add, cell by cell.
 void accumulate(ShGrid& sum, const ShGrid& add);
@@ -130,7 +142,8 @@ void accumulate(ShGrid& sum, const ShGrid& add);
 // Runs `steps` steps from the injected grid and returns injected + all step outputs. Step k
 // (1-based) uses the geometry only when k >= occlusionFromStep (2 skips the first step, where the
 // injected light still sits on its own surface).
-ShGrid propagate(const ShGrid& injected, const GeometryGrid* geometry, int steps, int occlusionFromStep = 2);
+ShGrid propagate(const ShGrid& injected, const GeometryGrid* geometry, int steps, int occlusionFromStep = 2,
+                 bool bounces = false);
 
 // ---- measurement and lookup
 

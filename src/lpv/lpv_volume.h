@@ -1,12 +1,20 @@
 // GPU storage of one light propagation volume cascade of N^3 cells (TECHNIQUES section 4), laid
-// out like the CPU reference (src/lpv/lpv_reference.h): per colour channel one RGBA 3-D image
-// of 2-band SH of radiant intensity (coefficients in sh.h order in x, y, z, w), texel (x, y, z)
-// = light cell (x, y, z); a geometry image of 2-band blocking SH with the reference's half-cell
-// offset (texel g is centred at light-cell coordinate g + 1).
+// out like the CPU reference (src/lpv/lpv_reference.h), in storage buffers of float32 vec4s:
+// - SH grids (propagation ping-pong pair, accumulation): [cell][channel] -> vec4 of 2-band SH of
+//   radiant intensity in sh.h order; cell = the reference's linear index x + N (y + N z).
+// - geometry: [cell] -> vec4 of 2-band blocking SH, with the reference's half-cell offset
+//   (geometry cell g is centred at light-cell coordinate g + 1); reflectance: [cell] -> rgb
+//   albedo * mean blocking, for multiple bounces.
+//
+// Why buffers and float32 (docs/LPV.md, docs/BENCHMARKS.md): on lavapipe a propagation step over
+// three RGBA 3-D storage images spent its time in the image path (about 2.2 ms per 32^3 step,
+// 20x the bandwidth floor); plain buffer loads are several times cheaper. The 12 floats of one
+// cell sit together, so a gather reads three vec4s per neighbour. Float32 keeps the GPU within
+// float rounding of the reference (tested at 1e-5 relative); float16 would halve the bytes but
+// needs 16-bit storage access and costs about 1e-3 relative per stored value.
 //
 // Several cascades are several volumes; placing them is the caller's business (the placement is
-// passed when recording). Every image lives in VK_IMAGE_LAYOUT_GENERAL from creation on, so the
-// passes need only memory barriers between dispatches.
+// passed when recording).
 #pragma once
 
 #include <array>
@@ -19,52 +27,38 @@ namespace lpv {
 
 class VulkanContext;
 
-struct LpvVolumeDesc {
-    int size = 32;  // N
-    // RGBA32F by default: the propagation is a long chain of sums (8 steps, then accumulated), and
-    // RGBA32F keeps the GPU within float32 rounding of the reference (tested at 1e-5 relative);
-    // RGBA16F halves the bytes per step at about 1e-3 relative error per stored value.
-    VkFormat shFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-    VkFormat geometryFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-};
-
 struct LpvVolume {
     int size = 0;
-    VkFormat shFormat = VK_FORMAT_UNDEFINED;
-    VkFormat geometryFormat = VK_FORMAT_UNDEFINED;
-    // propagation[i][channel]: the ping-pong pair. Injection writes propagation[0]; step k
-    // (1-based) reads propagation[(k - 1) % 2] and writes propagation[k % 2].
-    std::array<std::array<Image, 3>, 2> propagation;
-    std::array<Image, 3> accumulated;  // injected grid + every step's output: what lighting reads
-    Image geometry;                    // blocking potential, clamped to [0, 1]
-    // Float-atomic injection targets, laid out as the reference's arrays: light
-    // [channel][linear index] vec4, geometry [linear index] vec4.
-    Buffer lightInjection;
+    // propagation[i]: the ping-pong pair. Injection writes propagation[0]; step k (1-based) reads
+    // propagation[(k - 1) % 2] and writes propagation[k % 2].
+    std::array<Buffer, 2> propagation;
+    Buffer accumulated;  // injected grid + every step's output: what lighting reads
+    Buffer geometry;     // blocking potential, clamped to [0, 1]
+    Buffer reflectance;  // albedo * mean blocking
+    // Float-atomic surfel sums: [source][cell] 8 floats (blocking SH, albedo * area, area), one
+    // sum per surfel source (lpv_types.h). VPLs are summed straight into propagation[0].
     Buffer geometryInjection;
 
     uint32_t cellCount() const { return uint32_t(size) * uint32_t(size) * uint32_t(size); }
-    // Bytes of the nine SH images, of the geometry image, of the two injection buffers.
-    uint64_t shImageBytes() const;
-    uint64_t geometryImageBytes() const;
+    // Bytes of the three SH grids, of geometry + reflectance, of the surfel sums.
+    uint64_t shBytes() const;
+    uint64_t geometryBytes() const;
     uint64_t injectionBufferBytes() const;
-    uint64_t totalBytes() const { return shImageBytes() + geometryImageBytes() + injectionBufferBytes(); }
+    uint64_t totalBytes() const { return shBytes() + geometryBytes() + injectionBufferBytes(); }
 };
 
-// Index of the ping-pong image set that holds the output of the last of `steps` steps.
+// Index of the ping-pong buffer that holds the output of the last of `steps` steps.
 inline int lpvLatestPropagationIndex(int steps) { return steps % 2; }
 
-uint32_t bytesPerTexel(VkFormat format);  // RGBA16F or RGBA32F; asserts on anything else
-
-// Creates the images (cleared to zero, layout GENERAL) and the injection buffers. Throws
-// InputError for a size below 2 or a format other than RGBA16F / RGBA32F.
-LpvVolume createLpvVolume(VulkanContext& ctx, const LpvVolumeDesc& desc);
+// Creates the buffers, cleared to zero. Throws InputError for a size below 2.
+LpvVolume createLpvVolume(VulkanContext& ctx, int size);
 void destroyLpvVolume(VulkanContext& ctx, LpvVolume& volume);
 
 // ---- host transfers (tests, debugging, CPU-side seeding); each submits and waits
 
-void uploadShGrid(VulkanContext& ctx, const std::array<Image, 3>& images, const ShGrid& grid);
-ShGrid readbackShGrid(VulkanContext& ctx, const std::array<Image, 3>& images, const GridPlacement& placement);
-void uploadGeometryGrid(VulkanContext& ctx, const Image& image, const GeometryGrid& geometry);
-GeometryGrid readbackGeometryGrid(VulkanContext& ctx, const Image& image, const GridPlacement& placement);
+void uploadShGrid(VulkanContext& ctx, const Buffer& buffer, const ShGrid& grid);
+ShGrid readbackShGrid(VulkanContext& ctx, const Buffer& buffer, const GridPlacement& placement);
+void uploadGeometryGrid(VulkanContext& ctx, const LpvVolume& volume, const GeometryGrid& geometry);
+GeometryGrid readbackGeometryGrid(VulkanContext& ctx, const LpvVolume& volume, const GridPlacement& placement);
 
 }  // namespace lpv

@@ -9,16 +9,19 @@ namespace lpv {
 
 void ComposePass::create(VulkanContext& ctx, VkDescriptorPool pool, const GpuScene& scene, const RenderTargets& t) {
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    lightSetLayout = createSetLayout(ctx, {{0, sampled, VK_SHADER_STAGE_FRAGMENT_BIT}, {1, sampled, VK_SHADER_STAGE_FRAGMENT_BIT}});
+    lightSetLayout = createSetLayout(ctx, {{0, sampled, VK_SHADER_STAGE_FRAGMENT_BIT},
+                                           {1, sampled, VK_SHADER_STAGE_FRAGMENT_BIT},
+                                           {2, sampled, VK_SHADER_STAGE_FRAGMENT_BIT}});
     lightSet = allocateSet(ctx, pool, lightSetLayout);
     writeImageDescriptor(ctx, lightSet, 0, sampled, t.diffuseLight.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     writeImageDescriptor(ctx, lightSet, 1, sampled, t.specularLight.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    writeImageDescriptor(ctx, lightSet, 2, sampled, t.indirectLight.view, t.pointSampler, VK_IMAGE_LAYOUT_GENERAL);
     pipelines.layout = createPipelineLayout(ctx, {scene.sceneSetLayout, scene.materialSetLayout, lightSetLayout},
                                             sizeof(gpu::DrawPushConstants), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
     GraphicsPipelineDesc desc{.vertexShader = "geometry.vert",
                               .fragmentShader = "compose.frag",
                               .layout = pipelines.layout,
-                              .colorFormats = {kHdrFormat},
+                              .colorFormats = {kHdrFormat, kHdrFormat},
                               .depthFormat = kDepthFormat,
                               .depthTest = true,
                               .depthWrite = false,
@@ -32,10 +35,11 @@ void ComposePass::create(VulkanContext& ctx, VkDescriptorPool pool, const GpuSce
 void ComposePass::record(VkCommandBuffer cmd, const FrameData& frame) const {
     RenderTargets& t = *frame.targets;
     frame.timer->begin(cmd, "compose");
-    imageBarrier(cmd, t.hdr, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-    VkRenderingAttachmentInfo color = colorAttachment(t.hdr, true);
+    for (Image* image : {&t.hdr, &t.indirectRadiance})
+        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    VkRenderingAttachmentInfo colors[2] = {colorAttachment(t.hdr, true), colorAttachment(t.indirectRadiance, true)};
     VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
                                     .imageView = t.depth.view,
                                     .imageLayout = VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL,
@@ -44,17 +48,18 @@ void ComposePass::record(VkCommandBuffer cmd, const FrameData& frame) const {
     VkRenderingInfo rendering{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
                               .renderArea = {{0, 0}, {t.width, t.height}},
                               .layerCount = 1,
-                              .colorAttachmentCount = 1,
-                              .pColorAttachments = &color,
+                              .colorAttachmentCount = 2,
+                              .pColorAttachments = colors,
                               .pDepthAttachment = &depth};
     vkCmdBeginRendering(cmd, &rendering);
     setViewportAndScissor(cmd, t.width, t.height);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout, 2, 1, &lightSet, 0, nullptr);
     drawGeometry(cmd, frame, pipelines, frame.cameraDraws, 0);
     vkCmdEndRendering(cmd);
-    imageBarrier(cmd, t.hdr, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                 VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    for (Image* image : {&t.hdr, &t.indirectRadiance})
+        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
     frame.timer->end(cmd);
 }
 

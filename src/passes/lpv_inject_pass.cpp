@@ -4,7 +4,6 @@
 #include <cstring>
 #include <vector>
 
-#include "core/gpu_timer.h"
 #include "core/input_error.h"
 #include "core/vk_check.h"
 #include "core/vk_context.h"
@@ -13,7 +12,10 @@
 
 // The std430 layouts lpv_inject.comp.glsl assumes.
 static_assert(sizeof(gpu::LpvVpl) == 48);
-static_assert(sizeof(gpu::LpvSurfel) == 32);
+static_assert(sizeof(gpu::LpvSurfel) == 48);
+static_assert(sizeof(gpu::LpvExtractParams) == 32);
+static_assert(sizeof(gpu::RsmLayerParams) == 16);
+static_assert(sizeof(gpu::LpvResolveParams) == 6 * 16 + 32);
 static_assert(sizeof(gpu::LpvInjectParams) == 32);
 static_assert(sizeof(gpu::LpvPropagateParams) == 16);
 
@@ -26,24 +28,11 @@ constexpr uint32_t kGroupSize = 64;  // local_size_x of lpv_inject.comp
 enum Binding : uint32_t {
     kVpls = 0,
     kSurfels = 1,
-    kLightSum = 2,
+    kInjected = 2,
     kGeometrySum = 3,
-    kInjected = 4,
-    kAccumulated = 5,
-    kGeometry = 6,
+    kGeometry = 4,
+    kReflectance = 5,
 };
-
-void writeStorageImages(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, const std::array<Image, 3>& images) {
-    VkDescriptorImageInfo infos[3];
-    for (int c = 0; c < 3; ++c) infos[c] = {VK_NULL_HANDLE, images[c].view, VK_IMAGE_LAYOUT_GENERAL};
-    VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                               .dstSet = set,
-                               .dstBinding = binding,
-                               .descriptorCount = 3,
-                               .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                               .pImageInfo = infos};
-    vkUpdateDescriptorSets(ctx.device, 1, &write, 0, nullptr);
-}
 
 uint32_t groupsFor(uint32_t items) { return (items + kGroupSize - 1) / kGroupSize; }
 
@@ -71,7 +60,7 @@ bool supportsLpvInjection(VulkanContext& ctx) {
         .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_ATOMIC_FLOAT_FEATURES_EXT};
     VkPhysicalDeviceFeatures2 features{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &atomicFloat};
     vkGetPhysicalDeviceFeatures2(ctx.physicalDevice, &features);
-    return atomicFloat.shaderBufferFloat32AtomicAdd && features.features.shaderStorageImageWriteWithoutFormat;
+    return atomicFloat.shaderBufferFloat32AtomicAdd;
 }
 
 void LpvInjectPass::create(VulkanContext& ctx, uint32_t maxBindings) {
@@ -80,8 +69,7 @@ void LpvInjectPass::create(VulkanContext& ctx, uint32_t maxBindings) {
                          "' lacks shaderBufferFloat32AtomicAdd (VK_EXT_shader_atomic_float), needed for LPV injection");
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType storageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    const VkDescriptorType storageImage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    std::vector<VkDescriptorPoolSize> sizes = {{storageBuffer, 4 * maxBindings}, {storageImage, 7 * maxBindings}};
+    std::vector<VkDescriptorPoolSize> sizes = {{storageBuffer, 6 * maxBindings}};
     VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                         .maxSets = maxBindings,
                                         .poolSizeCount = uint32_t(sizes.size()),
@@ -89,11 +77,10 @@ void LpvInjectPass::create(VulkanContext& ctx, uint32_t maxBindings) {
     VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
     setLayout = createSetLayout(ctx, {{kVpls, storageBuffer, comp},
                                       {kSurfels, storageBuffer, comp},
-                                      {kLightSum, storageBuffer, comp},
+                                      {kInjected, storageBuffer, comp},
                                       {kGeometrySum, storageBuffer, comp},
-                                      {kInjected, storageImage, comp, 3},
-                                      {kAccumulated, storageImage, comp, 3},
-                                      {kGeometry, storageImage, comp}});
+                                      {kGeometry, storageBuffer, comp},
+                                      {kReflectance, storageBuffer, comp}});
     layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::LpvInjectParams), comp);
     pipeline = createComputePipeline(ctx, "lpv_inject.comp", layout);
     emptyInput = createBuffer(ctx, 64, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
@@ -106,68 +93,67 @@ LpvInjectPass::Bindings LpvInjectPass::bind(VulkanContext& ctx, const LpvVolume&
     const VkDescriptorType storageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writeBufferDescriptor(ctx, bindings.set, kVpls, storageBuffer, vpls ? vpls : emptyInput.buffer);
     writeBufferDescriptor(ctx, bindings.set, kSurfels, storageBuffer, surfels ? surfels : emptyInput.buffer);
-    writeBufferDescriptor(ctx, bindings.set, kLightSum, storageBuffer, volume.lightInjection.buffer);
+    writeBufferDescriptor(ctx, bindings.set, kInjected, storageBuffer, volume.propagation[0].buffer);
     writeBufferDescriptor(ctx, bindings.set, kGeometrySum, storageBuffer, volume.geometryInjection.buffer);
-    writeStorageImages(ctx, bindings.set, kInjected, volume.propagation[0]);
-    writeStorageImages(ctx, bindings.set, kAccumulated, volume.accumulated);
-    writeImageDescriptor(ctx, bindings.set, kGeometry, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, volume.geometry.view, VK_NULL_HANDLE,
-                         VK_IMAGE_LAYOUT_GENERAL);
+    writeBufferDescriptor(ctx, bindings.set, kGeometry, storageBuffer, volume.geometry.buffer);
+    writeBufferDescriptor(ctx, bindings.set, kReflectance, storageBuffer, volume.reflectance.buffer);
     return bindings;
 }
 
 namespace {
 
-// Clear, add, resolve: the sequence both injections share. Barriers on both ends: earlier work on
-// the volume is finished first, and later passes see the images.
-void recordInjection(VkCommandBuffer cmd, const LpvInjectPass& pass, const LpvInjectPass::Bindings& bindings,
-                     const Buffer& sum, gpu::LpvInjectParams params, uint32_t addMode, uint32_t resolveMode,
-                     uint32_t cellCount) {
+// Earlier work on the volume is finished before the clear; the clear is visible to the atomics.
+void clearBeforeAdding(VkCommandBuffer cmd, const Buffer& sum) {
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                  VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                  VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
     vkCmdFillBuffer(cmd, sum.buffer, 0, VK_WHOLE_SIZE, 0);
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+}
+
+void dispatch(VkCommandBuffer cmd, const LpvInjectPass& pass, const LpvInjectPass::Bindings& bindings,
+              gpu::LpvInjectParams params, uint32_t mode, uint32_t invocations) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass.pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass.layout, 0, 1, &bindings.set, 0, nullptr);
-    if (params.itemCount > 0) {
-        params.mode = addMode;
-        vkCmdPushConstants(cmd, pass.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-        vkCmdDispatch(cmd, groupsFor(params.itemCount), 1, 1);
-        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-    }
-    params.mode = resolveMode;
+    params.mode = mode;
     vkCmdPushConstants(cmd, pass.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-    vkCmdDispatch(cmd, groupsFor(cellCount), 1, 1);
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+    vkCmdDispatch(cmd, groupsFor(invocations), 1, 1);
 }
 
 }  // namespace
 
 void LpvInjectPass::recordVpls(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings,
-                               const GridPlacement& placement, uint32_t vplCount, float normalOffsetCells,
-                               GpuTimer* timer) const {
+                               const GridPlacement& placement, uint32_t vplCount, float normalOffsetCells) const {
     assert(placement.size == volume.size);
-    if (timer) timer->begin(cmd, "lpv_inject");
     gpu::LpvInjectParams params = paramsFor(placement, LPV_INJECT_VPLS);
     params.itemCount = vplCount;
     params.normalOffsetCells = normalOffsetCells;
-    recordInjection(cmd, *this, bindings, volume.lightInjection, params, LPV_INJECT_VPLS, LPV_RESOLVE_LIGHT,
-                    volume.cellCount());
-    if (timer) timer->end(cmd);
+    clearBeforeAdding(cmd, volume.propagation[0]);
+    if (vplCount > 0) dispatch(cmd, *this, bindings, params, LPV_INJECT_VPLS, vplCount);
+    // Step 0 of the accumulation is the injected grid itself.
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    VkBufferCopy region{0, 0, volume.accumulated.size};
+    vkCmdCopyBuffer(cmd, volume.propagation[0].buffer, volume.accumulated.buffer, 1, &region);
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                  VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                  VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
 }
 
 void LpvInjectPass::recordSurfels(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings,
-                                  const GridPlacement& placement, uint32_t surfelCount, GpuTimer* timer) const {
+                                  const GridPlacement& placement, uint32_t surfelCount) const {
     assert(placement.size == volume.size);
-    if (timer) timer->begin(cmd, "lpv_geometry");
     gpu::LpvInjectParams params = paramsFor(placement, LPV_INJECT_SURFELS);
     params.itemCount = surfelCount;
-    recordInjection(cmd, *this, bindings, volume.geometryInjection, params, LPV_INJECT_SURFELS, LPV_RESOLVE_GEOMETRY,
-                    volume.cellCount());
-    if (timer) timer->end(cmd);
+    clearBeforeAdding(cmd, volume.geometryInjection);
+    if (surfelCount > 0) {
+        dispatch(cmd, *this, bindings, params, LPV_INJECT_SURFELS, surfelCount);
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    }
+    dispatch(cmd, *this, bindings, params, LPV_RESOLVE_GEOMETRY, volume.cellCount());
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
 }
 
 void LpvInjectPass::destroy(VulkanContext& ctx) {

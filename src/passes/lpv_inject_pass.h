@@ -1,7 +1,7 @@
 // LPV injection (shaders/lpv_inject.comp.glsl): VPLs from a storage buffer of gpu::LpvVpl into a
-// volume's propagation[0] and accumulated images, surfels (gpu::LpvSurfel) into its geometry
-// image, both exactly as the CPU reference injects them (src/lpv/lpv_reference.h). Each record
-// clears the volume's injection buffer, adds with float atomics, then resolves into the images.
+// volume's propagation[0] and accumulated buffers, surfels (gpu::LpvSurfel) into its geometry and
+// reflectance, both exactly as the CPU reference injects them (src/lpv/lpv_reference.h). Each
+// record clears its target, adds with float atomics, then copies or resolves.
 // Needs shaderBufferFloat32AtomicAdd (VK_EXT_shader_atomic_float), which VulkanContext enables
 // where the device has it.
 #pragma once
@@ -12,7 +12,6 @@
 
 namespace lpv {
 
-class GpuTimer;
 class VulkanContext;
 
 // Whether the device can run the injection (float atomic add on storage buffers).
@@ -35,12 +34,12 @@ struct LpvInjectPass {
     // vpls / surfels may be VK_NULL_HANDLE when that injection is not used with these bindings.
     Bindings bind(VulkanContext& ctx, const LpvVolume& volume, VkBuffer vpls, VkBuffer surfels) const;
 
-    // Replaces propagation[0] and accumulated with the injected VPLs (timer scope "lpv_inject").
+    // Replaces propagation[0] and accumulated with the injected VPLs.
     void recordVpls(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings, const GridPlacement& placement,
-                    uint32_t vplCount, float normalOffsetCells = 0.5f, GpuTimer* timer = nullptr) const;
-    // Replaces the geometry image with the surfels' clamped blocking (timer scope "lpv_geometry").
+                    uint32_t vplCount, float normalOffsetCells = 0.5f) const;
+    // Replaces the geometry with the surfels' clamped blocking, the reflectance with its albedo.
     void recordSurfels(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings,
-                       const GridPlacement& placement, uint32_t surfelCount, GpuTimer* timer = nullptr) const;
+                       const GridPlacement& placement, uint32_t surfelCount) const;
     void destroy(VulkanContext& ctx);
 };
 

@@ -13,71 +13,55 @@ namespace lpv {
 
 namespace {
 
-// Local size of lpv_propagate.comp (include/lpv_propagate.glsl).
-constexpr uint32_t kGroupX = 4, kGroupY = 4, kGroupZ = 4;
+// Local size of lpv_propagate.comp.
+constexpr uint32_t kGroupX = 8, kGroupY = 4, kGroupZ = 2;
 
 enum Binding : uint32_t {
     kSource = 0,
     kDestination = 1,
     kAccumulated = 2,
     kGeometry = 3,
+    kReflectance = 4,
 };
-
-void writeImages(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkSampler sampler,
-                 const std::array<Image, 3>& images) {
-    VkDescriptorImageInfo infos[3];
-    for (int c = 0; c < 3; ++c) infos[c] = {sampler, images[c].view, VK_IMAGE_LAYOUT_GENERAL};
-    VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                               .dstSet = set,
-                               .dstBinding = binding,
-                               .descriptorCount = 3,
-                               .descriptorType = type,
-                               .pImageInfo = infos};
-    vkUpdateDescriptorSets(ctx.device, 1, &write, 0, nullptr);
-}
 
 }  // namespace
 
 void LpvPropagatePass::create(VulkanContext& ctx, uint32_t maxVolumes) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
-    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     const uint32_t sets = 2 * maxVolumes;
-    std::vector<VkDescriptorPoolSize> sizes = {{sampled, sets}, {storage, 9 * sets}};
+    std::vector<VkDescriptorPoolSize> sizes = {{storage, 5 * sets}};
     VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                         .maxSets = sets,
                                         .poolSizeCount = uint32_t(sizes.size()),
                                         .pPoolSizes = sizes.data()};
     VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
-    // SH images are storage images (the shader names their format: one pipeline per format); the
-    // geometry is read through a sampler, in either format.
-    setLayout = createSetLayout(ctx, {{kSource, storage, comp, 3},
-                                      {kDestination, storage, comp, 3},
-                                      {kAccumulated, storage, comp, 3},
-                                      {kGeometry, sampled, comp}});
+    setLayout = createSetLayout(ctx, {{kSource, storage, comp},
+                                      {kDestination, storage, comp},
+                                      {kAccumulated, storage, comp},
+                                      {kGeometry, storage, comp},
+                                      {kReflectance, storage, comp}});
     layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::LpvPropagateParams), comp);
-    pipelineRgba32f = createComputePipeline(ctx, "lpv_propagate.comp", layout);
-    pipelineRgba16f = createComputePipeline(ctx, "lpv_propagate_rgba16f.comp", layout);
-    pointSampler = createClampSampler(ctx, false);
+    pipeline = createComputePipeline(ctx, "lpv_propagate.comp", layout);
 }
 
 LpvPropagatePass::Bindings LpvPropagatePass::bind(VulkanContext& ctx, const LpvVolume& volume) const {
-    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     Bindings bindings;
     for (int i = 0; i < 2; ++i) {
         VkDescriptorSet set = allocateSet(ctx, pool, setLayout);
-        writeImages(ctx, set, kSource, storage, VK_NULL_HANDLE, volume.propagation[i]);
-        writeImages(ctx, set, kDestination, storage, VK_NULL_HANDLE, volume.propagation[1 - i]);
-        writeImages(ctx, set, kAccumulated, storage, VK_NULL_HANDLE, volume.accumulated);
-        writeImageDescriptor(ctx, set, kGeometry, sampled, volume.geometry.view, pointSampler, VK_IMAGE_LAYOUT_GENERAL);
+        writeBufferDescriptor(ctx, set, kSource, storage, volume.propagation[i].buffer);
+        writeBufferDescriptor(ctx, set, kDestination, storage, volume.propagation[1 - i].buffer);
+        writeBufferDescriptor(ctx, set, kAccumulated, storage, volume.accumulated.buffer);
+        writeBufferDescriptor(ctx, set, kGeometry, storage, volume.geometry.buffer);
+        writeBufferDescriptor(ctx, set, kReflectance, storage, volume.reflectance.buffer);
         bindings.sets[i] = set;
     }
     return bindings;
 }
 
 void LpvPropagatePass::record(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings, int steps,
-                              int occlusionFromStep, GpuTimer* timer, bool timeEachStep) const {
+                              int occlusionFromStep, GpuTimer* timer, bool timeEachStep, bool bounces) const {
     assert(steps >= 0);
     const uint32_t n = uint32_t(volume.size);
     // Each step reads what the previous one (or the injection) wrote, and overwrites what the
@@ -85,12 +69,10 @@ void LpvPropagatePass::record(VkCommandBuffer cmd, const LpvVolume& volume, cons
     auto stepBarrier = [&] {
         memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
-                          VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     };
     if (timer && !timeEachStep) timer->begin(cmd, "lpv_propagate");
-    const bool half = volume.shFormat == VK_FORMAT_R16G16B16A16_SFLOAT;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, half ? pipelineRgba16f : pipelineRgba32f);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
     for (int step = 1; step <= steps; ++step) {
         stepBarrier();
         if (timer && timeEachStep) timer->begin(cmd, "lpv_propagate");
@@ -99,6 +81,7 @@ void LpvPropagatePass::record(VkCommandBuffer cmd, const LpvVolume& volume, cons
         gpu::LpvPropagateParams params{};
         params.gridSize = volume.size;
         params.applyOcclusion = step >= occlusionFromStep ? 1u : 0u;
+        params.applyBounces = bounces ? 1u : 0u;
         vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
         vkCmdDispatch(cmd, (n + kGroupX - 1) / kGroupX, (n + kGroupY - 1) / kGroupY, (n + kGroupZ - 1) / kGroupZ);
         if (timer && timeEachStep) timer->end(cmd);
@@ -109,9 +92,7 @@ void LpvPropagatePass::record(VkCommandBuffer cmd, const LpvVolume& volume, cons
 }
 
 void LpvPropagatePass::destroy(VulkanContext& ctx) {
-    vkDestroySampler(ctx.device, pointSampler, nullptr);
-    vkDestroyPipeline(ctx.device, pipelineRgba32f, nullptr);
-    vkDestroyPipeline(ctx.device, pipelineRgba16f, nullptr);
+    vkDestroyPipeline(ctx.device, pipeline, nullptr);
     vkDestroyPipelineLayout(ctx.device, layout, nullptr);
     vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
     vkDestroyDescriptorPool(ctx.device, pool, nullptr);

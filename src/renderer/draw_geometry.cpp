@@ -10,7 +10,7 @@ void setViewportAndScissor(VkCommandBuffer cmd, uint32_t width, uint32_t height)
 }
 
 void drawGeometry(VkCommandBuffer cmd, const FrameData& frame, const GeometryPipelines& pipelines,
-                  const std::vector<uint32_t>& draws, uint32_t viewIndex) {
+                  const std::vector<uint32_t>& draws, uint32_t viewIndex, uint32_t passIndex) {
     const GpuScene& g = *frame.gpuScene;
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout, 0, 1, &g.sceneSet, 0, nullptr);
     vkCmdBindIndexBuffer(cmd, g.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
@@ -28,7 +28,7 @@ void drawGeometry(VkCommandBuffer cmd, const FrameData& frame, const GeometryPip
                                     &g.materialSets[d.materialIndex], 0, nullptr);
             boundMaterial = d.materialIndex;
         }
-        gpu::DrawPushConstants push{d.transformIndex, d.materialIndex, viewIndex, 0};
+        gpu::DrawPushConstants push{d.transformIndex, d.materialIndex, viewIndex, passIndex};
         vkCmdPushConstants(cmd, pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
                            &push);
         vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);

@@ -17,8 +17,9 @@ struct GeometryPipelines {
     VkPipeline doubleSided = VK_NULL_HANDLE;
 };
 
+// passIndex goes to DrawPushConstants::passIndex (the RSM layer in the RSM pass).
 void drawGeometry(VkCommandBuffer cmd, const FrameData& frame, const GeometryPipelines& pipelines,
-                  const std::vector<uint32_t>& draws, uint32_t viewIndex);
+                  const std::vector<uint32_t>& draws, uint32_t viewIndex, uint32_t passIndex = 0);
 
 void setViewportAndScissor(VkCommandBuffer cmd, uint32_t width, uint32_t height);
 

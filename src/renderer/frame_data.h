@@ -20,6 +20,14 @@ struct ShadowView {
     std::vector<uint32_t> draws;  // draws inside this view's frustum
 };
 
+// One reflective shadow map: a spot or directional light seen from its RSM view.
+struct RsmView {
+    uint32_t viewIndex = 0;   // into GpuScene::views
+    uint32_t lightIndex = 0;  // into Scene::lights
+    uint32_t layer = 0;       // layer of the RSM targets
+    std::vector<uint32_t> draws;
+};
+
 struct FrameData {
     const Scene* scene = nullptr;
     const GpuScene* gpuScene = nullptr;
@@ -27,8 +35,10 @@ struct FrameData {
     GpuTimer* timer = nullptr;
     std::vector<uint32_t> cameraDraws;  // draws inside the camera frustum
     std::vector<ShadowView> shadowViews;
+    std::vector<RsmView> rsmViews;      // empty unless the LPV runs
     std::vector<VkRect2D> lightScissors;  // per light: its screen bounds
     float shadowDepthBiasSlope = 0.0f;
+    float cameraYfov = 0.0f;  // vertical field of view of the camera (radians)
 };
 
 }  // namespace lpv

@@ -20,7 +20,85 @@ float farthestCornerDistance(const Aabb& b, const glm::vec3& p) {
     return glm::length(d);
 }
 
+// A directional light's orthographic view over the scene's bounding sphere. The light-space
+// origin is snapped to whole texels, so the map (shadow or RSM) stays put if the bounds move slightly.
+struct DirectionalView {
+    glm::mat4 viewFromWorld, clipFromView;
+    glm::vec3 eye;
+    float texel;  // world size of one texel
+};
+
+DirectionalView directionalView(const Aabb& bounds, const glm::vec3& dir, uint32_t resolution) {
+    const glm::vec3 center = bounds.center();
+    const float radius = std::max(0.5f * glm::length(bounds.extent()), 1e-3f);
+    glm::vec3 eye = center - dir * radius * 2.0f;
+    glm::mat4 viewFromWorld = glm::lookAt(eye, center, upVectorFor(dir));
+    float texel = 2.0f * radius / float(resolution);
+    glm::vec4 origin = viewFromWorld * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    glm::vec2 snap = glm::vec2(origin) - glm::floor(glm::vec2(origin) / texel) * texel;
+    viewFromWorld = glm::translate(glm::mat4(1.0f), glm::vec3(-snap, 0.0f)) * viewFromWorld;
+    glm::mat4 clipFromView = clipFromViewOrthographic(-radius, radius, -radius, radius, radius * 0.5f, radius * 3.5f);
+    return {viewFromWorld, clipFromView, eye, texel};
+}
+
+// A spot light's perspective view: the outer cone plus a margin, far plane at the farthest corner.
+struct SpotView {
+    glm::mat4 viewFromWorld, clipFromView;
+    float fov;
+};
+
+SpotView spotView(const Light& light, const Aabb& bounds, const glm::vec3& eye) {
+    glm::vec3 dir = glm::normalize(light.direction);
+    float farPlane = std::max(farthestCornerDistance(bounds, eye), 1e-2f);
+    float nearPlane = std::max(farPlane * 1e-3f, 1e-3f);
+    float fov = std::min(2.0f * light.outerConeAngle + 0.02f, glm::radians(170.0f));
+    return {glm::lookAt(eye, eye + dir, upVectorFor(dir)), clipFromViewPerspective(fov, 1.0f, nearPlane, farPlane), fov};
+}
+
 }  // namespace
+
+uint32_t countRsmLayers(const Scene& scene) {
+    uint32_t layers = 0;
+    for (const Light& l : scene.lights) layers += l.type == LightType::Point ? 0 : 1;
+    return layers;
+}
+
+RsmSetup buildRsmSetup(const Scene& scene, uint32_t resolution, uint32_t firstViewIndex) {
+    RsmSetup setup;
+    for (uint32_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        if (light.type == LightType::Point) continue;
+        gpu::RsmLayerParams layer{.lightIndex = i, .texelMeasure = 0.0f, .resolution = resolution, .pad0 = 0};
+        glm::mat4 viewFromWorld, clipFromView;
+        glm::vec3 eye;
+        if (light.type == LightType::Directional) {
+            DirectionalView v = directionalView(scene.bounds, glm::normalize(light.direction), resolution);
+            viewFromWorld = v.viewFromWorld;
+            clipFromView = v.clipFromView;
+            eye = v.eye;
+            layer.texelMeasure = v.texel * v.texel;
+        } else {
+            // The RSM eye is snapped to a light-aligned grid whose step is one RSM texel's
+            // footprint at the scene centre's distance: moving the light by less than that leaves
+            // the VPL set unchanged (TECHNIQUES 3). The direct light keeps the exact position.
+            SpotView exact = spotView(light, scene.bounds, light.position);
+            float tanHalf = std::tan(0.5f * exact.fov);
+            float reference = std::max(glm::length(scene.bounds.center() - light.position), 1e-2f);
+            float step = 2.0f * tanHalf * reference / float(resolution);
+            glm::mat3 lightFromWorld(exact.viewFromWorld);
+            glm::vec3 inLight = lightFromWorld * light.position;
+            eye = glm::transpose(lightFromWorld) * (glm::floor(inLight / step) * step);
+            SpotView snapped = spotView(light, scene.bounds, eye);
+            viewFromWorld = snapped.viewFromWorld;
+            clipFromView = snapped.clipFromView;
+            layer.texelMeasure = tanHalf;
+        }
+        setup.rsmViews.push_back({firstViewIndex + uint32_t(setup.views.size()), i, uint32_t(setup.layers.size()), {}});
+        setup.views.push_back(makeViewUniforms(viewFromWorld, clipFromView, eye, resolution, resolution));
+        setup.layers.push_back(layer);
+    }
+    return setup;
+}
 
 gpu::ViewUniforms makeViewUniforms(const glm::mat4& viewFromWorld, const glm::mat4& clipFromView, const glm::vec3& eye,
                                    uint32_t width, uint32_t height) {
@@ -40,8 +118,6 @@ void countShadowMaps(const Scene& scene, uint32_t& shadowLayers, uint32_t& point
 LightSetup buildLightSetup(const Scene& scene, const Config& config, uint32_t firstViewIndex) {
     LightSetup setup;
     const Aabb& bounds = scene.bounds;
-    const glm::vec3 center = bounds.center();
-    const float radius = std::max(0.5f * glm::length(bounds.extent()), 1e-3f);
     const float res = float(config.shadowResolution);
     for (uint32_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
@@ -56,28 +132,23 @@ LightSetup buildLightSetup(const Scene& scene, const Config& config, uint32_t fi
         glm::vec3 dir = glm::normalize(light.direction);
 
         if (light.type == LightType::Directional) {
-            // Orthographic over the scene's bounding sphere; the light-space origin is snapped to
-            // whole texels so that the shadow map is stable if the bounds move slightly.
-            glm::mat4 viewFromWorld = glm::lookAt(center - dir * radius * 2.0f, center, upVectorFor(dir));
-            float texel = 2.0f * radius / res;
-            glm::vec4 origin = viewFromWorld * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-            glm::vec2 snap = glm::vec2(origin) - glm::floor(glm::vec2(origin) / texel) * texel;
-            viewFromWorld = glm::translate(glm::mat4(1.0f), glm::vec3(-snap, 0.0f)) * viewFromWorld;
-            glm::mat4 clipFromView = clipFromViewOrthographic(-radius, radius, -radius, radius, radius * 0.5f, radius * 3.5f);
+            DirectionalView v = directionalView(bounds, dir, config.shadowResolution);
+            const glm::mat4& viewFromWorld = v.viewFromWorld;
+            const glm::mat4& clipFromView = v.clipFromView;
+            const float texel = v.texel;
             p.shadowClipFromWorld = clipFromView * viewFromWorld;
             p.shadowParams.x = config.shadowNormalOffset * texel;
             p.spotShadow.z = float(setup.shadowLayers);
             p.spotShadow.w = config.shadowDepthBias;
             setup.views.push_back({firstViewIndex + uint32_t(setup.shadowViews.size()), i, false, setup.shadowLayers, {}});
-            setup.shadowViews.push_back(makeViewUniforms(viewFromWorld, clipFromView, center - dir * radius * 2.0f,
-                                                         config.shadowResolution, config.shadowResolution));
+            setup.shadowViews.push_back(
+                makeViewUniforms(viewFromWorld, clipFromView, v.eye, config.shadowResolution, config.shadowResolution));
             setup.shadowLayers++;
         } else if (light.type == LightType::Spot) {
-            float farPlane = std::max(farthestCornerDistance(bounds, light.position), 1e-2f);
-            float nearPlane = std::max(farPlane * 1e-3f, 1e-3f);
-            float fov = std::min(2.0f * light.outerConeAngle + 0.02f, glm::radians(170.0f));
-            glm::mat4 viewFromWorld = glm::lookAt(light.position, light.position + dir, upVectorFor(dir));
-            glm::mat4 clipFromView = clipFromViewPerspective(fov, 1.0f, nearPlane, farPlane);
+            SpotView v = spotView(light, bounds, light.position);
+            const glm::mat4& viewFromWorld = v.viewFromWorld;
+            const glm::mat4& clipFromView = v.clipFromView;
+            const float fov = v.fov;
             p.shadowClipFromWorld = clipFromView * viewFromWorld;
             // Perspective texels grow with distance: the shader multiplies this by the distance.
             p.shadowParams.x = config.shadowNormalOffset * 2.0f * std::tan(0.5f * fov) / res;

@@ -7,6 +7,7 @@
 #include "config/config.h"
 #include "renderer/frame_data.h"
 #include "scene/scene.h"
+#include "lpv_types.h"
 
 namespace lpv {
 
@@ -17,6 +18,19 @@ struct LightSetup {
     uint32_t shadowLayers = 0;                   // 2-D layers used by spot/directional lights
     uint32_t pointLights = 0;                    // cubes used by point lights
 };
+
+// The reflective shadow maps of the spot and directional lights (point lights have none: their
+// light stays direct-only). Views are appended after the shadow views.
+struct RsmSetup {
+    std::vector<gpu::ViewUniforms> views;
+    std::vector<RsmView> rsmViews;               // draws filled later
+    std::vector<gpu::RsmLayerParams> layers;     // per RSM layer, for rsm.frag
+};
+
+// How many RSM layers the scene's lights need (spot + directional).
+uint32_t countRsmLayers(const Scene& scene);
+
+RsmSetup buildRsmSetup(const Scene& scene, uint32_t resolution, uint32_t firstViewIndex);
 
 // Counts the shadow layers and cubes the scene's lights need (to size the render targets).
 void countShadowMaps(const Scene& scene, uint32_t& shadowLayers, uint32_t& pointLights);

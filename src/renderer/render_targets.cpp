@@ -42,6 +42,8 @@ RenderTargets createRenderTargets(VulkanContext& ctx, uint32_t width, uint32_t h
     t.specularLight = createTarget(ctx, kLightFormat, width, height, color);
     t.hdr = createTarget(ctx, kHdrFormat, width, height, color);
     t.display = createTarget(ctx, kDisplayFormat, width, height, VK_IMAGE_USAGE_STORAGE_BIT);
+    t.indirectLight = createTarget(ctx, kLightFormat, width, height, VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+    t.indirectRadiance = createTarget(ctx, kHdrFormat, width, height, color);
 
     uint32_t layers = std::max(shadowLayers, 1u);
     t.shadowMaps = createImage(ctx, ImageDesc{.format = kDepthFormat,
@@ -68,6 +70,14 @@ RenderTargets createRenderTargets(VulkanContext& ctx, uint32_t width, uint32_t h
             imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL,
                          VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+        // Without a GI pass nothing writes the indirect light: it stays zero.
+        imageBarrier(cmd, t.indirectLight, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                     VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        const VkClearColorValue zero{};
+        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vkCmdClearColorImage(cmd, t.indirectLight.image, VK_IMAGE_LAYOUT_GENERAL, &zero, 1, &range);
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                      VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
     });
     return t;
 }
@@ -76,7 +86,7 @@ void destroyRenderTargets(VulkanContext& ctx, RenderTargets& t) {
     for (VkImageView v : t.shadowLayerViews) vkDestroyImageView(ctx.device, v, nullptr);
     for (VkImageView v : t.pointShadowLayerViews) vkDestroyImageView(ctx.device, v, nullptr);
     for (Image* image : {&t.depth, &t.normalSpecPower, &t.albedo, &t.diffuseLight, &t.specularLight, &t.hdr, &t.display,
-                         &t.shadowMaps, &t.pointShadowMaps})
+                         &t.indirectLight, &t.indirectRadiance, &t.shadowMaps, &t.pointShadowMaps})
         destroyImage(ctx, *image);
     vkDestroySampler(ctx.device, t.pointSampler, nullptr);
     vkDestroySampler(ctx.device, t.shadowSampler, nullptr);
@@ -86,7 +96,7 @@ void destroyRenderTargets(VulkanContext& ctx, RenderTargets& t) {
 uint64_t renderTargetBytes(const RenderTargets& t) {
     uint64_t total = 0;
     for (const Image* image : {&t.depth, &t.normalSpecPower, &t.albedo, &t.diffuseLight, &t.specularLight, &t.hdr,
-                               &t.display, &t.shadowMaps, &t.pointShadowMaps})
+                               &t.display, &t.indirectLight, &t.indirectRadiance, &t.shadowMaps, &t.pointShadowMaps})
         total += imageBytes(*image);
     return total;
 }

@@ -27,6 +27,11 @@ struct RenderTargets {
     Image specularLight;
     Image hdr;
     Image display;
+    // Global illumination: the GI technique's irradiance / pi (like diffuseLight; kept apart so
+    // that the indirect AOV is exact), always in VK_IMAGE_LAYOUT_GENERAL, zero without GI; and
+    // the compose pass's second output, albedo * indirectLight: the indirect radiance AOV.
+    Image indirectLight;
+    Image indirectRadiance;
 
     Image shadowMaps;      // 2-D array, one layer per spot/directional light (at least one)
     Image pointShadowMaps; // cube array, six layers per point light (at least one cube)

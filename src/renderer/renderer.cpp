@@ -46,7 +46,8 @@ Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config)
     : ctx_(ctx), scene_(scene), config_(config) {
     uint32_t shadowLayers = 0, pointLights = 0;
     countShadowMaps(scene, shadowLayers, pointLights);
-    uint32_t maxViews = 1 + shadowLayers + 6 * pointLights;
+    const bool useLpv = config.giMethod == "lpv";
+    uint32_t maxViews = 1 + shadowLayers + 6 * pointLights + (useLpv ? LpvGi::viewCount(scene) : 0);
     pool_ = createDescriptorPool(ctx, uint32_t(scene.materials.size()) + 16);
     gpuScene_ = uploadScene(ctx, scene, pool_, maxViews, config.textureAnisotropy);
     targets_ = createRenderTargets(ctx, config.width, config.height, shadowLayers, config.shadowResolution, pointLights,
@@ -59,6 +60,11 @@ Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config)
     lightPrepass_.create(ctx, pool_, gpuScene_, targets_, lightsBuffer_);
     composePass_.create(ctx, pool_, gpuScene_, targets_);
     tonemapPass_.create(ctx, pool_, targets_);
+    if (useLpv) {
+        const Camera& cam = scene.cameras.at(size_t(config.cameraIndex));
+        lpv_ = std::make_unique<LpvGi>(ctx, pool_, scene, config, gpuScene_, targets_, gpuScene_.views, lightsBuffer_,
+                                       glm::vec3(cam.worldFromView[3]), -glm::normalize(glm::vec3(cam.worldFromView[2])));
+    }
 
     frame_.scene = &scene_;
     frame_.gpuScene = &gpuScene_;
@@ -79,6 +85,7 @@ Renderer::~Renderer() {
     vkDeviceWaitIdle(ctx_.device);
     vkDestroyFence(ctx_.device, fence_, nullptr);
     vkFreeCommandBuffers(ctx_.device, ctx_.commandPool, 1, &cmd_);
+    lpv_.reset();
     tonemapPass_.destroy(ctx_);
     composePass_.destroy(ctx_);
     lightPrepass_.destroy(ctx_);
@@ -107,6 +114,8 @@ void Renderer::prepareFrame() {
 
     LightSetup lights = buildLightSetup(scene_, config_, 1);
     views.insert(views.end(), lights.shadowViews.begin(), lights.shadowViews.end());
+    frame_.cameraYfov = camera_.yfov;
+    if (lpv_) lpv_->prepare(eye, -glm::normalize(glm::vec3(cam.worldFromView[2])), views, frame_);
     std::memcpy(gpuScene_.views.mapped, views.data(), views.size() * sizeof(gpu::ViewUniforms));
     if (!lights.lights.empty())
         std::memcpy(lightsBuffer_.mapped, lights.lights.data(), lights.lights.size() * sizeof(gpu::LightParams));
@@ -114,6 +123,7 @@ void Renderer::prepareFrame() {
     frame_.cameraDraws = cullDraws(scene_, views[0].clipFromWorld, config_.frustumCulling);
     frame_.shadowViews = std::move(lights.views);
     for (ShadowView& v : frame_.shadowViews) v.draws = cullDraws(scene_, views[v.viewIndex].clipFromWorld, config_.frustumCulling);
+    for (RsmView& v : frame_.rsmViews) v.draws = cullDraws(scene_, views[v.viewIndex].clipFromWorld, config_.frustumCulling);
     frame_.lightScissors.clear();
     for (const Light& light : scene_.lights)
         frame_.lightScissors.push_back(lightScissor(light, scene_.bounds, views[0].clipFromWorld, config_.width, config_.height));
@@ -135,8 +145,11 @@ void Renderer::prepareFrame() {
 void Renderer::recordFrame(VkCommandBuffer cmd) {
     timer_->reset(cmd);
     shadowPass_.record(cmd, frame_);
+    if (lpv_) lpv_->recordRsm(cmd, frame_);
     gbufferPass_.record(cmd, frame_);
+    if (lpv_) lpv_->recordVolumes(cmd, frame_);
     lightPrepass_.record(cmd, frame_);
+    if (lpv_) lpv_->recordResolve(cmd, frame_);
     composePass_.record(cmd, frame_);
     tonemapPass_.record(cmd, frame_, tonemapParams_);
 }
@@ -158,27 +171,27 @@ void Renderer::renderFrame(bool countTimings) {
 }
 
 HostImage Renderer::readback(const std::string& name) {
-    const Image* image = nullptr;
-    VkImageLayout layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    uint32_t channels = 3;
-    if (name == "display") {
-        image = &targets_.display;
-        layout = VK_IMAGE_LAYOUT_GENERAL;
-        channels = 4;
-    } else if (name == "hdr" || name == "direct") {
-        // Without a GI technique the scene radiance is all direct light.
-        image = &targets_.hdr;
-    } else if (name == "albedo") {
-        image = &targets_.albedo;
-    } else if (name == "normal") {
-        image = &targets_.normalSpecPower;
-    } else if (name == "depth") {
-        image = &targets_.depth;
-        layout = VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL;
-        channels = 1;
-    } else {
-        throw InputError("unknown image '" + name + "'");
+    const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    if (name == "display") return readbackImageAs(targets_.display, VK_IMAGE_LAYOUT_GENERAL, 4);
+    if (name == "hdr") return readbackImageAs(targets_.hdr, read, 3);
+    if (name == "indirect") return readbackImageAs(targets_.indirectRadiance, read, 3);
+    if (name == "direct") {
+        // Direct = scene radiance minus the GI's part (both RGBA16F: the difference carries their
+        // rounding, about 1e-3 of the larger value).
+        HostImage direct = readbackImageAs(targets_.hdr, read, 3);
+        HostImage indirect = readbackImageAs(targets_.indirectRadiance, read, 3);
+        for (size_t i = 0; i < direct.pixels.size(); ++i)
+            direct.pixels[i] = std::max(direct.pixels[i] - indirect.pixels[i], 0.0f);
+        return direct;
     }
+    if (name == "albedo") return readbackImageAs(targets_.albedo, read, 3);
+    if (name == "normal") return readbackImageAs(targets_.normalSpecPower, read, 3);
+    if (name == "depth") return readbackImageAs(targets_.depth, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, 1);
+    throw InputError("unknown image '" + name + "'");
+}
+
+HostImage Renderer::readbackImageAs(const Image& target, VkImageLayout layout, uint32_t channels) {
+    const Image* image = &target;
     ctx_.submitAndWait([&](VkCommandBuffer cmd) {
         imageBarrier(cmd, *image, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                      VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
@@ -215,7 +228,8 @@ HostImage Renderer::readback(const std::string& name) {
 }
 
 uint64_t Renderer::gpuMemoryBytes() const {
-    return renderTargetBytes(targets_) + gpuScene_.vertices.size + gpuScene_.indices.size + gpuScene_.textureBytes;
+    return renderTargetBytes(targets_) + gpuScene_.vertices.size + gpuScene_.indices.size + gpuScene_.textureBytes +
+           (lpv_ ? lpv_->info().memoryBytes : 0);
 }
 
 }  // namespace lpv

@@ -15,6 +15,7 @@
 #include "passes/shadow_pass.h"
 #include "passes/tonemap_pass.h"
 #include "renderer/light_setup.h"
+#include "renderer/lpv_gi.h"
 
 namespace lpv {
 
@@ -47,7 +48,8 @@ public:
     void renderFrame(bool countTimings);
 
     // Read back after renderFrame(). Names: "display" (RGBA8 as 0..1 floats, 4 channels),
-    // "hdr", "direct", "albedo", "normal" (3 channels), "depth" (1 channel, view distance along -Z).
+    // "hdr", "direct" (hdr minus indirect), "indirect" (the GI's radiance alone), "albedo",
+    // "normal" (3 channels), "depth" (1 channel, view distance along -Z).
     HostImage readback(const std::string& name);
 
     const GpuTimer& timer() const { return *timer_; }
@@ -56,8 +58,12 @@ public:
     gpu::LuminanceStats luminanceStats() const { return tonemapPass_.lastStats(); }
     uint64_t gpuMemoryBytes() const;
     const FrameData& frameData() const { return frame_; }
+    // The LPV, when gi.method uses it (else null).
+    const LpvGi* lpv() const { return lpv_.get(); }
 
 private:
+    HostImage readbackImageAs(const Image& image, VkImageLayout layout, uint32_t channels);
+
     VulkanContext& ctx_;
     const Scene& scene_;
     Config config_;
@@ -71,6 +77,7 @@ private:
     LightPrepass lightPrepass_;
     ComposePass composePass_;
     TonemapPass tonemapPass_;
+    std::unique_ptr<LpvGi> lpv_;
     FrameData frame_;
     CameraState camera_;
     gpu::TonemapParams tonemapParams_{};

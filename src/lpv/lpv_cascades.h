@@ -1,0 +1,51 @@
+// Where the LPV cascades sit and how many propagation steps each gets (TECHNIQUES section 4,
+// docs/LPV.md). Pure CPU: the renderer plans once per frame from the config, the scene bounds and
+// the camera; tests check nesting, snapping and the auto rule without a GPU.
+//
+// Placement rule (both modes): cascade i has extent E_i = E_0 * 2^i and cell s_i = E_i / N. Its
+// centre is the camera (pushed ahead by view_offset * E_i along the view), snapped to whole cells
+// of s_i, so a camera move of less than one cell changes nothing.
+//
+// Auto rule ("model no more than the scene needs"):
+// - D = the largest edge of the scene bounds; one cascade must cover D plus one cell of margin on
+//   each side: cover = D * N / (N - 2).
+// - E_0 = 2 * (distance from the camera to the bounds centre): what the camera looks at from
+//   where it stands fits in the innermost cascade.
+// - If E_0 >= cover, one cascade of extent `cover` centred on the scene (snapped) is enough.
+// - Else cascades are added (E doubling) until the outermost, camera-centred, covers every corner
+//   of the bounds; at most 6 (then E_0 grows so that 6 cascades cover the scene).
+// - Iterations of cascade i: the largest edge of (bounds inside cascade i), in cells of cascade i,
+//   rounded up: light can cross the part of the scene that cascade holds, and no more.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "config/config.h"
+#include "lpv/lpv_reference.h"
+#include "scene/scene.h"
+
+namespace lpv {
+
+constexpr int kMaxLpvCascades = 6;
+
+struct LpvCascade {
+    GridPlacement placement;
+    int iterations = 0;
+};
+
+struct LpvPlan {
+    std::vector<LpvCascade> cascades;  // innermost first
+    bool sceneCentred = false;         // auto chose one cascade fixed on the scene
+};
+
+// eye, viewDirection (unit): the camera. Throws InputError for an empty scene bounds.
+LpvPlan planLpvCascades(const Config& config, const Aabb& sceneBounds, const glm::vec3& eye,
+                        const glm::vec3& viewDirection);
+
+// A grid of `cells` cells of size `cellSize` whose centre is `centre` snapped to whole cells.
+GridPlacement snappedPlacement(const glm::vec3& centre, float cellSize, int cells);
+
+}  // namespace lpv

@@ -1,0 +1,34 @@
+// LPV resolve (shaders/lpv_resolve.comp.glsl): the cascades' accumulated SH, looked up per pixel
+// (trilinear, offset along the normal, blended across cascade borders), as irradiance / pi into
+// RenderTargets::indirectLight (GENERAL). Inputs: G-buffer depth and normal, the views buffer, the
+// volumes' accumulated buffers. Timer scope "lpv_resolve".
+#pragma once
+
+#include <vector>
+
+#include "core/vk_resources.h"
+#include "lpv/lpv_volume.h"
+#include "lpv_types.h"
+#include "renderer/render_targets.h"
+
+namespace lpv {
+
+class VulkanContext;
+class GpuTimer;
+
+struct LpvResolvePass {
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    Buffer params;  // host-visible LpvResolveParams
+
+    // volumes: the cascades, innermost first (at most LPV_MAX_CASCADES).
+    void create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& targets, const Buffer& views,
+                const std::vector<LpvVolume>& volumes);
+    void update(const gpu::LpvResolveParams& resolveParams);
+    void record(VkCommandBuffer cmd, const RenderTargets& targets, GpuTimer& timer) const;
+    void destroy(VulkanContext& ctx);
+};
+
+}  // namespace lpv

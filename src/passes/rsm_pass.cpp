@@ -1,0 +1,147 @@
+#include "passes/rsm_pass.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+
+#include "core/gpu_timer.h"
+#include "core/vk_context.h"
+#include "core/vk_pipeline.h"
+#include "passes/gbuffer_pass.h"
+#include "renderer/render_targets.h"
+
+namespace lpv {
+
+namespace {
+
+constexpr VkFormat kColorFormats[4] = {kRsmPositionFormat, kRsmNormalFormat, kRsmFluxFormat, kRsmAlbedoFormat};
+
+std::array<Image*, 4> colorImages(RsmTargets& t) { return {&t.positionArea, &t.normal, &t.flux, &t.albedo}; }
+
+uint64_t texelBytes(VkFormat format) {
+    switch (format) {
+        case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
+        case VK_FORMAT_R16G16B16A16_SFLOAT: return 8;
+        default: return 4;
+    }
+}
+
+}  // namespace
+
+uint64_t RsmTargets::bytes() const {
+    uint64_t texels = uint64_t(resolution) * resolution * layers;
+    uint64_t total = 0;
+    for (const Image* image : {&positionArea, &normal, &flux, &albedo, &depth}) total += texels * texelBytes(image->format);
+    return total;
+}
+
+RsmTargets createRsmTargets(VulkanContext& ctx, uint32_t resolution, uint32_t layers) {
+    RsmTargets t;
+    t.resolution = resolution;
+    t.layers = std::max(layers, 1u);
+    Image* images[5] = {&t.positionArea, &t.normal, &t.flux, &t.albedo, &t.depth};
+    for (int i = 0; i < 5; ++i) {
+        bool depth = i == 4;
+        *images[i] = createImage(ctx, ImageDesc{.format = depth ? kDepthFormat : kColorFormats[i],
+                                                .extent = {resolution, resolution, 1},
+                                                .usage = VkImageUsageFlags(depth ? VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT
+                                                                                 : VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT) |
+                                                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                                .layers = t.layers,
+                                                .viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY});
+        for (uint32_t layer = 0; layer < t.layers; ++layer)
+            t.layerViews[i].push_back(createImageView(ctx, *images[i], VK_IMAGE_VIEW_TYPE_2D, layer, 1));
+    }
+    // The extraction pass samples every layer; give them a defined layout before the first frame.
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        for (Image* image : colorImages(t))
+            imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                         VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    });
+    return t;
+}
+
+void destroyRsmTargets(VulkanContext& ctx, RsmTargets& t) {
+    for (auto& views : t.layerViews)
+        for (VkImageView v : views) vkDestroyImageView(ctx.device, v, nullptr);
+    for (Image* image : {&t.positionArea, &t.normal, &t.flux, &t.albedo, &t.depth}) destroyImage(ctx, *image);
+    t = {};
+}
+
+void RsmPass::create(VulkanContext& ctx, VkDescriptorPool pool, const GpuScene& scene, const Buffer& lights, uint32_t layers) {
+    const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    lightSetLayout = createSetLayout(ctx, {{0, storage, VK_SHADER_STAGE_FRAGMENT_BIT}, {1, storage, VK_SHADER_STAGE_FRAGMENT_BIT}});
+    lightSet = allocateSet(ctx, pool, lightSetLayout);
+    layerParams = createBuffer(ctx, std::max(layers, 1u) * sizeof(gpu::RsmLayerParams), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    writeBufferDescriptor(ctx, lightSet, 0, storage, lights.buffer);
+    writeBufferDescriptor(ctx, lightSet, 1, storage, layerParams.buffer);
+    pipelines.layout = createPipelineLayout(ctx, {scene.sceneSetLayout, scene.materialSetLayout, lightSetLayout},
+                                            sizeof(gpu::DrawPushConstants), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
+    // Two-sided like the shadow casters: the light sees whichever side faces it.
+    pipelines.singleSided = createGraphicsPipeline(ctx, GraphicsPipelineDesc{.vertexShader = "geometry.vert",
+                                                                             .fragmentShader = "rsm.frag",
+                                                                             .layout = pipelines.layout,
+                                                                             .colorFormats = {std::begin(kColorFormats), std::end(kColorFormats)},
+                                                                             .depthFormat = kDepthFormat,
+                                                                             .depthTest = true,
+                                                                             .depthWrite = true,
+                                                                             .depthCompare = VK_COMPARE_OP_LESS});
+    pipelines.doubleSided = pipelines.singleSided;
+}
+
+void RsmPass::updateLayers(const std::vector<gpu::RsmLayerParams>& layers) {
+    if (!layers.empty()) std::memcpy(layerParams.mapped, layers.data(), layers.size() * sizeof(gpu::RsmLayerParams));
+}
+
+void RsmPass::record(VkCommandBuffer cmd, const FrameData& frame, RsmTargets& t) const {
+    frame.timer->begin(cmd, "rsm");
+    for (Image* image : colorImages(t))
+        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    imageBarrier(cmd, t.depth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                 VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                 VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+    for (const RsmView& view : frame.rsmViews) {
+        VkRenderingAttachmentInfo colors[4];
+        for (int i = 0; i < 4; ++i) {
+            colors[i] = colorAttachment(*colorImages(t)[i], true);
+            colors[i].imageView = t.layerViews[i][view.layer];
+        }
+        VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+                                        .imageView = t.layerViews[4][view.layer],
+                                        .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                                        .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+                                        .storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                                        .clearValue = {.depthStencil = {1.0f, 0}}};
+        VkRenderingInfo rendering{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
+                                  .renderArea = {{0, 0}, {t.resolution, t.resolution}},
+                                  .layerCount = 1,
+                                  .colorAttachmentCount = 4,
+                                  .pColorAttachments = colors,
+                                  .pDepthAttachment = &depth};
+        vkCmdBeginRendering(cmd, &rendering);
+        setViewportAndScissor(cmd, t.resolution, t.resolution);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout, 2, 1, &lightSet, 0, nullptr);
+        drawGeometry(cmd, frame, pipelines, view.draws, view.viewIndex, view.layer);
+        vkCmdEndRendering(cmd);
+    }
+    for (Image* image : colorImages(t))
+        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    frame.timer->end(cmd);
+}
+
+void RsmPass::destroy(VulkanContext& ctx) {
+    vkDestroyPipeline(ctx.device, pipelines.singleSided, nullptr);
+    vkDestroyPipelineLayout(ctx.device, pipelines.layout, nullptr);
+    vkDestroyDescriptorSetLayout(ctx.device, lightSetLayout, nullptr);
+    destroyBuffer(ctx, layerParams);
+    pipelines = {};
+}
+
+}  // namespace lpv

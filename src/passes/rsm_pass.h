@@ -1,0 +1,47 @@
+// Reflective shadow maps (shaders/rsm.frag.glsl, TECHNIQUES section 3): every spot and
+// directional light's view into one layer of four colour arrays (position + surfel area, normal,
+// reflected flux, albedo) with its own depth. Inputs: scene, FrameData::rsmViews, the lights
+// buffer and the per-layer RsmLayerParams. Outputs: RsmTargets in SHADER_READ_ONLY_OPTIMAL.
+#pragma once
+
+#include <vector>
+
+#include "core/vk_resources.h"
+#include "lpv_types.h"
+#include "renderer/draw_geometry.h"
+
+namespace lpv {
+
+class VulkanContext;
+
+constexpr VkFormat kRsmPositionFormat = VK_FORMAT_R32G32B32A32_SFLOAT;  // world position, surfel area
+constexpr VkFormat kRsmNormalFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+// Float32: a texel's flux is E * A_texel, often below float16's normal range (6e-5).
+constexpr VkFormat kRsmFluxFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+constexpr VkFormat kRsmAlbedoFormat = VK_FORMAT_R8G8B8A8_UNORM;  // linear albedo
+
+struct RsmTargets {
+    uint32_t resolution = 0, layers = 0;
+    Image positionArea, normal, flux, albedo, depth;  // 2-D arrays, one layer per RSM light
+    std::vector<VkImageView> layerViews[5];          // per image above, one 2-D view per layer
+
+    uint64_t bytes() const;
+};
+
+RsmTargets createRsmTargets(VulkanContext& ctx, uint32_t resolution, uint32_t layers);
+void destroyRsmTargets(VulkanContext& ctx, RsmTargets& targets);
+
+struct RsmPass {
+    GeometryPipelines pipelines;
+    VkDescriptorSetLayout lightSetLayout = VK_NULL_HANDLE;
+    VkDescriptorSet lightSet = VK_NULL_HANDLE;
+    Buffer layerParams;  // host-visible RsmLayerParams per layer
+
+    void create(VulkanContext& ctx, VkDescriptorPool pool, const GpuScene& scene, const Buffer& lights, uint32_t layers);
+    void updateLayers(const std::vector<gpu::RsmLayerParams>& layers);
+    // Timer scope "rsm".
+    void record(VkCommandBuffer cmd, const FrameData& frame, RsmTargets& targets) const;
+    void destroy(VulkanContext& ctx);
+};
+
+}  // namespace lpv

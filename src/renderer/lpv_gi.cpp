@@ -1,0 +1,124 @@
+#include "renderer/lpv_gi.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/gpu_timer.h"
+#include "core/vk_context.h"
+#include "renderer/light_setup.h"
+
+namespace lpv {
+
+uint32_t LpvGi::viewCount(const Scene& scene) { return countRsmLayers(scene); }
+
+LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, const Config& config, const GpuScene& gpuScene,
+             const RenderTargets& targets, const Buffer& views, const Buffer& lights, const glm::vec3& eye,
+             const glm::vec3& viewDirection)
+    : ctx_(ctx), scene_(scene), config_(config) {
+    // The cascade count is fixed here; prepare() re-places the cascades every frame.
+    info_.plan = planLpvCascades(config, scene.bounds, eye, viewDirection);
+    rsmLayers_ = countRsmLayers(scene);
+    const uint32_t res = config.lpvRsmResolution;
+    rsm_ = createRsmTargets(ctx, res, rsmLayers_);
+    info_.vplCount = rsmLayers_ * res * res;
+    uint32_t gbufferSurfels = config.lpvGbufferOcclusion ? gbufferSurfelCount(targets.width, targets.height, config.lpvGbufferStride) : 0;
+    info_.surfelCount = info_.vplCount + gbufferSurfels;
+    const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+    vpls_ = createBuffer(ctx, std::max(info_.vplCount, 1u) * sizeof(gpu::LpvVpl), usage, false);
+    surfels_ = createBuffer(ctx, std::max(info_.surfelCount, 1u) * sizeof(gpu::LpvSurfel), usage, false);
+
+    rsmPass_.create(ctx, pool, gpuScene, lights, rsmLayers_);
+    extractPass_.create(ctx, pool, rsm_, targets, views, vpls_, surfels_);
+    const uint32_t cascades = uint32_t(info_.plan.cascades.size());
+    injectPass_.create(ctx, cascades);
+    propagatePass_.create(ctx, cascades);
+    for (uint32_t i = 0; i < cascades; ++i) {
+        volumes_.push_back(createLpvVolume(ctx, int(config.lpvCells)));
+        injectBindings_.push_back(injectPass_.bind(ctx, volumes_.back(), vpls_.buffer, surfels_.buffer));
+        propagateBindings_.push_back(propagatePass_.bind(ctx, volumes_.back()));
+    }
+    resolvePass_.create(ctx, pool, targets, views, volumes_);
+    pixelAngle_ = 0.0f;
+
+    info_.memoryBytes = rsm_.bytes() + vpls_.size + surfels_.size;
+    for (const LpvVolume& v : volumes_) info_.memoryBytes += v.totalBytes();
+}
+
+LpvGi::~LpvGi() {
+    resolvePass_.destroy(ctx_);
+    propagatePass_.destroy(ctx_);
+    injectPass_.destroy(ctx_);
+    for (LpvVolume& v : volumes_) destroyLpvVolume(ctx_, v);
+    extractPass_.destroy(ctx_);
+    rsmPass_.destroy(ctx_);
+    destroyBuffer(ctx_, vpls_);
+    destroyBuffer(ctx_, surfels_);
+    destroyRsmTargets(ctx_, rsm_);
+}
+
+void LpvGi::prepare(const glm::vec3& eye, const glm::vec3& viewDirection, std::vector<gpu::ViewUniforms>& views,
+                    FrameData& frame) {
+    LpvPlan plan = planLpvCascades(config_, scene_.bounds, eye, viewDirection);
+    // Auto mode may want another cascade count as the camera moves; the volumes were sized at
+    // start-up, so the count stays (docs/LPV.md).
+    plan.cascades.resize(volumes_.size(), plan.cascades.back());
+    info_.plan = plan;
+
+    RsmSetup rsm = buildRsmSetup(scene_, config_.lpvRsmResolution, uint32_t(views.size()));
+    views.insert(views.end(), rsm.views.begin(), rsm.views.end());
+    rsmPass_.updateLayers(rsm.layers);
+    frame.rsmViews = std::move(rsm.rsmViews);
+
+    gpu::LpvResolveParams params{};
+    params.cascadeCount = int(plan.cascades.size());
+    params.gridSize = int(config_.lpvCells);
+    params.sampleOffsetCells = config_.lpvSampleOffset;
+    params.blendBand = config_.lpvBlend * float(config_.lpvCells);
+    params.intensity = config_.lpvIntensity;
+    params.width = frame.targets->width;
+    params.height = frame.targets->height;
+    params.fadeOutermost = plan.sceneCentred ? 0u : 1u;
+    for (size_t i = 0; i < plan.cascades.size(); ++i)
+        params.cascades[i] = {plan.cascades[i].placement.origin, plan.cascades[i].placement.cellSize};
+    resolvePass_.update(params);
+    // One camera pixel spans this angle (for the G-buffer surfels' area).
+    pixelAngle_ = 2.0f * std::tan(0.5f * frame.cameraYfov) / float(frame.targets->height);
+}
+
+void LpvGi::recordRsm(VkCommandBuffer cmd, const FrameData& frame) {
+    if (rsmLayers_ == 0) return;
+    rsmPass_.record(cmd, frame, rsm_);
+}
+
+void LpvGi::recordVolumes(VkCommandBuffer cmd, const FrameData& frame) {
+    GpuTimer& timer = *frame.timer;
+    timer.begin(cmd, "lpv_inject");
+    extractPass_.recordRsm(cmd, rsm_, rsmLayers_);
+    for (size_t i = 0; i < volumes_.size(); ++i)
+        injectPass_.recordVpls(cmd, volumes_[i], injectBindings_[i], info_.plan.cascades[i].placement, info_.vplCount,
+                               config_.lpvInjectionOffset);
+    timer.end(cmd);
+
+    timer.begin(cmd, "lpv_geometry");
+    uint32_t surfels = info_.vplCount;
+    if (config_.lpvGbufferOcclusion)
+        surfels += extractPass_.recordGbuffer(cmd, *frame.targets, config_.lpvGbufferStride, pixelAngle_, info_.vplCount);
+    for (size_t i = 0; i < volumes_.size(); ++i)
+        injectPass_.recordSurfels(cmd, volumes_[i], injectBindings_[i], info_.plan.cascades[i].placement, surfels);
+    timer.end(cmd);
+
+    // Without occlusion the geometry volume is still filled (debug views show it) but not applied.
+    const int occlusionFromStep = config_.lpvOcclusion ? 2 : INT32_MAX;
+    for (size_t i = 0; i < volumes_.size(); ++i) {
+        timer.begin(cmd, "lpv_propagate_c" + std::to_string(i));
+        propagatePass_.record(cmd, volumes_[i], propagateBindings_[i], info_.plan.cascades[i].iterations, occlusionFromStep,
+                              nullptr, false, config_.lpvMultipleBounces);
+        timer.end(cmd);
+    }
+}
+
+void LpvGi::recordResolve(VkCommandBuffer cmd, const FrameData& frame) {
+    resolvePass_.record(cmd, *frame.targets, *frame.timer);
+}
+
+}  // namespace lpv

@@ -1,0 +1,81 @@
+// The light propagation volume GI (TECHNIQUES sections 3 and 4, docs/LPV.md): owns the RSMs, the
+// VPL and surfel buffers, one LpvVolume per cascade and the passes that fill and read them. The
+// renderer calls the three record functions at their places in the frame:
+//   recordRsm (after the shadow maps): rsm
+//   recordVolumes (after the G-buffer): lpv_inject (VPLs into every cascade), lpv_geometry (RSM
+//     and G-buffer surfels into every geometry volume), lpv_propagate_c<i> (per cascade)
+//   recordResolve (after the light pre-pass): lpv_resolve, into RenderTargets::indirectLight.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "config/config.h"
+#include "lpv/lpv_cascades.h"
+#include "lpv/lpv_volume.h"
+#include "passes/lpv_extract_pass.h"
+#include "passes/lpv_inject_pass.h"
+#include "passes/lpv_propagate_pass.h"
+#include "passes/lpv_resolve_pass.h"
+#include "passes/rsm_pass.h"
+#include "renderer/frame_data.h"
+
+namespace lpv {
+
+class VulkanContext;
+
+// What the LPV used this frame (for the stats JSON and the tests).
+struct LpvFrameInfo {
+    LpvPlan plan;
+    uint32_t vplCount = 0;     // RSM texels (VPLs, many of zero flux where the RSM saw nothing)
+    uint32_t surfelCount = 0;  // RSM texels + G-buffer surfels
+    uint64_t memoryBytes = 0;  // volumes, RSMs, VPL and surfel buffers
+};
+
+class LpvGi {
+public:
+    // views: the GpuScene views buffer; lights: the lights buffer.
+    LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, const Config& config, const GpuScene& gpuScene,
+          const RenderTargets& targets, const Buffer& views, const Buffer& lights, const glm::vec3& eye,
+          const glm::vec3& viewDirection);
+    ~LpvGi();
+    LpvGi(const LpvGi&) = delete;
+    LpvGi& operator=(const LpvGi&) = delete;
+
+    // Views the RSMs need, for sizing the views buffer before construction.
+    static uint32_t viewCount(const Scene& scene);
+
+    // CPU work before recording: places the cascades for this camera, appends the RSM views to
+    // `views` and fills frame.rsmViews (without draws).
+    void prepare(const glm::vec3& eye, const glm::vec3& viewDirection, std::vector<gpu::ViewUniforms>& views,
+                 FrameData& frame);
+
+    void recordRsm(VkCommandBuffer cmd, const FrameData& frame);
+    void recordVolumes(VkCommandBuffer cmd, const FrameData& frame);
+    void recordResolve(VkCommandBuffer cmd, const FrameData& frame);
+
+    const LpvFrameInfo& info() const { return info_; }
+    const std::vector<LpvVolume>& volumes() const { return volumes_; }
+    const RsmTargets& rsm() const { return rsm_; }
+    const Buffer& vplBuffer() const { return vpls_; }
+
+private:
+    VulkanContext& ctx_;
+    const Scene& scene_;
+    Config config_;
+    RsmTargets rsm_;
+    uint32_t rsmLayers_ = 0;
+    Buffer vpls_, surfels_;
+    RsmPass rsmPass_;
+    LpvExtractPass extractPass_;
+    std::vector<LpvVolume> volumes_;
+    LpvInjectPass injectPass_;
+    std::vector<LpvInjectPass::Bindings> injectBindings_;
+    LpvPropagatePass propagatePass_;
+    std::vector<LpvPropagatePass::Bindings> propagateBindings_;
+    LpvResolvePass resolvePass_;
+    LpvFrameInfo info_;
+    float pixelAngle_ = 0.0f;
+};
+
+}  // namespace lpv

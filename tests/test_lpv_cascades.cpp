@@ -1,0 +1,133 @@
+// The cascade planner (src/lpv/lpv_cascades.h): nesting, snapping to whole cells, and the auto
+// rule's choices on scenes of known size.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lpv/lpv_cascades.h"
+
+namespace {
+
+lpv::Aabb box(glm::vec3 lo, glm::vec3 hi) {
+    lpv::Aabb b;
+    b.extend(lo);
+    b.extend(hi);
+    return b;
+}
+
+lpv::Config manual(uint32_t cascades, float extent, uint32_t cells = 32) {
+    lpv::Config c;
+    c.lpvMode = "manual";
+    c.lpvCascades = cascades;
+    c.lpvExtent = extent;
+    c.lpvCells = cells;
+    return c;
+}
+
+bool sameGrid(const lpv::GridPlacement& a, const lpv::GridPlacement& b) {
+    return a.origin == b.origin && a.cellSize == b.cellSize && a.size == b.size;
+}
+
+const glm::vec3 kForward{0.0f, 0.0f, -1.0f};
+
+}  // namespace
+
+TEST(LpvCascades, ManualCascadesDoubleAndNest) {
+    lpv::Aabb scene = box(glm::vec3(-50.0f), glm::vec3(50.0f));
+    lpv::LpvPlan plan = lpv::planLpvCascades(manual(3, 8.0f), scene, {1.3f, 2.1f, -0.7f}, kForward);
+    ASSERT_EQ(plan.cascades.size(), 3u);
+    for (size_t i = 0; i < 3; ++i) {
+        const lpv::GridPlacement& p = plan.cascades[i].placement;
+        EXPECT_FLOAT_EQ(p.cellSize * float(p.size), 8.0f * std::exp2(float(i)));
+        EXPECT_EQ(plan.cascades[i].iterations, 8);
+        // Snapped: the origin is a whole number of cells.
+        glm::vec3 inCells = p.origin / p.cellSize;
+        EXPECT_EQ(inCells, glm::round(inCells));
+        if (i == 0) continue;
+        // Nested: the inner cascade lies inside the outer one.
+        const lpv::GridPlacement& inner = plan.cascades[i - 1].placement;
+        glm::vec3 innerMax = inner.origin + inner.cellSize * float(inner.size);
+        glm::vec3 outerMax = p.origin + p.cellSize * float(p.size);
+        EXPECT_TRUE(glm::all(glm::greaterThanEqual(inner.origin, p.origin)));
+        EXPECT_TRUE(glm::all(glm::lessThanEqual(innerMax, outerMax)));
+    }
+}
+
+TEST(LpvCascades, SubCellCameraMoveKeepsEveryCascadeAndOneCellMoveShiftsIt) {
+    lpv::Aabb scene = box(glm::vec3(-50.0f), glm::vec3(50.0f));
+    lpv::Config config = manual(3, 8.0f);
+    const float cell = 8.0f / 32.0f;
+    glm::vec3 eye = glm::vec3(3.0f, 1.0f, -2.0f) * cell + 0.1f * cell;  // just inside a cell
+    lpv::LpvPlan a = lpv::planLpvCascades(config, scene, eye, kForward);
+    lpv::LpvPlan b = lpv::planLpvCascades(config, scene, eye + glm::vec3(0.7f, 0.5f, 0.8f) * cell, kForward);
+    lpv::LpvPlan c = lpv::planLpvCascades(config, scene, eye + glm::vec3(1.0f, 0.0f, 0.0f) * cell, kForward);
+    for (size_t i = 0; i < 3; ++i) EXPECT_TRUE(sameGrid(a.cascades[i].placement, b.cascades[i].placement)) << i;
+    EXPECT_FALSE(sameGrid(a.cascades[0].placement, c.cascades[0].placement));
+    EXPECT_FLOAT_EQ(c.cascades[0].placement.origin.x - a.cascades[0].placement.origin.x, cell);
+}
+
+TEST(LpvCascades, ViewOffsetPushesCascadesAhead) {
+    lpv::Aabb scene = box(glm::vec3(-50.0f), glm::vec3(50.0f));
+    lpv::Config config = manual(2, 8.0f);
+    config.lpvViewOffset = 0.25f;
+    lpv::LpvPlan plan = lpv::planLpvCascades(config, scene, glm::vec3(0.0f), kForward);
+    for (size_t i = 0; i < 2; ++i) {
+        const lpv::GridPlacement& p = plan.cascades[i].placement;
+        glm::vec3 centre = p.origin + 0.5f * p.cellSize * float(p.size);
+        float extent = p.cellSize * float(p.size);
+        EXPECT_NEAR(centre.z, -0.25f * extent, p.cellSize) << i;  // ahead along -Z, to a cell
+    }
+}
+
+TEST(LpvCascades, AutoGivesASmallSceneSeenFromOutsideOneCascadeThatCrossesIt) {
+    // A Cornell-box-sized room (0.55 m) seen from 1 m away.
+    lpv::Aabb room = box(glm::vec3(-0.28f, 0.0f, -0.56f), glm::vec3(0.28f, 0.55f, 0.0f));
+    lpv::Config config;  // auto, 32 cells
+    lpv::LpvPlan plan = lpv::planLpvCascades(config, room, {0.0f, 0.27f, 1.0f}, kForward);
+    ASSERT_EQ(plan.cascades.size(), 1u);
+    EXPECT_TRUE(plan.sceneCentred);
+    const lpv::GridPlacement& p = plan.cascades[0].placement;
+    // Covers the room, with the room's largest edge (0.56 m) in about N - 2 cells.
+    EXPECT_TRUE(glm::all(glm::lessThanEqual(p.origin, room.min)));
+    EXPECT_TRUE(glm::all(glm::greaterThanEqual(p.origin + p.cellSize * 32.0f, room.max)));
+    EXPECT_NEAR(p.cellSize, 0.56f / 30.0f, 1e-4f);
+    // Iterations: the room's largest edge in cells, so light crosses it once.
+    EXPECT_EQ(plan.cascades[0].iterations, int(std::ceil(0.56f / p.cellSize - 1e-3f)));
+}
+
+TEST(LpvCascades, AutoAddsCascadesForALargeSceneSeenFromInside) {
+    lpv::Aabb town = box(glm::vec3(-200.0f, 0.0f, -200.0f), glm::vec3(200.0f, 30.0f, 200.0f));
+    glm::vec3 eye(10.0f, 2.0f, 5.0f);
+    lpv::Config config;
+    lpv::LpvPlan plan = lpv::planLpvCascades(config, town, eye, kForward);
+    ASSERT_GT(plan.cascades.size(), 1u);
+    EXPECT_LE(plan.cascades.size(), size_t(lpv::kMaxLpvCascades));
+    EXPECT_FALSE(plan.sceneCentred);
+    // The innermost holds what is around the camera: twice the distance to the scene centre.
+    const lpv::GridPlacement& inner = plan.cascades.front().placement;
+    EXPECT_GE(inner.cellSize * 32.0f, 2.0f * glm::length(eye - town.center()) - 1e-3f);
+    // The outermost covers every corner of the scene.
+    const lpv::GridPlacement& outer = plan.cascades.back().placement;
+    EXPECT_TRUE(glm::all(glm::lessThanEqual(outer.origin, town.min)));
+    EXPECT_TRUE(glm::all(glm::greaterThanEqual(outer.origin + outer.cellSize * 32.0f, town.max)));
+    for (const lpv::LpvCascade& c : plan.cascades) {
+        EXPECT_GE(c.iterations, 1);
+        EXPECT_LE(c.iterations, 32);
+    }
+}
+
+TEST(LpvCascades, AutoIterationsFollowTheCellCount) {
+    lpv::Aabb room = box(glm::vec3(0.0f), glm::vec3(4.0f, 3.0f, 4.0f));
+    lpv::Config coarse, fine;
+    coarse.lpvCells = 16;
+    fine.lpvCells = 64;
+    int coarseSteps = lpv::planLpvCascades(coarse, room, {2.0f, 1.5f, 12.0f}, kForward).cascades[0].iterations;
+    int fineSteps = lpv::planLpvCascades(fine, room, {2.0f, 1.5f, 12.0f}, kForward).cascades[0].iterations;
+    EXPECT_EQ(coarseSteps, 14);  // 4 m in cells of 4 * 16/14 / 16 m
+    EXPECT_EQ(fineSteps, 62);
+}
+
+TEST(LpvCascades, EmptySceneIsAnInputError) {
+    lpv::Config config;
+    EXPECT_THROW(lpv::planLpvCascades(config, lpv::Aabb{}, glm::vec3(0.0f), kForward), lpv::InputError);
+}
