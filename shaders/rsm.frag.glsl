@@ -44,7 +44,9 @@ void main() {
         radiometric = light.colorIntensity.rgb * layer.texelMeasure;
         texelArea = layer.texelMeasure;
     } else {
-        vec3 d = inWorldPosition - light.positionRange.xyz;
+        // From the RSM's (snapped) eye, not the exact light position: the VPL set must not
+        // change while the snapped eye stays put.
+        vec3 d = inWorldPosition - views[draw.viewIndex].cameraPosition.xyz;
         float distanceSquared = max(dot(d, d), 1e-8);
         vec3 fromLight = d * inversesqrt(distanceSquared);
         toLight = -fromLight;

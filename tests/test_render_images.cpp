@@ -89,6 +89,14 @@ TEST(RenderImages, CornellBoxDepthMatchesGolden) {
 }
 TEST(RenderImages, CourtyardMatchesGolden) { expectGolden("courtyard.gltf", "courtyard"); }
 TEST(RenderImages, TexturedMaskMatchesGolden) { expectGolden("textured_mask.gltf", "textured_mask"); }
+// Three camera-centred cascades pushed ahead, so that both inner borders cross the ground.
+TEST(RenderImages, CourtyardCascadesMatchGolden) {
+    expectGolden("courtyard.gltf", "courtyard_cascades",
+                 {"lpv.mode=manual", "lpv.cascades=3", "lpv.extent=10", "lpv.view_offset=0.3"});
+}
+TEST(RenderImages, CornellBoxWithoutGiMatchesGolden) {
+    expectGolden("cornell_box.gltf", "cornell_box_direct", {"gi.method=none"});
+}
 
 // ---- the Cornell box (scripts/gen_scenes.py: red wall at x = -0.275, green wall at x = 0.278,
 // floor y = 0, ceiling y = 0.5488, spot light at (0, 0.5388, -0.2796) pointing straight down)

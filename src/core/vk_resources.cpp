@@ -204,6 +204,22 @@ std::vector<uint8_t> readbackImage(VulkanContext& ctx, const Image& image, uint3
     return result;
 }
 
+std::vector<uint8_t> readbackBuffer(VulkanContext& ctx, const Buffer& buffer) {
+    Buffer staging = createBuffer(ctx, buffer.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                      VK_ACCESS_2_TRANSFER_READ_BIT);
+        VkBufferCopy region{0, 0, buffer.size};
+        vkCmdCopyBuffer(cmd, buffer.buffer, staging.buffer, 1, &region);
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                      VK_ACCESS_2_HOST_READ_BIT);
+    });
+    std::vector<uint8_t> result(buffer.size);
+    std::memcpy(result.data(), staging.mapped, buffer.size);
+    destroyBuffer(ctx, staging);
+    return result;
+}
+
 VkSampler createClampSampler(VulkanContext& ctx, bool compare, VkFilter filter) {
     VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
                              .magFilter = compare ? VK_FILTER_LINEAR : filter,

@@ -66,6 +66,8 @@ void uploadTextureWithMips(VulkanContext& ctx, Image& image, const uint8_t* rgba
 // Copies a 2-D colour or depth image (layer 0, mip 0) into host memory; returns the raw texels.
 // The image must be in TRANSFER_SRC_OPTIMAL layout.
 std::vector<uint8_t> readbackImage(VulkanContext& ctx, const Image& image, uint32_t bytesPerTexel);
+// The whole buffer's bytes (waits for earlier work on the queue).
+std::vector<uint8_t> readbackBuffer(VulkanContext& ctx, const Buffer& buffer);
 
 uint32_t mipCountFor(uint32_t width, uint32_t height);
 

@@ -16,7 +16,7 @@ namespace {
 constexpr VkBufferUsageFlags kUsage =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
-// Earlier queue work is done with the buffers before a transfer, and the transfer is visible to
+// Earlier queue work is done with the buffers before an upload, and the upload is visible to
 // everything after it (the next submission included).
 void beforeTransfer(VkCommandBuffer cmd) {
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
@@ -25,8 +25,7 @@ void beforeTransfer(VkCommandBuffer cmd) {
 
 void afterTransfer(VkCommandBuffer cmd) {
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT | VK_PIPELINE_STAGE_2_HOST_BIT,
-                  VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT | VK_ACCESS_2_HOST_READ_BIT);
+                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
 }
 
 void upload(VulkanContext& ctx, const std::vector<std::pair<const Buffer*, std::vector<glm::vec4>>>& items) {
@@ -49,22 +48,12 @@ void upload(VulkanContext& ctx, const std::vector<std::pair<const Buffer*, std::
 }
 
 std::vector<std::vector<glm::vec4>> readback(VulkanContext& ctx, const std::vector<const Buffer*>& buffers) {
-    std::vector<Buffer> staging;
-    for (const Buffer* b : buffers) staging.push_back(createBuffer(ctx, b->size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true));
-    ctx.submitAndWait([&](VkCommandBuffer cmd) {
-        beforeTransfer(cmd);
-        for (size_t i = 0; i < buffers.size(); ++i) {
-            VkBufferCopy region{0, 0, buffers[i]->size};
-            vkCmdCopyBuffer(cmd, buffers[i]->buffer, staging[i].buffer, 1, &region);
-        }
-        afterTransfer(cmd);
-    });
     std::vector<std::vector<glm::vec4>> result;
-    for (size_t i = 0; i < buffers.size(); ++i) {
-        std::vector<glm::vec4> data(buffers[i]->size / sizeof(glm::vec4));
-        std::memcpy(data.data(), staging[i].mapped, buffers[i]->size);
+    for (const Buffer* b : buffers) {
+        std::vector<uint8_t> bytes = readbackBuffer(ctx, *b);
+        std::vector<glm::vec4> data(bytes.size() / sizeof(glm::vec4));
+        std::memcpy(data.data(), bytes.data(), bytes.size());
         result.push_back(std::move(data));
-        destroyBuffer(ctx, staging[i]);
     }
     return result;
 }

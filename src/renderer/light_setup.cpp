@@ -57,6 +57,14 @@ SpotView spotView(const Light& light, const Aabb& bounds, const glm::vec3& eye) 
 
 }  // namespace
 
+float spotRsmSnapStep(const Light& light, const Aabb& bounds, uint32_t resolution) {
+    // The reference distance is half the scene's diagonal, not the light's own distance: the grid
+    // must not move with the light.
+    float tanHalf = std::tan(0.5f * spotView(light, bounds, light.position).fov);
+    float reference = std::max(0.5f * glm::length(bounds.extent()), 1e-2f);
+    return 2.0f * tanHalf * reference / float(resolution);
+}
+
 uint32_t countRsmLayers(const Scene& scene) {
     uint32_t layers = 0;
     for (const Light& l : scene.lights) layers += l.type == LightType::Point ? 0 : 1;
@@ -78,13 +86,13 @@ RsmSetup buildRsmSetup(const Scene& scene, uint32_t resolution, uint32_t firstVi
             eye = v.eye;
             layer.texelMeasure = v.texel * v.texel;
         } else {
-            // The RSM eye is snapped to a light-aligned grid whose step is one RSM texel's
-            // footprint at the scene centre's distance: moving the light by less than that leaves
-            // the VPL set unchanged (TECHNIQUES 3). The direct light keeps the exact position.
+            // The RSM eye is snapped to a light-aligned grid whose step is about one RSM texel's
+            // footprint in the scene: moving the light within a grid cell leaves the VPL set
+            // unchanged (TECHNIQUES 3). The direct light keeps the exact position; rsm.frag
+            // computes the VPLs' flux from the snapped one.
             SpotView exact = spotView(light, scene.bounds, light.position);
             float tanHalf = std::tan(0.5f * exact.fov);
-            float reference = std::max(glm::length(scene.bounds.center() - light.position), 1e-2f);
-            float step = 2.0f * tanHalf * reference / float(resolution);
+            float step = spotRsmSnapStep(light, scene.bounds, resolution);
             glm::mat3 lightFromWorld(exact.viewFromWorld);
             glm::vec3 inLight = lightFromWorld * light.position;
             eye = glm::transpose(lightFromWorld) * (glm::floor(inLight / step) * step);

@@ -32,6 +32,11 @@ uint32_t countRsmLayers(const Scene& scene);
 
 RsmSetup buildRsmSetup(const Scene& scene, uint32_t resolution, uint32_t firstViewIndex);
 
+// A spot light's RSM eye snaps to a grid aligned with the light's view axes, of this step: one RSM
+// texel's footprint at half the scene's diagonal. Moves within one grid cell leave the RSM (and so
+// the VPL set) unchanged.
+float spotRsmSnapStep(const Light& light, const Aabb& sceneBounds, uint32_t resolution);
+
 // Counts the shadow layers and cubes the scene's lights need (to size the render targets).
 void countShadowMaps(const Scene& scene, uint32_t& shadowLayers, uint32_t& pointLights);
 

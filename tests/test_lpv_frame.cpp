@@ -1,0 +1,217 @@
+// The LPV inside the frame (src/renderer/lpv_gi.h): colour bleeding in the Cornell box that goes
+// away with the LPV off, the direct/indirect split of the output, bit-identical volumes under
+// sub-cell camera moves, an identical VPL set under sub-texel light moves, multiple bounces, and
+// seamless cascade blending in the courtyard. Validation layer on throughout.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+
+#include "config/config.h"
+#include "core/vk_context.h"
+#include "lpv/lpv_volume.h"
+#include "render_test_util.h"
+#include "renderer/light_setup.h"
+#include "renderer/renderer.h"
+#include "scene/gltf_loader.h"
+#include "scene/scene_defaults.h"
+
+namespace lpv::test {
+namespace {
+
+constexpr uint32_t kWidth = 160, kHeight = 120;
+
+std::string scenePath(const std::string& file) { return std::string(LPV_SCENES_DIR) + "/" + file; }
+
+Config configWith(const std::vector<std::string>& overrides) {
+    Config config;
+    applyOverride(config, "render.width=" + std::to_string(kWidth));
+    applyOverride(config, "render.height=" + std::to_string(kHeight));
+    applyOverride(config, "shadow.resolution=512");
+    for (const std::string& o : overrides) applyOverride(config, o);
+    validateConfig(config);
+    return config;
+}
+
+Scene loadScene(const std::string& file, const Config& config) {
+    Scene scene = loadGltfScene(scenePath(file));
+    addDefaultCameraAndLights(scene, config, float(config.width) / float(config.height));
+    return scene;
+}
+
+// What these tests read from one rendered frame: every cascade's accumulated SH and the VPLs.
+struct LpvSnapshot {
+    std::vector<std::vector<uint8_t>> accumulated;  // per cascade, raw float32 bytes
+    std::vector<uint8_t> vpls;
+    HostImage indirect;
+    HostImage normal;
+};
+
+class LpvFrame : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        ContextOptions options;
+        options.validation = true;
+        options.device = "llvmpipe";
+        ctx_ = std::make_unique<VulkanContext>(options);
+    }
+    static void TearDownTestSuite() { ctx_.reset(); }
+    void TearDown() override { EXPECT_EQ(ctx_->validationMessageCount(), 0u); }
+
+    static LpvSnapshot render(const Scene& scene, const Config& config) {
+        Renderer renderer(*ctx_, scene, config);
+        renderer.renderFrame(true);
+        LpvSnapshot snapshot;
+        EXPECT_NE(renderer.lpv(), nullptr);
+        if (!renderer.lpv()) return snapshot;
+        for (const LpvVolume& v : renderer.lpv()->volumes()) snapshot.accumulated.push_back(readbackBuffer(*ctx_, v.accumulated));
+        snapshot.vpls = readbackBuffer(*ctx_, renderer.lpv()->vplBuffer());
+        snapshot.indirect = renderer.readback("indirect");
+        snapshot.normal = renderer.readback("normal");
+        return snapshot;
+    }
+
+    static std::unique_ptr<VulkanContext> ctx_;
+};
+std::unique_ptr<VulkanContext> LpvFrame::ctx_;
+
+glm::vec3 sumRgb(const HostImage& image) {
+    glm::dvec3 sum(0.0);
+    for (size_t i = 0; i < image.pixels.size(); i += 3) sum += glm::dvec3(image.pixels[i], image.pixels[i + 1], image.pixels[i + 2]);
+    return glm::vec3(sum);
+}
+
+}  // namespace
+
+// ---- colour bleeding and the direct / indirect split
+
+TEST(LpvCornellBox, BleedsWallColoursOntoTheFloorAndVanishesWhenOff) {
+    const std::vector<std::string> base = {"render.frames=1"};
+    RenderedFrame on = renderSceneForTest(scenePath("cornell_box.gltf"), kWidth, kHeight, base);
+    std::vector<std::string> offSettings = base;
+    offSettings.push_back("gi.method=none");
+    RenderedFrame off = renderSceneForTest(scenePath("cornell_box.gltf"), kWidth, kHeight, offSettings);
+    EXPECT_EQ(on.validationMessages, 0u);
+    EXPECT_EQ(off.validationMessages, 0u);
+
+    // Floor points 5 cm from the red (x = -0.2745) and green (x = 0.278) walls, in front of the boxes.
+    const glm::vec3 nearRed{-0.22f, 0.0f, -0.12f}, nearGreen{0.23f, 0.0f, -0.12f};
+    ASSERT_TRUE(showsSurface(on, nearRed, {0, 1, 0}));
+    ASSERT_TRUE(showsSurface(on, nearGreen, {0, 1, 0}));
+    glm::vec3 red = meanRgb(on.indirect, projectWorldPoint(on, nearRed).pixel, 2);
+    glm::vec3 green = meanRgb(on.indirect, projectWorldPoint(on, nearGreen).pixel, 2);
+    // The floor is white and the light warm (1, 0.85, 0.7): red dominates near the red wall
+    // anyway, so compare the two sides' colour ratios rather than absolute channels.
+    EXPECT_GT(red.g, 0.0f);
+    EXPECT_GT(green.g, 0.0f);
+    float redSide = red.r / red.g, greenSide = green.r / green.g;
+    EXPECT_GT(redSide, 1.3f * greenSide) << "red/green near the red wall " << redSide << ", near the green wall " << greenSide;
+    EXPECT_GT(green.g / green.b, 1.1f * (red.g / red.b));
+
+    // Off: no indirect light at all, and the frame equals the LPV frame's direct part.
+    glm::vec3 offIndirect = sumRgb(off.indirect);
+    EXPECT_EQ(offIndirect, glm::vec3(0.0f));
+    glm::vec3 onDirect = sumRgb(on.direct), offHdr = sumRgb(off.hdr);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(onDirect[c], offHdr[c], 2e-3f * offHdr[c]) << c;
+    // And the LPV adds a real amount of light: a closed box's indirect light is a sizeable part.
+    glm::vec3 onIndirect = sumRgb(on.indirect);
+    EXPECT_GT(onIndirect.r + onIndirect.g + onIndirect.b, 0.1f * (offHdr.r + offHdr.g + offHdr.b));
+}
+
+TEST_F(LpvFrame, MultipleBouncesAddLightButLessThanTheFirstBounce) {
+    Config single = configWith({"lpv.multiple_bounces=false"});
+    Config multiple = configWith({"lpv.multiple_bounces=true"});
+    Scene scene = loadScene("cornell_box.gltf", single);
+    glm::vec3 one = sumRgb(render(scene, single).indirect), many = sumRgb(render(scene, multiple).indirect);
+    float ratio = (many.r + many.g + many.b) / (one.r + one.g + one.b);
+    // In a closed room all bounces carry up to about twice the first; the re-emitted part cannot
+    // exceed the first bounce itself (albedo < 1), and must be visible.
+    EXPECT_GT(ratio, 1.05f);
+    EXPECT_LT(ratio, 2.0f);
+    RecordProperty("multiple_bounce_ratio", std::to_string(ratio));
+}
+
+// ---- stability
+
+TEST_F(LpvFrame, SubCellCameraMoveLeavesEveryCascadeBitIdentical) {
+    // Manual cascades around the camera; G-buffer occlusion off: the G-buffer surfels come from
+    // the camera's pixels, so they (rightly) change with any camera move (docs/LPV.md).
+    // The cascades are pushed half an extent ahead so that the innermost holds the box.
+    Config config = configWith({"lpv.mode=manual", "lpv.cascades=3", "lpv.extent=1.28", "lpv.view_offset=0.5",
+                                "lpv.iterations=6", "lpv.gbuffer_occlusion=false"});
+    Scene a = loadScene("cornell_box.gltf", config);
+    const float cell = 1.28f / 32.0f;
+    glm::vec3 eye(a.cameras[0].worldFromView[3]);
+    ASSERT_EQ(glm::vec3(a.cameras[0].worldFromView[2]), glm::vec3(0, 0, 1));  // looks down -Z
+    // Each cascade's centre is the eye moved a whole number of its cells along -Z. Stay inside the
+    // eye's innermost cell (then also inside its coarser cells, which are unions of fine cells).
+    glm::vec3 inCell = eye / cell - glm::floor(eye / cell);
+    glm::vec3 move = (1.0f - inCell) * 0.6f * cell;
+    Scene b = a, c = a;
+    b.cameras[0].worldFromView[3] += glm::vec4(move, 0.0f);
+    c.cameras[0].worldFromView[3] += glm::vec4(cell * 1.5f, 0.0f, 0.0f, 0.0f);
+
+    LpvSnapshot sa = render(a, config), sb = render(b, config), sc = render(c, config);
+    ASSERT_EQ(sa.accumulated.size(), 3u);
+    for (size_t i = 0; i < 3; ++i) EXPECT_TRUE(sa.accumulated[i] == sb.accumulated[i]) << "cascade " << i;
+    // Moving by more than a cell shifts the innermost cascade: the test can see a change.
+    EXPECT_FALSE(sa.accumulated[0] == sc.accumulated[0]);
+    EXPECT_GT(sumRgb(sa.indirect).g, 0.0f);  // the innermost cascade really holds light
+}
+
+TEST_F(LpvFrame, SubTexelLightMoveLeavesTheVplSetIdentical) {
+    Config config = configWith({});
+    Scene a = loadScene("cornell_box.gltf", config);
+    ASSERT_EQ(a.lights[0].type, LightType::Spot);
+    const float step = spotRsmSnapStep(a.lights[0], a.bounds, config.lpvRsmResolution);
+    // The snapped RSM eye sits on the grid; two light positions inside the same grid cell.
+    RsmSetup setup = buildRsmSetup(a, config.lpvRsmResolution, 0);
+    glm::vec3 snapped(setup.views[0].cameraPosition);
+    glm::mat3 worldFromLight = glm::transpose(glm::mat3(setup.views[0].viewFromWorld));
+    Scene b = a, c = a, far = a;
+    b.lights[0].position = snapped + worldFromLight * (glm::vec3(0.2f, 0.7f, 0.4f) * step);
+    c.lights[0].position = snapped + worldFromLight * (glm::vec3(0.9f, 0.1f, 0.6f) * step);
+    far.lights[0].position = snapped + worldFromLight * (glm::vec3(3.5f, 0.5f, 0.5f) * step);
+    ASSERT_LT(glm::length(b.lights[0].position - c.lights[0].position), step * 1.5f);
+
+    LpvSnapshot sb = render(b, config), sc = render(c, config), sfar = render(far, config);
+    EXPECT_TRUE(sb.vpls == sc.vpls);
+    EXPECT_TRUE(sb.accumulated == sc.accumulated);
+    EXPECT_FALSE(sb.vpls == sfar.vpls);
+}
+
+// ---- cascades
+
+TEST_F(LpvFrame, CascadeBordersBlendWithoutSeams) {
+    // Three manual cascades pushed ahead of the courtyard camera so that both inner borders cross
+    // the visible ground. Along the ground, the indirect light changes smoothly when blended;
+    // with the blend band off, the borders show as jumps.
+    auto maxJump = [&](float blend) {
+        Config config = configWith({"lpv.mode=manual", "lpv.cascades=3", "lpv.extent=10", "lpv.view_offset=0.3",
+                                    "lpv.blend=" + std::to_string(blend)});
+        Scene scene = loadScene("courtyard.gltf", config);
+        LpvSnapshot frame = render(scene, config);
+        const HostImage& indirect = frame.indirect;
+        auto onGround = [&](size_t pixel) { return frame.normal.pixels[pixel * 3 + 1] > 0.999f; };
+        // Largest relative step between horizontal neighbours that both see the (flat) ground.
+        float worst = 0.0f;
+        for (uint32_t y = kHeight / 2; y < kHeight; y += 2) {
+            for (uint32_t x = 1; x < kWidth; ++x) {
+                size_t pixel = size_t(y) * kWidth + x;
+                if (!onGround(pixel) || !onGround(pixel - 1)) continue;
+                const float* p = &indirect.pixels[pixel * 3];
+                const float* q = p - 3;
+                float a = p[0] + p[1] + p[2], b = q[0] + q[1] + q[2];
+                if (a > 0.0f && b > 0.0f) worst = std::max(worst, std::abs(a - b) / std::max(a, b));
+            }
+        }
+        return worst;
+    };
+    float blended = maxJump(0.25f), cut = maxJump(0.0f);
+    RecordProperty("max_jump_blended", std::to_string(blended));
+    RecordProperty("max_jump_cut", std::to_string(cut));
+    EXPECT_LT(blended, 0.5f * cut) << "blended " << blended << ", cut " << cut;
+}
+
+}  // namespace lpv::test
