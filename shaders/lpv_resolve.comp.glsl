@@ -69,8 +69,10 @@ void main() {
         // Trilinear filtering is exact between the outermost cell centres, [0.5, n - 0.5].
         vec3 inside = min(u - 0.5, n - 0.5 - u);
         float margin = min(inside.x, min(inside.y, inside.z));
-        if (margin < 0.0) continue;
+        // An outermost cascade that holds the whole scene serves every point in its box, the
+        // outer half cell included (the lookup clamps to the edge cells there).
         bool keep = i == params.cascadeCount - 1 && params.fadeOutermost == 0u;
+        if (margin < (keep ? -0.5 : 0.0)) continue;
         float weight = keep || params.blendBand <= 0.0 ? 1.0 : clamp(margin / params.blendBand, 0.0, 1.0);
         irradiance += remaining * weight * cascadeIrradiance(i, u, normal, cascade.cellSize);
         remaining *= 1.0 - weight;

@@ -14,6 +14,7 @@ layout(set = 0, binding = 4) uniform sampler2D diffuseLight;
 layout(set = 0, binding = 5) uniform sampler2D specularLight;
 layout(set = 0, binding = 6, std430) readonly buffer Stats { LuminanceStats stats; };
 layout(set = 0, binding = 7, rgba8) uniform writeonly image2D displayImage;
+layout(set = 0, binding = 8) uniform sampler2D indirectLight;
 
 layout(push_constant) uniform Push { TonemapParams params; };
 
@@ -34,6 +35,7 @@ void main() {
     } else {
         vec3 hdr = view == DEBUG_VIEW_DIFFUSE_LIGHT    ? texelFetch(diffuseLight, p, 0).rgb
                    : view == DEBUG_VIEW_SPECULAR_LIGHT ? texelFetch(specularLight, p, 0).rgb
+                   : view == DEBUG_VIEW_INDIRECT_LIGHT ? texelFetch(indirectLight, p, 0).rgb
                                                        : texelFetch(hdrRadiance, p, 0).rgb;
         display = tonemap(hdr, params.op, stats.exposureScale, params.whitePoint, params.saturation);
     }

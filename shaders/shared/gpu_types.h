@@ -139,6 +139,13 @@ struct TonemapParams {
 #define DEBUG_VIEW_DEPTH 3u
 #define DEBUG_VIEW_DIFFUSE_LIGHT 4u
 #define DEBUG_VIEW_SPECULAR_LIGHT 5u
+#define DEBUG_VIEW_INDIRECT_LIGHT 6u  // the GI light buffer (irradiance / pi), tone-mapped
+// LPV views, drawn by lpv_debug.comp over the tone-mapped output (lpv_types.h)
+#define DEBUG_VIEW_RSM_FLUX 7u
+#define DEBUG_VIEW_RSM_NORMAL 8u
+#define DEBUG_VIEW_RSM_POSITION 9u
+#define DEBUG_VIEW_LPV_SLICE 10u
+#define DEBUG_VIEW_GEOMETRY_SLICE 11u
 
 // Result of the luminance reduction (written by exposure.comp, read by tonemap.frag).
 struct LuminanceStats {

@@ -107,6 +107,18 @@ struct LpvResolveParams {
     uint fadeOutermost;       // 0 when the outermost cascade holds the whole scene
 };
 
+// LPV debug views (lpv_debug.comp): RSM layer 0, or a z slice of one cascade.
+struct LpvDebugParams {
+    vec3 boundsMin;     // scene bounds, for the RSM position view
+    uint view;          // DEBUG_VIEW_RSM_* / DEBUG_VIEW_LPV_SLICE / DEBUG_VIEW_GEOMETRY_SLICE
+    vec3 boundsMax;
+    uint width;         // output size
+    uint height;
+    int gridSize;
+    int slice;          // z index of the slice
+    uint coefficient;   // SH coefficient shown by the LPV slice (0..3, sh.h order)
+};
+
 #ifdef __cplusplus
 }  // namespace gpu
 #endif

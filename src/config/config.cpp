@@ -45,7 +45,8 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "render.frustum_culling", .member = &Config::frustumCulling},
         {.name = "render.debug_view",
          .member = &Config::debugView,
-         .allowed = {"final", "albedo", "normal", "depth", "diffuse_light", "specular_light"}},
+         .allowed = {"final", "albedo", "normal", "depth", "diffuse_light", "specular_light", "indirect_light", "rsm_flux",
+                     "rsm_normal", "rsm_position", "lpv_slice", "geometry_slice"}},
         {.name = "camera.fit_fov_deg", .member = &Config::fitFovDeg, .minValue = 1, .maxValue = 170},
         {.name = "sun.elevation_deg", .member = &Config::sunElevationDeg, .minValue = -90, .maxValue = 90},
         {.name = "sun.azimuth_deg", .member = &Config::sunAzimuthDeg, .minValue = -360, .maxValue = 360},
@@ -436,6 +437,11 @@ void validateConfig(const Config& config) {
         assignValue(scratch, key, valueToJson(config, key));
     }
     // Cross-key rules go here.
+    const bool lpvView = config.debugView.rfind("rsm_", 0) == 0 || config.debugView == "lpv_slice" ||
+                         config.debugView == "geometry_slice";
+    if (lpvView && config.giMethod != "lpv") {
+        throw InputError("render.debug_view = " + config.debugView + " needs gi.method = lpv (it is " + config.giMethod + ")");
+    }
     if (config.lpvDebugCascade >= config.lpvCascades && config.lpvMode == "manual") {
         throw InputError("lpv.debug_cascade = " + std::to_string(config.lpvDebugCascade) + " is not below lpv.cascades = " +
                          std::to_string(config.lpvCascades));

@@ -22,7 +22,9 @@ struct Config {
     uint32_t warmup = 0;         // render.warmup  [0, 100000] frames rendered before counting
     int32_t cameraIndex = 0;     // render.camera  [0, 1023] which glTF camera
     bool frustumCulling = true;  // render.frustum_culling
-    std::string debugView = "final";  // render.debug_view: final, albedo, normal, depth, diffuse_light, specular_light
+    // render.debug_view: final, albedo, normal, depth, diffuse_light, specular_light, indirect_light;
+    // with the LPV: rsm_flux, rsm_normal, rsm_position, lpv_slice, geometry_slice (docs/LPV.md)
+    std::string debugView = "final";
 
     // camera.* (used when the scene has no camera)
     float fitFovDeg = 50.0f;  // camera.fit_fov_deg [1, 170] vertical fov of the fitted camera

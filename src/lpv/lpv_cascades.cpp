@@ -49,8 +49,10 @@ LpvPlan planLpvCascades(const Config& config, const Aabb& bounds, const glm::vec
     float cover = largestEdge * float(cells) / float(cells - 2);
     float innermost = 2.0f * glm::length(eye - bounds.center());
     if (innermost >= cover) {
+        // Fixed to the scene, so no snapping: the camera does not move it.
         plan.sceneCentred = true;
-        plan.cascades.push_back({snappedPlacement(bounds.center(), cover / float(cells), cells), 0});
+        float cell = cover / float(cells);
+        plan.cascades.push_back({GridPlacement{.origin = bounds.center() - 0.5f * cover, .cellSize = cell, .size = cells}, 0});
     } else {
         // The outermost cascade is camera-centred and needs half an edge of at least the farthest
         // corner, plus a cell of margin.

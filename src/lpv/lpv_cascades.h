@@ -2,16 +2,17 @@
 // docs/LPV.md). Pure CPU: the renderer plans once per frame from the config, the scene bounds and
 // the camera; tests check nesting, snapping and the auto rule without a GPU.
 //
-// Placement rule (both modes): cascade i has extent E_i = E_0 * 2^i and cell s_i = E_i / N. Its
-// centre is the camera (pushed ahead by view_offset * E_i along the view), snapped to whole cells
-// of s_i, so a camera move of less than one cell changes nothing.
+// Placement rule for camera-centred cascades (both modes): cascade i has extent E_i = E_0 * 2^i and
+// cell s_i = E_i / N. Its centre is the camera (pushed ahead by view_offset * E_i along the view),
+// snapped to whole cells of s_i, so a camera move of less than one cell changes nothing.
 //
 // Auto rule ("model no more than the scene needs"):
 // - D = the largest edge of the scene bounds; one cascade must cover D plus one cell of margin on
 //   each side: cover = D * N / (N - 2).
 // - E_0 = 2 * (distance from the camera to the bounds centre): what the camera looks at from
 //   where it stands fits in the innermost cascade.
-// - If E_0 >= cover, one cascade of extent `cover` centred on the scene (snapped) is enough.
+// - If E_0 >= cover, one cascade of extent `cover` centred on the scene is enough (not snapped:
+//   it does not follow the camera).
 // - Else cascades are added (E doubling) until the outermost, camera-centred, covers every corner
 //   of the bounds; at most 6 (then E_0 grows so that 6 cascades cover the scene).
 // - Iterations of cascade i: the largest edge of (bounds inside cascade i), in cells of cascade i,

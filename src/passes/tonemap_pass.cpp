@@ -29,7 +29,8 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
                                              {4, sampled, comp},
                                              {5, sampled, comp},
                                              {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, comp},
-                                             {7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp}});
+                                             {7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp},
+                                             {8, sampled, comp}});
     tonemapSet = allocateSet(ctx, pool, tonemapSetLayout);
     writeImageDescriptor(ctx, tonemapSet, 0, sampled, t.hdr.view, t.pointSampler, read);
     writeImageDescriptor(ctx, tonemapSet, 1, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
@@ -40,6 +41,7 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
     writeBufferDescriptor(ctx, tonemapSet, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, stats.buffer);
     writeImageDescriptor(ctx, tonemapSet, 7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, t.display.view, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
+    writeImageDescriptor(ctx, tonemapSet, 8, sampled, t.indirectLight.view, t.pointSampler, VK_IMAGE_LAYOUT_GENERAL);
     tonemapLayout = createPipelineLayout(ctx, {tonemapSetLayout}, sizeof(gpu::TonemapParams), comp);
     tonemapPipeline = createComputePipeline(ctx, "tonemap.comp", tonemapLayout);
 }

@@ -1,5 +1,6 @@
 #include "renderer/lpv_gi.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -38,6 +39,7 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
         propagateBindings_.push_back(propagatePass_.bind(ctx, volumes_.back()));
     }
     resolvePass_.create(ctx, pool, targets, views, volumes_);
+    debugPass_.create(ctx, pool, rsm_, volumes_[std::min<size_t>(config.lpvDebugCascade, volumes_.size() - 1)], targets);
     pixelAngle_ = 0.0f;
 
     info_.memoryBytes = rsm_.bytes() + vpls_.size + surfels_.size;
@@ -45,6 +47,7 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
 }
 
 LpvGi::~LpvGi() {
+    debugPass_.destroy(ctx_);
     resolvePass_.destroy(ctx_);
     propagatePass_.destroy(ctx_);
     injectPass_.destroy(ctx_);
@@ -119,6 +122,24 @@ void LpvGi::recordVolumes(VkCommandBuffer cmd, const FrameData& frame) {
 
 void LpvGi::recordResolve(VkCommandBuffer cmd, const FrameData& frame) {
     resolvePass_.record(cmd, *frame.targets, *frame.timer);
+}
+
+}  // namespace lpv
+
+namespace lpv {
+
+void LpvGi::recordDebugView(VkCommandBuffer cmd, const FrameData& frame, uint32_t debugView) {
+    if (debugView < DEBUG_VIEW_RSM_FLUX) return;
+    gpu::LpvDebugParams params{};
+    params.boundsMin = scene_.bounds.min;
+    params.boundsMax = scene_.bounds.max;
+    params.view = debugView;
+    params.width = frame.targets->width;
+    params.height = frame.targets->height;
+    params.gridSize = int(config_.lpvCells);
+    params.slice = std::min(int(config_.lpvDebugSlice * float(config_.lpvCells)), int(config_.lpvCells) - 1);
+    params.coefficient = config_.lpvDebugCoefficient;
+    debugPass_.record(cmd, params);
 }
 
 }  // namespace lpv

@@ -4,7 +4,8 @@
 //   recordRsm (after the shadow maps): rsm
 //   recordVolumes (after the G-buffer): lpv_inject (VPLs into every cascade), lpv_geometry (RSM
 //     and G-buffer surfels into every geometry volume), lpv_propagate_c<i> (per cascade)
-//   recordResolve (after the light pre-pass): lpv_resolve, into RenderTargets::indirectLight.
+//   recordResolve (after the light pre-pass): lpv_resolve, into RenderTargets::indirectLight
+//   recordDebugView (after the tone map): the LPV debug views, when one is selected.
 #pragma once
 
 #include <memory>
@@ -13,6 +14,7 @@
 #include "config/config.h"
 #include "lpv/lpv_cascades.h"
 #include "lpv/lpv_volume.h"
+#include "passes/lpv_debug_pass.h"
 #include "passes/lpv_extract_pass.h"
 #include "passes/lpv_inject_pass.h"
 #include "passes/lpv_propagate_pass.h"
@@ -53,6 +55,8 @@ public:
     void recordRsm(VkCommandBuffer cmd, const FrameData& frame);
     void recordVolumes(VkCommandBuffer cmd, const FrameData& frame);
     void recordResolve(VkCommandBuffer cmd, const FrameData& frame);
+    // Draws the LPV debug views (DEBUG_VIEW_RSM_* and the slices) over the output; others: nothing.
+    void recordDebugView(VkCommandBuffer cmd, const FrameData& frame, uint32_t debugView);
 
     const LpvFrameInfo& info() const { return info_; }
     const std::vector<LpvVolume>& volumes() const { return volumes_; }
@@ -74,6 +78,7 @@ private:
     LpvPropagatePass propagatePass_;
     std::vector<LpvPropagatePass::Bindings> propagateBindings_;
     LpvResolvePass resolvePass_;
+    LpvDebugPass debugPass_;
     LpvFrameInfo info_;
     float pixelAngle_ = 0.0f;
 };

@@ -22,6 +22,12 @@ uint32_t debugViewId(const std::string& name) {
     if (name == "depth") return DEBUG_VIEW_DEPTH;
     if (name == "diffuse_light") return DEBUG_VIEW_DIFFUSE_LIGHT;
     if (name == "specular_light") return DEBUG_VIEW_SPECULAR_LIGHT;
+    if (name == "indirect_light") return DEBUG_VIEW_INDIRECT_LIGHT;
+    if (name == "rsm_flux") return DEBUG_VIEW_RSM_FLUX;
+    if (name == "rsm_normal") return DEBUG_VIEW_RSM_NORMAL;
+    if (name == "rsm_position") return DEBUG_VIEW_RSM_POSITION;
+    if (name == "lpv_slice") return DEBUG_VIEW_LPV_SLICE;
+    if (name == "geometry_slice") return DEBUG_VIEW_GEOMETRY_SLICE;
     return DEBUG_VIEW_FINAL;
 }
 
@@ -152,6 +158,7 @@ void Renderer::recordFrame(VkCommandBuffer cmd) {
     if (lpv_) lpv_->recordResolve(cmd, frame_);
     composePass_.record(cmd, frame_);
     tonemapPass_.record(cmd, frame_, tonemapParams_);
+    if (lpv_) lpv_->recordDebugView(cmd, frame_, tonemapParams_.debugView);
 }
 
 void Renderer::renderFrame(bool countTimings) {

@@ -1,0 +1,29 @@
+// LPV debug views (shaders/lpv_debug.comp.glsl): RSM flux, normal and position of the first RSM
+// layer, or a z slice of one cascade's accumulated SH or geometry volume, drawn into
+// RenderTargets::display (GENERAL) after the tone map.
+#pragma once
+
+#include "core/vk_resources.h"
+#include "lpv/lpv_volume.h"
+#include "lpv_types.h"
+#include "passes/rsm_pass.h"
+#include "renderer/render_targets.h"
+
+namespace lpv {
+
+class VulkanContext;
+
+struct LpvDebugPass {
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+
+    // volume: the cascade the slice views show.
+    void create(VulkanContext& ctx, VkDescriptorPool pool, const RsmTargets& rsm, const LpvVolume& volume,
+                const RenderTargets& targets);
+    void record(VkCommandBuffer cmd, const gpu::LpvDebugParams& params) const;
+    void destroy(VulkanContext& ctx);
+};
+
+}  // namespace lpv
