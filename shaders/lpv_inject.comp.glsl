@@ -1,24 +1,27 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-#extension GL_EXT_shader_atomic_float : require
+#extension GL_EXT_shader_atomic_int64 : require
+#extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
 // LPV injection (TECHNIQUES section 4), exactly as the CPU reference (src/lpv/lpv_reference.cpp)
-// does it, in three dispatches chosen by params.mode:
+// does it, in four dispatches chosen by params.mode:
 //   LPV_INJECT_VPLS:      one invocation per VPL. The VPL moves normalOffsetCells cells along its
 //                         normal; its intensity lobe flux / pi * clampedCosine(normal) is added to
-//                         the cell it lands in, in the propagation[0] buffer (cleared before), with
-//                         float atomics (VPLs outside are dropped). The pass then copies that
-//                         buffer to the accumulation (step 0).
-//   LPV_INJECT_SURFELS:   one invocation per surfel: its blocking SH (and albedo * area, area) is
-//                         added to the geometry cell containing it (the half-cell offset grid),
-//                         in the sum of the surfel's source (RSM or G-buffer).
+//                         the light sums of the cell it lands in (VPLs outside are dropped).
+//   LPV_INJECT_SURFELS:   one invocation per surfel: its blocking SH (and albedo * area, area, all
+//                         over the cell area) is added to the geometry cell containing it (the
+//                         half-cell offset grid), in the sums of the surfel's source.
+//   LPV_RESOLVE_LIGHT:    one invocation per cell: the light sums go to propagation[0] (the first
+//                         step's input) and to the accumulation (step 0).
 //   LPV_RESOLVE_GEOMETRY: one invocation per cell: of the two sources' sums the one that blocks
 //                         more, clamped to [0, 1] in every direction, goes to the geometry buffer;
 //                         its mean albedo times its mean blocking (the fraction of arriving light
 //                         the cell reflects) to the reflectance buffer.
 // Zero-flux VPLs and zero-area surfels (empty RSM texels, background pixels) are skipped.
-// Why atomics and not a gather: a gather needs the VPLs binned by cell first (a sort or a counting
-// pass), while point injection is one dispatch. The order of the additions varies, so a cell hit
-// by several VPLs matches the reference to float rounding.
+// The sums are 64-bit fixed point added with integer atomics: unlike float atomics, the result
+// does not depend on the order in which invocations add, so the same inputs give bit-identical
+// volumes on every run (the stability tests rely on it). Each term is rounded once to the fixed
+// point grid (params.lightFixedScale, LPV_GEOMETRY_FIXED_SCALE), far below float32 precision of
+// the cell's total. A gather (binning VPLs by cell) would avoid atomics but needs a sort.
 #include "sh.h"
 #include "lpv_types.h"
 
@@ -26,10 +29,15 @@ layout(local_size_x = 64) in;
 
 layout(set = 0, binding = 0, std430) readonly buffer Vpls { LpvVpl vpls[]; };
 layout(set = 0, binding = 1, std430) readonly buffer Surfels { LpvSurfel surfels[]; };
-layout(set = 0, binding = 2, std430) buffer Injected { float injected[]; };       // propagation[0]: [cell][channel][4]
-layout(set = 0, binding = 3, std430) buffer GeometrySum { float geometrySum[]; };  // [source][cell][8]
+layout(set = 0, binding = 2, std430) buffer LightSum { int64_t lightSum[]; };        // [cell][channel][4]
+layout(set = 0, binding = 3, std430) buffer GeometrySum { int64_t geometrySum[]; };  // [source][cell][8]
 layout(set = 0, binding = 4, std430) writeonly buffer Geometry { vec4 geometry[]; };        // [cell]
 layout(set = 0, binding = 5, std430) writeonly buffer Reflectance { vec4 reflectance[]; };  // [cell]
+layout(set = 0, binding = 6, std430) writeonly buffer Injected { vec4 injected[]; };        // propagation[0]: [cell][channel]
+layout(set = 0, binding = 7, std430) writeonly buffer Accumulated { vec4 accumulated[]; };  // [cell][channel]
+
+int64_t toFixed(float value, float scale) { return int64_t(round(value * scale)); }
+float fromFixed(int64_t value, float scale) { return float(value) / scale; }
 
 layout(push_constant) uniform Push { LpvInjectParams params; };
 
@@ -51,7 +59,7 @@ void injectVpl(LpvVpl vpl) {
     for (int c = 0; c < 3; ++c) {
         int base = (linearIndex(cell) * 3 + c) * 4;
         vec4 add = lobe * vpl.flux[c];
-        for (int i = 0; i < 4; ++i) atomicAdd(injected[base + i], add[i]);
+        for (int i = 0; i < 4; ++i) atomicAdd(lightSum[base + i], toFixed(add[i], params.lightFixedScale));
     }
 }
 
@@ -64,11 +72,12 @@ void injectSurfel(LpvSurfel surfel) {
     float k = surfel.area / (params.cellSize * params.cellSize);
     float mean = k <= 1.0 ? 0.5 * k : 1.0 - 0.5 / k;
     int cellCount = params.gridSize * params.gridSize * params.gridSize;
-    int base = ((int(surfel.source) * cellCount) + linearIndex(cell)) * LPV_GEOMETRY_SUM_FLOATS;
+    int base = ((int(surfel.source) * cellCount) + linearIndex(cell)) * LPV_GEOMETRY_SUM_VALUES;
+    const float scale = float(LPV_GEOMETRY_FIXED_SCALE);
     // Band 1 is zero, so only c00 is added; the sum keeps 4 coefficients for anisotropic blockers.
-    atomicAdd(geometrySum[base], mean / SH_Y00);
-    for (int c = 0; c < 3; ++c) atomicAdd(geometrySum[base + 4 + c], surfel.albedo[c] * surfel.area);
-    atomicAdd(geometrySum[base + 7], surfel.area);
+    atomicAdd(geometrySum[base], toFixed(mean / SH_Y00, scale));
+    for (int c = 0; c < 3; ++c) atomicAdd(geometrySum[base + 4 + c], toFixed(surfel.albedo[c] * k, scale));
+    atomicAdd(geometrySum[base + 7], toFixed(k, scale));
 }
 
 // The reference's clampBlockingSh: shorten band 1 until min over w reaches 0, then scale so the
@@ -93,17 +102,30 @@ void main() {
         if (index < int(params.itemCount)) injectVpl(vpls[index]);
     } else if (params.mode == LPV_INJECT_SURFELS) {
         if (index < int(params.itemCount)) injectSurfel(surfels[index]);
+    } else if (params.mode == LPV_RESOLVE_LIGHT) {
+        if (index >= cellCount) return;
+        for (int c = 0; c < 3; ++c) {
+            int base = (index * 3 + c) * 4;
+            vec4 sh;
+            for (int i = 0; i < 4; ++i) sh[i] = fromFixed(lightSum[base + i], params.lightFixedScale);
+            injected[index * 3 + c] = sh;
+            accumulated[index * 3 + c] = sh;
+        }
     } else if (params.mode == LPV_RESOLVE_GEOMETRY) {
         if (index >= cellCount) return;
+        const float scale = float(LPV_GEOMETRY_FIXED_SCALE);
         vec4 blocking = vec4(0.0);
         vec3 albedo = vec3(0.0);
         for (int source = 0; source < LPV_SURFEL_SOURCES; ++source) {
-            int base = (source * cellCount + index) * LPV_GEOMETRY_SUM_FLOATS;
-            vec4 sourceBlocking = vec4(geometrySum[base], geometrySum[base + 1], geometrySum[base + 2], geometrySum[base + 3]);
+            int base = (source * cellCount + index) * LPV_GEOMETRY_SUM_VALUES;
+            vec4 sourceBlocking;
+            for (int i = 0; i < 4; ++i) sourceBlocking[i] = fromFixed(geometrySum[base + i], scale);
             if (sourceBlocking.x > blocking.x) {
                 blocking = sourceBlocking;
-                float area = geometrySum[base + 7];
-                albedo = area > 0.0 ? vec3(geometrySum[base + 4], geometrySum[base + 5], geometrySum[base + 6]) / area : vec3(0.0);
+                float area = fromFixed(geometrySum[base + 7], scale);
+                vec3 albedoArea = vec3(fromFixed(geometrySum[base + 4], scale), fromFixed(geometrySum[base + 5], scale),
+                                       fromFixed(geometrySum[base + 6], scale));
+                albedo = area > 0.0 ? albedoArea / area : vec3(0.0);
             }
         }
         blocking = clampBlocking(blocking);

@@ -6,6 +6,7 @@
 // magnitude in the reference grid: |gpu - cpu| <= 1e-5 * max|cpu| (kRelativeTolerance).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -149,6 +150,13 @@ protected:
         return lpv::readbackShGrid(*ctx_, v.volume.propagation[lpv::lpvLatestPropagationIndex(steps)], p);
     }
 
+    // The total flux of the VPLs in their brightest channel: the fixed-point range of the injection.
+    static double fluxBound(const std::vector<lpv::Vpl>& vpls) {
+        glm::dvec3 total(0.0);
+        for (const lpv::Vpl& vpl : vpls) total += glm::dvec3(vpl.flux);
+        return std::max({total.x, total.y, total.z});
+    }
+
     // GPU injection of VPLs and surfels into a fresh volume.
     static Volume injectOnGpu(const lpv::GridPlacement& p, const std::vector<lpv::Vpl>& vpls,
                               const std::vector<lpv::Surfel>& surfels) {
@@ -164,7 +172,7 @@ protected:
             lpv::createDeviceBufferWithData(*ctx_, gpuSurfels.data(), gpuSurfels.size() * sizeof(gpu::LpvSurfel), usage);
         lpv::LpvInjectPass::Bindings bindings = inject_.bind(*ctx_, v.volume, vplBuffer.buffer, surfelBuffer.buffer);
         ctx_->submitAndWait([&](VkCommandBuffer cmd) {
-            inject_.recordVpls(cmd, v.volume, bindings, p, uint32_t(vpls.size()));
+            inject_.recordVpls(cmd, v.volume, bindings, p, uint32_t(vpls.size()), fluxBound(vpls));
             inject_.recordSurfels(cmd, v.volume, bindings, p, uint32_t(surfels.size()));
         });
         lpv::destroyBuffer(*ctx_, vplBuffer);
@@ -190,10 +198,10 @@ std::string LpvGpu::skipReason_;
 TEST_F(LpvGpu, VolumeByteCountsAndRoundTrip) {
     Volume v = makeVolume(8);
     // Three SH grids of 8^3 cells x 3 channels x vec4: 3 * 512 * 48 bytes; geometry and
-    // reflectance 2 * 512 * 16; surfel sums 2 sources * 512 * 8 floats.
+    // reflectance 2 * 512 * 16; 64-bit sums: light 512 * 12 values, surfels 2 sources * 512 * 8.
     EXPECT_EQ(v.volume.shBytes(), 3u * 512u * 48u);
     EXPECT_EQ(v.volume.geometryBytes(), 2u * 512u * 16u);
-    EXPECT_EQ(v.volume.injectionBufferBytes(), 2u * 512u * 8u * 4u);
+    EXPECT_EQ(v.volume.injectionBufferBytes(), 512u * 12u * 8u + 2u * 512u * 8u * 8u);
     lpv::GridPlacement p = placement(8);
     // Created cleared.
     EXPECT_EQ(maxAbs(lpv::readbackShGrid(*ctx_, v.volume.accumulated, p)), 0.0f);
@@ -385,7 +393,7 @@ TEST_F(LpvGpu, VplInjectionMatchesReference) {
     lpv::Buffer buffer = lpv::createDeviceBufferWithData(*ctx_, toGpu(vpls).data(), vpls.size() * sizeof(gpu::LpvVpl),
                                                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     lpv::LpvInjectPass::Bindings bindings = inject_.bind(*ctx_, v.volume, buffer.buffer, VK_NULL_HANDLE);
-    ctx_->submitAndWait([&](VkCommandBuffer cmd) { inject_.recordVpls(cmd, v.volume, bindings, p, 100); });
+    ctx_->submitAndWait([&](VkCommandBuffer cmd) { inject_.recordVpls(cmd, v.volume, bindings, p, 100, fluxBound(vpls)); });
     lpv::ShGrid first100(p);
     for (int i = 0; i < 100; ++i) lpv::injectVpl(first100, vpls[i]);
     EXPECT_LE(relativeMaxError(lpv::readbackShGrid(*ctx_, v.volume.propagation[0], p), first100), kRelativeTolerance);

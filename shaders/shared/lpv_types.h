@@ -41,12 +41,17 @@ struct LpvSurfel {
 #define LPV_SURFEL_FROM_RSM 0u
 #define LPV_SURFEL_FROM_GBUFFER 1u
 #define LPV_SURFEL_SOURCES 2
-#define LPV_GEOMETRY_SUM_FLOATS 8  // per source and cell: blocking SH (4), albedo * area (3), area
+#define LPV_GEOMETRY_SUM_VALUES 8  // per source and cell: blocking SH (4), albedo * area (3), area, over the cell area
 
 // Injection modes (LpvInjectParams.mode), one dispatch each.
-#define LPV_INJECT_VPLS 0u          // VPL lobes -> propagation[0] (float atomics)
-#define LPV_INJECT_SURFELS 1u       // surfel blocking -> geometry sums (float atomics)
-#define LPV_RESOLVE_GEOMETRY 2u     // geometry sums, clamped to [0, 1] -> geometry and reflectance
+#define LPV_INJECT_VPLS 0u          // VPL lobes -> light sums (64-bit fixed point atomics)
+#define LPV_INJECT_SURFELS 1u       // surfel blocking -> geometry sums (64-bit fixed point atomics)
+#define LPV_RESOLVE_LIGHT 2u        // light sums -> propagation[0] and accumulated
+#define LPV_RESOLVE_GEOMETRY 3u     // geometry sums, clamped to [0, 1] -> geometry and reflectance
+
+// Geometry sums hold area / cell area terms (blocking, albedo-weighted and plain), at most a few
+// thousand per cell: 2^32 steps per unit leaves 2^31 of headroom in an int64.
+#define LPV_GEOMETRY_FIXED_SCALE 4294967296.0
 
 struct LpvInjectParams {
     vec3 origin;      // world position of the light grid's min corner
@@ -55,6 +60,10 @@ struct LpvInjectParams {
     uint itemCount;   // VPLs or surfels in the input buffer
     float normalOffsetCells;  // VPLs move this many cells along their normal (0.5)
     uint mode;        // LPV_INJECT_* / LPV_RESOLVE_*
+    float lightFixedScale;    // fixed-point steps per W/sr of the light sums (lpvLightFixedScale)
+    uint pad0;
+    uint pad1;
+    uint pad2;
 };
 
 struct LpvPropagateParams {

@@ -199,30 +199,16 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
     // The LPV resolve indexes its array of cascade buffers with a (dynamically uniform) loop index.
     features.features.shaderStorageBufferArrayDynamicIndexing = supported.shaderStorageBufferArrayDynamicIndexing;
     features.features.fragmentStoresAndAtomics = supported.fragmentStoresAndAtomics;
-    // LPV injection adds floats atomically (VK_EXT_shader_atomic_float), where the device has it.
-    std::vector<const char*> deviceExtensions = options.deviceExtensions;
-    VkPhysicalDeviceShaderAtomicFloatFeaturesEXT atomicFloat{
-        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_ATOMIC_FLOAT_FEATURES_EXT};
+    // LPV injection sums in 64-bit fixed point with integer atomics: the sum does not depend on the
+    // order of the additions, so the LPV is bit-for-bit repeatable (docs/LPV.md).
+    features.features.shaderInt64 = supported.shaderInt64;
     {
-        uint32_t extensionCount = 0;
-        vkEnumerateDeviceExtensionProperties(physicalDevice, nullptr, &extensionCount, nullptr);
-        std::vector<VkExtensionProperties> available(extensionCount);
-        vkEnumerateDeviceExtensionProperties(physicalDevice, nullptr, &extensionCount, available.data());
-        bool hasAtomicFloat = std::any_of(available.begin(), available.end(), [](const VkExtensionProperties& e) {
-            return std::strcmp(e.extensionName, VK_EXT_SHADER_ATOMIC_FLOAT_EXTENSION_NAME) == 0;
-        });
-        if (hasAtomicFloat) {
-            VkPhysicalDeviceShaderAtomicFloatFeaturesEXT query{
-                .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_ATOMIC_FLOAT_FEATURES_EXT};
-            VkPhysicalDeviceFeatures2 queryFeatures{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &query};
-            vkGetPhysicalDeviceFeatures2(physicalDevice, &queryFeatures);
-            if (query.shaderBufferFloat32AtomicAdd) {
-                atomicFloat.shaderBufferFloat32AtomicAdd = VK_TRUE;
-                features13.pNext = &atomicFloat;
-                deviceExtensions.push_back(VK_EXT_SHADER_ATOMIC_FLOAT_EXTENSION_NAME);
-            }
-        }
+        VkPhysicalDeviceVulkan12Features query{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+        VkPhysicalDeviceFeatures2 queryFeatures{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &query};
+        vkGetPhysicalDeviceFeatures2(physicalDevice, &queryFeatures);
+        features12.shaderBufferInt64Atomics = query.shaderBufferInt64Atomics;
     }
+    std::vector<const char*> deviceExtensions = options.deviceExtensions;
     if (!supported.imageCubeArray)
         throw InputError("Vulkan device '" + deviceName + "' lacks imageCubeArray (needed for point-light shadows)");
     VkDeviceCreateInfo deviceInfo{.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,

@@ -64,7 +64,7 @@ uint64_t LpvVolume::shBytes() const { return propagation[0].size + propagation[1
 
 uint64_t LpvVolume::geometryBytes() const { return geometry.size + reflectance.size; }
 
-uint64_t LpvVolume::injectionBufferBytes() const { return geometryInjection.size; }
+uint64_t LpvVolume::injectionBufferBytes() const { return lightInjection.size + geometryInjection.size; }
 
 LpvVolume createLpvVolume(VulkanContext& ctx, int size) {
     if (size < 2) throw InputError("lpv grid size " + std::to_string(size) + ": must be at least 2");
@@ -75,11 +75,12 @@ LpvVolume createLpvVolume(VulkanContext& ctx, int size) {
     volume.accumulated = createBuffer(ctx, cells * 3 * sizeof(glm::vec4), kUsage, false);
     volume.geometry = createBuffer(ctx, cells * sizeof(glm::vec4), kUsage, false);
     volume.reflectance = createBuffer(ctx, cells * sizeof(glm::vec4), kUsage, false);
+    volume.lightInjection = createBuffer(ctx, cells * 3 * 4 * sizeof(int64_t), kUsage, false);
     volume.geometryInjection =
-        createBuffer(ctx, LPV_SURFEL_SOURCES * cells * LPV_GEOMETRY_SUM_FLOATS * sizeof(float), kUsage, false);
+        createBuffer(ctx, LPV_SURFEL_SOURCES * cells * LPV_GEOMETRY_SUM_VALUES * sizeof(int64_t), kUsage, false);
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
         for (const Buffer* b : {&volume.propagation[0], &volume.propagation[1], &volume.accumulated, &volume.geometry,
-                                &volume.reflectance, &volume.geometryInjection})
+                                &volume.reflectance, &volume.lightInjection, &volume.geometryInjection})
             vkCmdFillBuffer(cmd, b->buffer, 0, VK_WHOLE_SIZE, 0);
         afterTransfer(cmd);
     });
@@ -88,7 +89,7 @@ LpvVolume createLpvVolume(VulkanContext& ctx, int size) {
 
 void destroyLpvVolume(VulkanContext& ctx, LpvVolume& volume) {
     for (Buffer* b : {&volume.propagation[0], &volume.propagation[1], &volume.accumulated, &volume.geometry,
-                      &volume.reflectance, &volume.geometryInjection})
+                      &volume.reflectance, &volume.lightInjection, &volume.geometryInjection})
         destroyBuffer(ctx, *b);
     volume = {};
 }

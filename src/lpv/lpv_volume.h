@@ -35,12 +35,14 @@ struct LpvVolume {
     Buffer accumulated;  // injected grid + every step's output: what lighting reads
     Buffer geometry;     // blocking potential, clamped to [0, 1]
     Buffer reflectance;  // albedo * mean blocking
-    // Float-atomic surfel sums: [source][cell] 8 floats (blocking SH, albedo * area, area), one
-    // sum per surfel source (lpv_types.h). VPLs are summed straight into propagation[0].
+    // Injection sums in 64-bit fixed point (lpv_inject.comp): light [cell][channel] 4 values;
+    // geometry [source][cell] 8 values (blocking SH, albedo * area, area, over the cell area), one
+    // sum per surfel source (lpv_types.h).
+    Buffer lightInjection;
     Buffer geometryInjection;
 
     uint32_t cellCount() const { return uint32_t(size) * uint32_t(size) * uint32_t(size); }
-    // Bytes of the three SH grids, of geometry + reflectance, of the surfel sums.
+    // Bytes of the three SH grids, of geometry + reflectance, of the injection sums.
     uint64_t shBytes() const;
     uint64_t geometryBytes() const;
     uint64_t injectionBufferBytes() const;

@@ -1,5 +1,6 @@
 #include "passes/lpv_inject_pass.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cstring>
 #include <vector>
@@ -16,7 +17,7 @@ static_assert(sizeof(gpu::LpvSurfel) == 48);
 static_assert(sizeof(gpu::LpvExtractParams) == 32);
 static_assert(sizeof(gpu::RsmLayerParams) == 16);
 static_assert(sizeof(gpu::LpvResolveParams) == 6 * 16 + 32);
-static_assert(sizeof(gpu::LpvInjectParams) == 32);
+static_assert(sizeof(gpu::LpvInjectParams) == 48);
 static_assert(sizeof(gpu::LpvPropagateParams) == 16);
 
 namespace lpv {
@@ -28,10 +29,12 @@ constexpr uint32_t kGroupSize = 64;  // local_size_x of lpv_inject.comp
 enum Binding : uint32_t {
     kVpls = 0,
     kSurfels = 1,
-    kInjected = 2,
+    kLightSum = 2,
     kGeometrySum = 3,
     kGeometry = 4,
     kReflectance = 5,
+    kInjected = 6,
+    kAccumulated = 7,
 };
 
 uint32_t groupsFor(uint32_t items) { return (items + kGroupSize - 1) / kGroupSize; }
@@ -48,28 +51,19 @@ gpu::LpvInjectParams paramsFor(const GridPlacement& placement, uint32_t mode) {
 }  // namespace
 
 bool supportsLpvInjection(VulkanContext& ctx) {
-    uint32_t count = 0;
-    vkEnumerateDeviceExtensionProperties(ctx.physicalDevice, nullptr, &count, nullptr);
-    std::vector<VkExtensionProperties> extensions(count);
-    vkEnumerateDeviceExtensionProperties(ctx.physicalDevice, nullptr, &count, extensions.data());
-    bool hasExtension = false;
-    for (const VkExtensionProperties& e : extensions)
-        hasExtension = hasExtension || std::strcmp(e.extensionName, VK_EXT_SHADER_ATOMIC_FLOAT_EXTENSION_NAME) == 0;
-    if (!hasExtension) return false;
-    VkPhysicalDeviceShaderAtomicFloatFeaturesEXT atomicFloat{
-        .sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_ATOMIC_FLOAT_FEATURES_EXT};
-    VkPhysicalDeviceFeatures2 features{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &atomicFloat};
+    VkPhysicalDeviceVulkan12Features features12{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+    VkPhysicalDeviceFeatures2 features{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &features12};
     vkGetPhysicalDeviceFeatures2(ctx.physicalDevice, &features);
-    return atomicFloat.shaderBufferFloat32AtomicAdd;
+    return features.features.shaderInt64 && features12.shaderBufferInt64Atomics;
 }
 
 void LpvInjectPass::create(VulkanContext& ctx, uint32_t maxBindings) {
     if (!supportsLpvInjection(ctx))
         throw InputError("Vulkan device '" + ctx.deviceName +
-                         "' lacks shaderBufferFloat32AtomicAdd (VK_EXT_shader_atomic_float), needed for LPV injection");
+                         "' lacks shaderInt64 / shaderBufferInt64Atomics, needed for LPV injection");
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType storageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    std::vector<VkDescriptorPoolSize> sizes = {{storageBuffer, 6 * maxBindings}};
+    std::vector<VkDescriptorPoolSize> sizes = {{storageBuffer, 8 * maxBindings}};
     VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                         .maxSets = maxBindings,
                                         .poolSizeCount = uint32_t(sizes.size()),
@@ -77,10 +71,12 @@ void LpvInjectPass::create(VulkanContext& ctx, uint32_t maxBindings) {
     VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
     setLayout = createSetLayout(ctx, {{kVpls, storageBuffer, comp},
                                       {kSurfels, storageBuffer, comp},
-                                      {kInjected, storageBuffer, comp},
+                                      {kLightSum, storageBuffer, comp},
                                       {kGeometrySum, storageBuffer, comp},
                                       {kGeometry, storageBuffer, comp},
-                                      {kReflectance, storageBuffer, comp}});
+                                      {kReflectance, storageBuffer, comp},
+                                      {kInjected, storageBuffer, comp},
+                                      {kAccumulated, storageBuffer, comp}});
     layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::LpvInjectParams), comp);
     pipeline = createComputePipeline(ctx, "lpv_inject.comp", layout);
     emptyInput = createBuffer(ctx, 64, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
@@ -93,7 +89,9 @@ LpvInjectPass::Bindings LpvInjectPass::bind(VulkanContext& ctx, const LpvVolume&
     const VkDescriptorType storageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writeBufferDescriptor(ctx, bindings.set, kVpls, storageBuffer, vpls ? vpls : emptyInput.buffer);
     writeBufferDescriptor(ctx, bindings.set, kSurfels, storageBuffer, surfels ? surfels : emptyInput.buffer);
+    writeBufferDescriptor(ctx, bindings.set, kLightSum, storageBuffer, volume.lightInjection.buffer);
     writeBufferDescriptor(ctx, bindings.set, kInjected, storageBuffer, volume.propagation[0].buffer);
+    writeBufferDescriptor(ctx, bindings.set, kAccumulated, storageBuffer, volume.accumulated.buffer);
     writeBufferDescriptor(ctx, bindings.set, kGeometrySum, storageBuffer, volume.geometryInjection.buffer);
     writeBufferDescriptor(ctx, bindings.set, kGeometry, storageBuffer, volume.geometry.buffer);
     writeBufferDescriptor(ctx, bindings.set, kReflectance, storageBuffer, volume.reflectance.buffer);
@@ -122,22 +120,29 @@ void dispatch(VkCommandBuffer cmd, const LpvInjectPass& pass, const LpvInjectPas
 
 }  // namespace
 
+float lpvLightFixedScale(double fluxBound) {
+    // A cell's sum of lobe coefficients is at most about half the total flux: 2^52 steps over the
+    // bound leave 2^11 of headroom below int64's 2^63.
+    return float(4503599627370496.0 / std::max(fluxBound, 1e-20));
+}
+
 void LpvInjectPass::recordVpls(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings,
-                               const GridPlacement& placement, uint32_t vplCount, float normalOffsetCells) const {
+                               const GridPlacement& placement, uint32_t vplCount, double fluxBound,
+                               float normalOffsetCells) const {
     assert(placement.size == volume.size);
     gpu::LpvInjectParams params = paramsFor(placement, LPV_INJECT_VPLS);
     params.itemCount = vplCount;
     params.normalOffsetCells = normalOffsetCells;
-    clearBeforeAdding(cmd, volume.propagation[0]);
-    if (vplCount > 0) dispatch(cmd, *this, bindings, params, LPV_INJECT_VPLS, vplCount);
-    // Step 0 of the accumulation is the injected grid itself.
+    params.lightFixedScale = lpvLightFixedScale(fluxBound);
+    clearBeforeAdding(cmd, volume.lightInjection);
+    if (vplCount > 0) {
+        dispatch(cmd, *this, bindings, params, LPV_INJECT_VPLS, vplCount);
+        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    }
+    dispatch(cmd, *this, bindings, params, LPV_RESOLVE_LIGHT, volume.cellCount());
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    VkBufferCopy region{0, 0, volume.accumulated.size};
-    vkCmdCopyBuffer(cmd, volume.propagation[0].buffer, volume.accumulated.buffer, 1, &region);
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                  VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                  VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
 }
 
 void LpvInjectPass::recordSurfels(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings,

@@ -2,8 +2,8 @@
 // volume's propagation[0] and accumulated buffers, surfels (gpu::LpvSurfel) into its geometry and
 // reflectance, both exactly as the CPU reference injects them (src/lpv/lpv_reference.h). Each
 // record clears its target, adds with float atomics, then copies or resolves.
-// Needs shaderBufferFloat32AtomicAdd (VK_EXT_shader_atomic_float), which VulkanContext enables
-// where the device has it.
+// Needs shaderInt64 and shaderBufferInt64Atomics (64-bit fixed-point sums, bit-for-bit repeatable),
+// which VulkanContext enables where the device has them.
 #pragma once
 
 #include "core/vk_resources.h"
@@ -14,8 +14,11 @@ namespace lpv {
 
 class VulkanContext;
 
-// Whether the device can run the injection (float atomic add on storage buffers).
+// Whether the device can run the injection (64-bit integer atomics on storage buffers).
 bool supportsLpvInjection(VulkanContext& ctx);
+
+// Fixed-point steps per unit of the light sums for VPLs of at most `fluxBound` total flux.
+float lpvLightFixedScale(double fluxBound);
 
 struct LpvInjectPass {
     // One descriptor set per volume and pair of input buffers.
@@ -34,9 +37,10 @@ struct LpvInjectPass {
     // vpls / surfels may be VK_NULL_HANDLE when that injection is not used with these bindings.
     Bindings bind(VulkanContext& ctx, const LpvVolume& volume, VkBuffer vpls, VkBuffer surfels) const;
 
-    // Replaces propagation[0] and accumulated with the injected VPLs.
+    // Replaces propagation[0] and accumulated with the injected VPLs. fluxBound: an upper bound of
+    // the VPLs' total flux in any channel (W), which sets the fixed-point scale.
     void recordVpls(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings, const GridPlacement& placement,
-                    uint32_t vplCount, float normalOffsetCells = 0.5f) const;
+                    uint32_t vplCount, double fluxBound, float normalOffsetCells = 0.5f) const;
     // Replaces the geometry with the surfels' clamped blocking, the reflectance with its albedo.
     void recordSurfels(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings,
                        const GridPlacement& placement, uint32_t surfelCount) const;

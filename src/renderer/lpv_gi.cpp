@@ -42,6 +42,15 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
     debugPass_.create(ctx, pool, rsm_, volumes_[std::min<size_t>(config.lpvDebugCascade, volumes_.size() - 1)], targets);
     pixelAngle_ = 0.0f;
 
+    // An upper bound of the VPLs' total flux (fixed-point range of the injection sums): all the
+    // light the RSM lights send into the scene, reflected with albedo 1.
+    const float radius = 0.5f * glm::length(scene.bounds.extent());
+    for (const Light& light : scene.lights) {
+        float brightest = light.intensity * std::max({light.color.r, light.color.g, light.color.b});
+        if (light.type == LightType::Directional) fluxBound_ += double(brightest) * 4.0 * radius * radius;
+        if (light.type == LightType::Spot) fluxBound_ += double(brightest) * 4.0 * 3.14159265358979;
+    }
+
     info_.memoryBytes = rsm_.bytes() + vpls_.size + surfels_.size;
     for (const LpvVolume& v : volumes_) info_.memoryBytes += v.totalBytes();
 }
@@ -99,7 +108,7 @@ void LpvGi::recordVolumes(VkCommandBuffer cmd, const FrameData& frame) {
     extractPass_.recordRsm(cmd, rsm_, rsmLayers_);
     for (size_t i = 0; i < volumes_.size(); ++i)
         injectPass_.recordVpls(cmd, volumes_[i], injectBindings_[i], info_.plan.cascades[i].placement, info_.vplCount,
-                               config_.lpvInjectionOffset);
+                               fluxBound_, config_.lpvInjectionOffset);
     timer.end(cmd);
 
     timer.begin(cmd, "lpv_geometry");

@@ -81,6 +81,7 @@ private:
     LpvDebugPass debugPass_;
     LpvFrameInfo info_;
     float pixelAngle_ = 0.0f;
+    double fluxBound_ = 0.0;
 };
 
 }  // namespace lpv
