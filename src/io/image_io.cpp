@@ -155,4 +155,13 @@ FloatRgbImage readExr(const std::string& path) {
     }
 }
 
+FloatRgbImage readLatLongExr(const std::string& path) {
+    FloatRgbImage image = readExr(path);
+    if (image.width != 2 * image.height) {
+        throw InputError(path + ": environment map is " + std::to_string(image.width) + "x" +
+                         std::to_string(image.height) + ", a lat-long map must be twice as wide as it is high");
+    }
+    return image;
+}
+
 }  // namespace lpv

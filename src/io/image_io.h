@@ -37,4 +37,9 @@ void writeExr(const std::string& path, uint32_t width, uint32_t height, const fl
 // file (channel Y) is read as grey. Missing colour channels are an error.
 FloatRgbImage readExr(const std::string& path);
 
+// Reads a lat-long (equirectangular) environment map: readExr, then checks the 2:1 shape that
+// the mapping of src/lpv/sh_environment.h assumes (width = 2 * height, at least 2x1). A map of
+// any other shape throws InputError naming the file and its size.
+FloatRgbImage readLatLongExr(const std::string& path);
+
 }  // namespace lpv

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "core/input_error.h"
+#include "io/image_io.h"
 
 namespace lpv {
 
@@ -66,6 +68,12 @@ gpu::SH9Color projectLatLong(const LatLongImage& image, const std::string& sourc
         result.c[i] = glm::vec3(sums[i]);
     }
     return result;
+}
+
+gpu::SH9Color loadEnvironmentSh(const std::string& path) {
+    FloatRgbImage file = readLatLongExr(path);
+    LatLongImage image{file.width, file.height, std::move(file.rgb)};
+    return projectLatLong(image, path);
 }
 
 glm::vec3 environmentIrradiance(const gpu::SH9Color& radiance, glm::vec3 normal) {

@@ -43,6 +43,11 @@ double latLongTexelSolidAngle(uint32_t y, uint32_t width, uint32_t height);
 // size is zero, the data size does not match, or a texel is not finite.
 gpu::SH9Color projectLatLong(const LatLongImage& image, const std::string& sourceName);
 
+// Reads a lat-long EXR (io/image_io.h readLatLongExr) and projects it (projectLatLong). Every
+// failure (missing, unreadable or malformed file, not 2:1, non-finite texels) throws InputError
+// naming the file.
+gpu::SH9Color loadEnvironmentSh(const std::string& path);
+
 // Irradiance E(n) = integral of L(w) max(0, n.w) for a unit normal n (A_l form of sh.h).
 glm::vec3 environmentIrradiance(const gpu::SH9Color& radiance, glm::vec3 normal);
 
