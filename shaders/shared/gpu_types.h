@@ -148,6 +148,30 @@ struct LuminanceStats {
     float exposureScale;  // the final multiplier applied to radiance before the operator
 };
 
+// Screen-space directional occlusion (shaders/ssdo.comp.glsl; shaders/shared/ssdo.h, docs/SSDO.md).
+// A uniform buffer (std140): the struct members are all 16-byte aligned.
+struct SsdoUniforms {
+    ViewUniforms view;    // the camera; view.viewport is ignored (the pass uses its images' size)
+    vec4 ambientSh[9];    // SH9 radiance of the ambient light, rgb per coefficient (sh.h order), w unused
+    float radius;         // r_max, world metres
+    float bounceStrength; // 1 = physical one-bounce term
+    float ambientIntensity;  // multiplies ambientSh
+    uint sampleCount;     // 1..SSDO_MAX_SAMPLES
+    uint mode;            // SSDO_MODE_*
+    uint flags;           // SSDO_FLAG_*
+    uint pad0;
+    uint pad1;
+};
+
+// Push constants of the depth- and normal-aware filters (ssdo_blur.comp, ssdo_upsample.comp).
+struct SsdoFilterParams {
+    mat4 worldFromClip;  // reconstructs world positions from depth (camera's)
+    float planeSigma;    // world metres: weight falls to 0 at this distance from the centre's plane
+    float normalPower;   // weight max(0, n.n')^power
+    uint factor;         // upsample: low-resolution factor (2 or 4); blur: unused
+    uint pad0;
+};
+
 #ifdef __cplusplus
 }  // namespace gpu
 #endif

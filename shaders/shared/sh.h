@@ -214,6 +214,32 @@ LPV_INLINE vec3 shIrradiance3ClosedForm(SH9Color L, vec3 n) {
            2.0f * SH_RH_C2 * (x * L.c[3] + y * L.c[1] + z * L.c[2]);
 }
 
+// ---- irradiance through a cone (bent cones; TECHNIQUES section 5)
+// E = integral over the cone cos(angle to axis) >= cosAperture of L(w) (axis . w): the plain
+// irradiance at cosAperture <= 0, less as the cone narrows. Looking the light up through the bent
+// cone (axis = bent normal, cosAperture = 1 - visibility) replaces the plain normal's lookup.
+
+LPV_INLINE vec3 shConeIrradiance3(SH9Color radiance, vec3 axis, float cosAperture) {
+    SH9 lobe = shConeCosine3(axis, cosAperture);
+    vec3 e = vec3(0.0f);
+    for (int i = 0; i < 9; ++i) {
+        e += radiance.c[i] * lobe.c[i];
+    }
+    return e;
+}
+
+// 2-band radiance (one colour channel), exact for a 2-band L.
+LPV_INLINE float shConeIrradiance2(vec4 radiance, vec3 axis, float cosAperture) {
+    return dot(radiance, shConeCosine2(axis, cosAperture));
+}
+
+// LPV cell: 2-band radiant intensity I(w), w the direction the light travels (as
+// shIrradianceFromIntensity2): E = (1 / s^2) integral over the cone about the axis of
+// I(-w') (axis . w'), so the cone lobe faces -axis.
+LPV_INLINE float shConeIrradianceFromIntensity2(vec4 intensity, vec3 axis, float cosAperture, float cellSize) {
+    return dot(intensity, shConeCosine2(-axis, cosAperture)) / (cellSize * cellSize);
+}
+
 #ifdef __cplusplus
 }  // namespace gpu
 #endif
