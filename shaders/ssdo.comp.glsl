@@ -1,0 +1,126 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Screen-space ambient / directional occlusion, bent normal and bent cone, one invocation per
+// pixel of the (possibly downsampled) G-buffer. The same estimate as the CPU reference
+// src/ssdo/ssdo_reference.cpp (its header states the formulas; docs/SSDO.md derives them), with
+// the samples of shaders/shared/ssdo.h. Outputs (all RGBA16F, written for every pixel):
+//   gi:       rgb = direct + bounceStrength * bounce (E / pi, added to the diffuse light buffer),
+//             a = visibility V
+//   direct:   rgb = the ambient term E_d / pi, a = V
+//   bounce:   rgb = the one-bounce term E_b / pi (before bounceStrength), a = 1
+//   bentCone: xyz = bent normal (world, unit), w = cos(aperture) = 1 - V
+// Background pixels (depth 1) get zero light, V = 1, bent normal 0, cos(aperture) 0.
+#include "gpu_types.h"
+#include "sh.h"
+#include "ssdo.h"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(set = 0, binding = 0, std140) uniform Params { SsdoUniforms params; };
+layout(set = 0, binding = 1) uniform sampler2D depthTexture;   // z/w in [0, 1]
+layout(set = 0, binding = 2) uniform sampler2D normalTexture;  // world normal xyz
+layout(set = 0, binding = 3) uniform sampler2D lightTexture;   // direct diffuse light E / pi
+layout(set = 0, binding = 4) uniform sampler2D albedoTexture;  // linear diffuse albedo
+layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D giImage;
+layout(set = 0, binding = 6, rgba16f) uniform writeonly image2D directImage;
+layout(set = 0, binding = 7, rgba16f) uniform writeonly image2D bounceImage;
+layout(set = 0, binding = 8, rgba16f) uniform writeonly image2D bentConeImage;
+
+vec3 worldPosition(ivec2 pixel, vec2 size, float depth) {
+    vec2 ndc = (vec2(pixel) + 0.5) / size * 2.0 - 1.0;
+    vec4 world = params.view.worldFromClip * vec4(ndc, depth, 1.0);
+    return world.xyz / world.w;
+}
+
+SH9Color ambientSh() {
+    SH9Color sh;
+    for (int i = 0; i < 9; ++i) sh.c[i] = params.ambientSh[i].rgb * params.ambientIntensity;
+    return sh;
+}
+
+void main() {
+    ivec2 size = textureSize(depthTexture, 0);
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    if (pixel.x >= size.x || pixel.y >= size.y) return;
+
+    float depth = texelFetch(depthTexture, pixel, 0).r;
+    if (depth >= 1.0) {
+        imageStore(giImage, pixel, vec4(0.0, 0.0, 0.0, 1.0));
+        imageStore(directImage, pixel, vec4(0.0, 0.0, 0.0, 1.0));
+        imageStore(bounceImage, pixel, vec4(0.0, 0.0, 0.0, 1.0));
+        imageStore(bentConeImage, pixel, vec4(0.0));
+        return;
+    }
+
+    vec2 sizeF = vec2(size);
+    uint count = clamp(params.sampleCount, 1u, SSDO_MAX_SAMPLES);
+    float radius = params.radius;
+    vec3 position = worldPosition(pixel, sizeF, depth);
+    vec3 normal = normalize(texelFetch(normalTexture, pixel, 0).xyz);
+    float sampleArea = SSDO_PI * radius * radius / float(count);
+    float minDistance = SSDO_BOUNCE_MIN_DISTANCE * radius;
+    uint pattern = ssdoPattern(pixel.x, pixel.y);
+    bool ssdo = params.mode == SSDO_MODE_SSDO;
+    SH9Color sh = ambientSh();
+
+    uint unblocked = 0u;
+    vec3 bentSum = vec3(0.0);
+    vec3 direct = vec3(0.0);
+    vec3 bounce = vec3(0.0);
+    for (uint k = 0u; k < count; ++k) {
+        vec4 s = ssdoSample(pattern, k, count);
+        vec3 w = ssdoTangentToWorld(s.xyz, normal);
+        vec3 samplePoint = position + (radius * s.w) * w;
+
+        bool blocked = false;
+        vec3 blockerPosition = vec3(0.0);
+        vec3 blockerNormal = vec3(0.0);
+        ivec2 q = ivec2(0);
+        vec4 clip = params.view.clipFromWorld * vec4(samplePoint, 1.0);
+        if (clip.w > 1e-6) {
+            vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
+            q = ivec2(floor(uv * sizeF));
+            if (all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, size))) {
+                float blockerDepth = texelFetch(depthTexture, q, 0).r;
+                if (blockerDepth < 1.0) {
+                    blockerPosition = worldPosition(q, sizeF, blockerDepth);
+                    blockerNormal = normalize(texelFetch(normalTexture, q, 0).xyz);
+                    float height = dot(samplePoint - blockerPosition, blockerNormal);
+                    blocked = height < -SSDO_PLANE_BIAS * radius && height > -SSDO_RANGE * radius;
+                }
+            }
+        }
+
+        if (!blocked) {
+            ++unblocked;
+            bentSum += w;
+            if (ssdo) direct += max(shEvaluate3(sh, w), vec3(0.0)) * s.z;  // s.z = n.w
+        } else if (ssdo) {
+            vec3 toBlocker = blockerPosition - position;
+            float distanceToBlocker = length(toBlocker);
+            vec3 dir = distanceToBlocker > 0.0 ? toBlocker / distanceToBlocker : normal;
+            float cosReceiver = max(0.0, dot(normal, dir));
+            float cosSender = max(0.0, -dot(blockerNormal, dir));
+            float d = max(distanceToBlocker, minDistance);
+            vec3 radiance = texelFetch(lightTexture, q, 0).rgb * texelFetch(albedoTexture, q, 0).rgb;
+            bounce += radiance * (sampleArea * cosSender * cosReceiver / (SSDO_PI * d * d));
+        }
+    }
+
+    float visibility = float(unblocked) / float(count);
+    float cosAperture = 1.0 - visibility;
+    vec3 bentNormal = unblocked > 0u && dot(bentSum, bentSum) > 0.0 ? normalize(bentSum) : normal;
+    vec3 directTerm;
+    if ((params.flags & SSDO_FLAG_BENT_CONE) != 0u) {
+        directTerm = max(shConeIrradiance3(sh, bentNormal, cosAperture), vec3(0.0)) / SSDO_PI;
+    } else if (ssdo) {
+        directTerm = direct * (2.0 / float(count));
+    } else {
+        directTerm = visibility * max(shIrradiance3(sh, normal), vec3(0.0)) / SSDO_PI;
+    }
+    vec3 gi = directTerm + params.bounceStrength * bounce;
+    imageStore(giImage, pixel, vec4(gi, visibility));
+    imageStore(directImage, pixel, vec4(directTerm, visibility));
+    imageStore(bounceImage, pixel, vec4(bounce, 1.0));
+    imageStore(bentConeImage, pixel, vec4(bentNormal, cosAperture));
+}

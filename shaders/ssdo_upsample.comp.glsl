@@ -1,0 +1,67 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Depth- and normal-aware upsampling of one low-resolution SSDO output to the full resolution:
+// the four low-resolution texels around each full-resolution pixel, bilinear weights times
+// geometryWeight (ssdo_filter.glsl) against the full-resolution pixel's own depth and normal. When
+// no neighbour lies on the pixel's surface (all weights zero: a thin feature lost by the farthest-
+// depth downsample), the neighbour closest to the pixel's tangent plane is taken. Background
+// pixels take the low-resolution texel that covers them.
+#include "gpu_types.h"
+#include "include/ssdo_filter.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(set = 0, binding = 0) uniform sampler2D depthTexture;      // full resolution
+layout(set = 0, binding = 1) uniform sampler2D normalTexture;     // full resolution
+layout(set = 0, binding = 2) uniform sampler2D lowDepthTexture;   // farthest depth per block
+layout(set = 0, binding = 3) uniform sampler2D lowNormalTexture;
+layout(set = 0, binding = 4) uniform sampler2D sourceTexture;     // low resolution
+layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D destination;
+
+layout(push_constant) uniform Push { SsdoFilterParams filterParams; };
+
+void main() {
+    ivec2 size = textureSize(depthTexture, 0);
+    ivec2 lowSize = textureSize(lowDepthTexture, 0);
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    if (pixel.x >= size.x || pixel.y >= size.y) return;
+    float factor = float(filterParams.factor);
+    float depth = texelFetch(depthTexture, pixel, 0).r;
+    if (depth >= 1.0) {
+        imageStore(destination, pixel, texelFetch(sourceTexture, min(pixel / int(filterParams.factor), lowSize - 1), 0));
+        return;
+    }
+    // Positions in full-resolution pixel units, so both grids reconstruct in the same frame:
+    // low texel i covers full pixels [i f, (i + 1) f), its centre is at (i + 0.5) f.
+    vec2 sizeF = vec2(size);
+    vec3 position = filterWorldPosition(filterParams.worldFromClip, vec2(pixel) + 0.5, sizeF, depth);
+    vec3 normal = normalize(texelFetch(normalTexture, pixel, 0).xyz);
+    vec2 lowCoord = (vec2(pixel) + 0.5) / factor - 0.5;
+    ivec2 base = ivec2(floor(lowCoord));
+    vec2 t = lowCoord - vec2(base);
+    vec4 sum = vec4(0.0);
+    float weightSum = 0.0;
+    float closest = 1e30;
+    vec4 closestValue = vec4(0.0);
+    for (int j = 0; j <= 1; ++j) {
+        for (int i = 0; i <= 1; ++i) {
+            ivec2 q = clamp(base + ivec2(i, j), ivec2(0), lowSize - 1);
+            float qDepth = texelFetch(lowDepthTexture, q, 0).r;
+            if (qDepth >= 1.0) continue;
+            vec3 qPosition = filterWorldPosition(filterParams.worldFromClip, (vec2(q) + 0.5) * factor, sizeF, qDepth);
+            vec3 qNormal = normalize(texelFetch(lowNormalTexture, q, 0).xyz);
+            vec4 value = texelFetch(sourceTexture, q, 0);
+            float bilinear = (i == 1 ? t.x : 1.0 - t.x) * (j == 1 ? t.y : 1.0 - t.y);
+            float w = bilinear * geometryWeight(filterParams, position, normal, qPosition, qNormal, qDepth);
+            sum += w * value;
+            weightSum += w;
+            float planeDistance = abs(dot(qPosition - position, normal));
+            if (planeDistance < closest) {
+                closest = planeDistance;
+                closestValue = value;
+            }
+        }
+    }
+    vec4 result = weightSum > 1e-4 ? sum / weightSum : closestValue;
+    imageStore(destination, pixel, result);
+}

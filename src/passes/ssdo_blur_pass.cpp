@@ -1,0 +1,80 @@
+#include "passes/ssdo_blur_pass.h"
+
+#include "core/gpu_timer.h"
+#include "core/vk_check.h"
+#include "core/vk_context.h"
+#include "core/vk_pipeline.h"
+#include "ssdo/ssdo_targets.h"
+
+static_assert(sizeof(gpu::SsdoFilterParams) == 80);  // push constants, within the 128-byte minimum
+
+namespace lpv {
+
+namespace {
+constexpr uint32_t kGroupSize = 8;
+}
+
+gpu::SsdoFilterParams ssdoFilterParamsFor(const gpu::ViewUniforms& view, float radius, uint32_t factor) {
+    gpu::SsdoFilterParams p{};
+    p.worldFromClip = view.worldFromClip;
+    p.planeSigma = 0.25f * radius;
+    p.normalPower = 8.0f;
+    p.factor = factor;
+    return p;
+}
+
+void SsdoBlurPass::create(VulkanContext& ctx, uint32_t maxJobs) {
+    const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
+    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    std::vector<VkDescriptorPoolSize> sizes = {{sampled, 3 * maxJobs}, {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, maxJobs}};
+    VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                        .maxSets = maxJobs,
+                                        .poolSizeCount = uint32_t(sizes.size()),
+                                        .pPoolSizes = sizes.data()};
+    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
+    setLayout = createSetLayout(ctx, {{0, sampled, comp}, {1, sampled, comp}, {2, sampled, comp},
+                                      {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp}});
+    layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::SsdoFilterParams), comp);
+    pipeline = createComputePipeline(ctx, "ssdo_blur.comp", layout);
+    sampler = createClampSampler(ctx, false);
+}
+
+SsdoBlurPass::Job SsdoBlurPass::bind(VulkanContext& ctx, VkImageView depth, VkImageLayout depthLayout,
+                                     VkImageView normal, const Image& source, const Image& destination) const {
+    Job job{allocateSet(ctx, pool, setLayout), &destination};
+    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    const VkImageLayout readOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    writeImageDescriptor(ctx, job.set, 0, sampled, depth, sampler, depthLayout);
+    writeImageDescriptor(ctx, job.set, 1, sampled, normal, sampler, readOnly);
+    writeImageDescriptor(ctx, job.set, 2, sampled, source.view, sampler, readOnly);
+    writeImageDescriptor(ctx, job.set, 3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, destination.view, VK_NULL_HANDLE,
+                         VK_IMAGE_LAYOUT_GENERAL);
+    return job;
+}
+
+void SsdoBlurPass::record(VkCommandBuffer cmd, const std::vector<Job>& jobs, const gpu::SsdoFilterParams& params,
+                          GpuTimer* timer) const {
+    if (jobs.empty()) return;
+    if (timer) timer->begin(cmd, "ssdo_blur");
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+    for (const Job& job : jobs) {
+        beginComputeWrites(cmd, {job.destination});
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &job.set, 0, nullptr);
+        const VkExtent3D e = job.destination->extent;
+        vkCmdDispatch(cmd, (e.width + kGroupSize - 1) / kGroupSize, (e.height + kGroupSize - 1) / kGroupSize, 1);
+        endComputeWrites(cmd, {job.destination});
+    }
+    if (timer) timer->end(cmd);
+}
+
+void SsdoBlurPass::destroy(VulkanContext& ctx) {
+    vkDestroySampler(ctx.device, sampler, nullptr);
+    vkDestroyPipeline(ctx.device, pipeline, nullptr);
+    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
+    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    vkDestroyDescriptorPool(ctx.device, pool, nullptr);
+    *this = {};
+}
+
+}  // namespace lpv

@@ -1,0 +1,71 @@
+#include "passes/ssdo_downsample_pass.h"
+
+#include <cassert>
+
+#include "core/gpu_timer.h"
+#include "core/vk_check.h"
+#include "core/vk_context.h"
+#include "core/vk_pipeline.h"
+
+namespace lpv {
+
+namespace {
+constexpr uint32_t kGroupSize = 8;
+}
+
+void SsdoDownsamplePass::create(VulkanContext& ctx, uint32_t maxBindings) {
+    const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
+    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    std::vector<VkDescriptorPoolSize> sizes = {{sampled, 4 * maxBindings}, {storage, 4 * maxBindings}};
+    VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                        .maxSets = maxBindings,
+                                        .poolSizeCount = uint32_t(sizes.size()),
+                                        .pPoolSizes = sizes.data()};
+    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
+    setLayout = createSetLayout(ctx, {{0, sampled, comp}, {1, sampled, comp}, {2, sampled, comp}, {3, sampled, comp},
+                                      {4, storage, comp}, {5, storage, comp}, {6, storage, comp}, {7, storage, comp}});
+    layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::SsdoFilterParams), comp);
+    pipeline = createComputePipeline(ctx, "ssdo_downsample.comp", layout);
+    sampler = createClampSampler(ctx, false);
+}
+
+VkDescriptorSet SsdoDownsamplePass::bind(VulkanContext& ctx, const SsdoSources& sources, const SsdoTargets& t) const {
+    assert(t.factor > 1);
+    VkDescriptorSet set = allocateSet(ctx, pool, setLayout);
+    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    const VkImageLayout readOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    writeImageDescriptor(ctx, set, 0, sampled, sources.depth, sampler, sources.depthLayout);
+    writeImageDescriptor(ctx, set, 1, sampled, sources.normal, sampler, readOnly);
+    writeImageDescriptor(ctx, set, 2, sampled, sources.light, sampler, readOnly);
+    writeImageDescriptor(ctx, set, 3, sampled, sources.albedo, sampler, readOnly);
+    const Image* outputs[4] = {&t.depth, &t.normal, &t.light, &t.albedo};
+    for (uint32_t i = 0; i < 4; ++i)
+        writeImageDescriptor(ctx, set, 4 + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, outputs[i]->view, VK_NULL_HANDLE,
+                             VK_IMAGE_LAYOUT_GENERAL);
+    return set;
+}
+
+void SsdoDownsamplePass::record(VkCommandBuffer cmd, VkDescriptorSet set, const SsdoTargets& t, GpuTimer* timer) const {
+    if (timer) timer->begin(cmd, "ssdo_downsample");
+    beginComputeWrites(cmd, {&t.depth, &t.normal, &t.light, &t.albedo});
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+    gpu::SsdoFilterParams params{};
+    params.factor = t.factor;
+    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+    vkCmdDispatch(cmd, (t.lowWidth + kGroupSize - 1) / kGroupSize, (t.lowHeight + kGroupSize - 1) / kGroupSize, 1);
+    endComputeWrites(cmd, {&t.depth, &t.normal, &t.light, &t.albedo});
+    if (timer) timer->end(cmd);
+}
+
+void SsdoDownsamplePass::destroy(VulkanContext& ctx) {
+    vkDestroySampler(ctx.device, sampler, nullptr);
+    vkDestroyPipeline(ctx.device, pipeline, nullptr);
+    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
+    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    vkDestroyDescriptorPool(ctx.device, pool, nullptr);
+    *this = {};
+}
+
+}  // namespace lpv

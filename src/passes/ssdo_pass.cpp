@@ -1,0 +1,107 @@
+#include "passes/ssdo_pass.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "core/gpu_timer.h"
+#include "core/vk_check.h"
+#include "core/vk_context.h"
+#include "core/vk_pipeline.h"
+
+// The std140 layout ssdo.comp.glsl assumes: ViewUniforms (224), 9 vec4, two 16-byte groups.
+static_assert(sizeof(gpu::SsdoUniforms) == 224 + 9 * 16 + 32);
+static_assert(offsetof(gpu::SsdoUniforms, radius) == 224 + 9 * 16);
+
+namespace lpv {
+
+namespace {
+
+constexpr uint32_t kGroupSize = 8;  // local_size_x/y of ssdo.comp
+
+enum Binding : uint32_t { kParams = 0, kDepth = 1, kNormal = 2, kLight = 3, kAlbedo = 4, kFirstOutput = 5 };
+
+}  // namespace
+
+gpu::SsdoUniforms ssdoUniformsFor(const gpu::ViewUniforms& view, const SsdoSettings& settings) {
+    gpu::SsdoUniforms u{};
+    u.view = view;
+    for (int i = 0; i < 9; ++i) u.ambientSh[i] = glm::vec4(settings.ambient.c[i], 0.0f);
+    u.radius = settings.radius;
+    u.bounceStrength = settings.bounceStrength;
+    u.ambientIntensity = settings.ambientIntensity;
+    u.sampleCount = std::clamp(settings.sampleCount, 1u, SSDO_MAX_SAMPLES);
+    u.mode = settings.mode;
+    u.flags = settings.bentCone ? SSDO_FLAG_BENT_CONE : 0u;
+    return u;
+}
+
+void SsdoPass::create(VulkanContext& ctx, uint32_t maxBindings) {
+    const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
+    std::vector<VkDescriptorPoolSize> sizes = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, maxBindings},
+                                               {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4 * maxBindings},
+                                               {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kSsdoOutputCount * maxBindings}};
+    VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                        .maxSets = maxBindings,
+                                        .poolSizeCount = uint32_t(sizes.size()),
+                                        .pPoolSizes = sizes.data()};
+    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
+    std::vector<BindingDesc> bindings = {{kParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, comp},
+                                         {kDepth, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, comp},
+                                         {kNormal, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, comp},
+                                         {kLight, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, comp},
+                                         {kAlbedo, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, comp}};
+    for (uint32_t i = 0; i < kSsdoOutputCount; ++i)
+        bindings.push_back({kFirstOutput + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp});
+    setLayout = createSetLayout(ctx, bindings);
+    layout = createPipelineLayout(ctx, {setLayout}, 0, comp);
+    pipeline = createComputePipeline(ctx, "ssdo.comp", layout);
+    sampler = createClampSampler(ctx, false);
+}
+
+SsdoPass::Bindings SsdoPass::bind(VulkanContext& ctx, const SsdoSources& sources,
+                                  const std::array<Image, kSsdoOutputCount>& outputs) const {
+    Bindings b;
+    b.set = allocateSet(ctx, pool, setLayout);
+    b.uniforms = createBuffer(ctx, sizeof(gpu::SsdoUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+    writeBufferDescriptor(ctx, b.set, kParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, b.uniforms.buffer);
+    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    const VkImageLayout readOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    writeImageDescriptor(ctx, b.set, kDepth, sampled, sources.depth, sampler, sources.depthLayout);
+    writeImageDescriptor(ctx, b.set, kNormal, sampled, sources.normal, sampler, readOnly);
+    writeImageDescriptor(ctx, b.set, kLight, sampled, sources.light, sampler, readOnly);
+    writeImageDescriptor(ctx, b.set, kAlbedo, sampled, sources.albedo, sampler, readOnly);
+    for (uint32_t i = 0; i < kSsdoOutputCount; ++i) {
+        writeImageDescriptor(ctx, b.set, kFirstOutput + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, outputs[i].view,
+                             VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
+        b.outputs[i] = &outputs[i];
+    }
+    return b;
+}
+
+void SsdoPass::record(VkCommandBuffer cmd, const Bindings& b, const gpu::SsdoUniforms& uniforms, GpuTimer* timer) const {
+    std::memcpy(b.uniforms.mapped, &uniforms, sizeof(uniforms));
+    if (timer) timer->begin(cmd, uniforms.mode == SSDO_MODE_AO ? "ssao" : "ssdo");
+    beginComputeWrites(cmd, {b.outputs[0], b.outputs[1], b.outputs[2], b.outputs[3]});
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &b.set, 0, nullptr);
+    const VkExtent3D extent = b.outputs[0]->extent;
+    vkCmdDispatch(cmd, (extent.width + kGroupSize - 1) / kGroupSize, (extent.height + kGroupSize - 1) / kGroupSize, 1);
+    endComputeWrites(cmd, {b.outputs[0], b.outputs[1], b.outputs[2], b.outputs[3]});
+    if (timer) timer->end(cmd);
+}
+
+void SsdoPass::destroyBindings(VulkanContext& ctx, Bindings& b) const {
+    destroyBuffer(ctx, b.uniforms);
+    b = {};  // the set is freed with the pool
+}
+
+void SsdoPass::destroy(VulkanContext& ctx) {
+    vkDestroySampler(ctx.device, sampler, nullptr);
+    vkDestroyPipeline(ctx.device, pipeline, nullptr);
+    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
+    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    vkDestroyDescriptorPool(ctx.device, pool, nullptr);
+    *this = {};
+}
+
+}  // namespace lpv

@@ -1,0 +1,68 @@
+// SSAO / SSDO compute pass (shaders/ssdo.comp.glsl): visibility, bent normal and cone, the ambient
+// (direct) term and the one-bounce term from a G-buffer, at whatever resolution its inputs have
+// (full, or the downsampled G-buffer of ssdo_downsample_pass). The CPU reference
+// src/ssdo/ssdo_reference.h computes the same per-pixel estimate.
+//
+// Inputs (sampled with texelFetch, all the same size; layouts at entry, unchanged at exit):
+//   depth   D32_SFLOAT in DEPTH_READ_ONLY_OPTIMAL (the G-buffer) or R32_SFLOAT in
+//           SHADER_READ_ONLY_OPTIMAL (the downsampled depth): z/w in [0, 1], 1 = background
+//   normal  RGBA16F world normal xyz (normalSpecPower)           SHADER_READ_ONLY_OPTIMAL
+//   light   RGBA16F direct diffuse light E / pi (light pre-pass)  SHADER_READ_ONLY_OPTIMAL
+//   albedo  diffuse albedo (RGBA8 sRGB or RGBA16F linear)         SHADER_READ_ONLY_OPTIMAL
+// The blocker's radiance for the bounce is light * albedo; to pass a ready radiance image, bind
+// it as `light` and a white image as `albedo`.
+// Outputs: the four RGBA16F images of SsdoOutput (ssdo/ssdo_targets.h), any layout at entry
+// (contents discarded), SHADER_READ_ONLY_OPTIMAL at exit.
+#pragma once
+
+#include <array>
+
+#include "core/vk_resources.h"
+#include "gpu_types.h"
+#include "sh.h"
+#include "ssdo/ssdo_reference.h"
+#include "ssdo/ssdo_targets.h"
+
+namespace lpv {
+
+class GpuTimer;
+class VulkanContext;
+
+struct SsdoSources {
+    VkImageView depth = VK_NULL_HANDLE;
+    VkImageLayout depthLayout = VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL;
+    VkImageView normal = VK_NULL_HANDLE;
+    VkImageView light = VK_NULL_HANDLE;
+    VkImageView albedo = VK_NULL_HANDLE;
+};
+
+// The uniforms for a camera, an SH9 ambient radiance and the settings (the same struct the CPU
+// reference takes, so a test can run both on one description).
+gpu::SsdoUniforms ssdoUniformsFor(const gpu::ViewUniforms& view, const SsdoSettings& settings);
+
+struct SsdoPass {
+    // One descriptor set and one uniform buffer per input/output combination.
+    struct Bindings {
+        VkDescriptorSet set = VK_NULL_HANDLE;
+        Buffer uniforms;  // host-visible SsdoUniforms
+        std::array<const Image*, kSsdoOutputCount> outputs{};
+    };
+
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VkSampler sampler = VK_NULL_HANDLE;  // nearest, clamp (texelFetch ignores it)
+
+    void create(VulkanContext& ctx, uint32_t maxBindings = 4);
+    Bindings bind(VulkanContext& ctx, const SsdoSources& sources, const std::array<Image, kSsdoOutputCount>& outputs) const;
+    // Writes `uniforms` into the bindings' buffer (host memory, read at submit: record one use per
+    // Bindings per submission) and records the dispatch inside timer scope "ssao" (mode ao) or
+    // "ssdo" (mode ssdo).
+    void record(VkCommandBuffer cmd, const Bindings& bindings, const gpu::SsdoUniforms& uniforms,
+                GpuTimer* timer = nullptr) const;
+    void destroyBindings(VulkanContext& ctx, Bindings& bindings) const;
+    void destroy(VulkanContext& ctx);
+};
+
+}  // namespace lpv

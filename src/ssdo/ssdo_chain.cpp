@@ -1,0 +1,51 @@
+#include "ssdo/ssdo_chain.h"
+
+namespace lpv {
+
+void SsdoChain::create(VulkanContext& ctx, const SsdoSources& sources, uint32_t width, uint32_t height,
+                       const SsdoChainOptions& options) {
+    targets = createSsdoTargets(ctx, width, height, options.factor, options.blur);
+    downsample.create(ctx);
+    ssdo.create(ctx);
+    blur.create(ctx);
+    upsample.create(ctx);
+
+    SsdoSources atSsdoResolution = sources;
+    if (options.factor > 1) {
+        downsampleSet = downsample.bind(ctx, sources, targets);
+        atSsdoResolution = {targets.depth.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, targets.normal.view,
+                            targets.light.view, targets.albedo.view};
+    }
+    ssdoBindings = ssdo.bind(ctx, atSsdoResolution, targets.raw);
+
+    std::vector<uint32_t> filtered = {kSsdoGi, kSsdoBentCone};
+    if (options.termImages) filtered.insert(filtered.end(), {kSsdoDirect, kSsdoBounce});
+    for (uint32_t output : filtered) {
+        if (options.blur)
+            blurJobs.push_back(blur.bind(ctx, atSsdoResolution.depth, atSsdoResolution.depthLayout,
+                                         atSsdoResolution.normal, targets.raw[output], targets.blurred[output]));
+        if (options.factor > 1)
+            upsampleJobs.push_back(upsample.bind(ctx, sources.depth, sources.normal, targets.depth, targets.normal,
+                                                 targets.atSsdoResolution(output), targets.full[output]));
+    }
+}
+
+void SsdoChain::record(VkCommandBuffer cmd, const gpu::ViewUniforms& view, const SsdoSettings& settings,
+                       GpuTimer* timer) const {
+    if (targets.factor > 1) downsample.record(cmd, downsampleSet, targets, timer);
+    ssdo.record(cmd, ssdoBindings, ssdoUniformsFor(view, settings), timer);
+    blur.record(cmd, blurJobs, ssdoFilterParamsFor(view, settings.radius), timer);
+    upsample.record(cmd, upsampleJobs, ssdoFilterParamsFor(view, settings.radius, targets.factor), timer);
+}
+
+void SsdoChain::destroy(VulkanContext& ctx) {
+    ssdo.destroyBindings(ctx, ssdoBindings);
+    downsample.destroy(ctx);
+    ssdo.destroy(ctx);
+    blur.destroy(ctx);
+    upsample.destroy(ctx);
+    destroySsdoTargets(ctx, targets);
+    *this = {};
+}
+
+}  // namespace lpv

@@ -1,0 +1,49 @@
+// The whole screen-space occlusion chain for one output size, ready to record in a frame:
+// [downsample] -> ssao/ssdo -> [blur] -> [upsample], with its targets (ssdo_targets.h) and
+// descriptor sets. The frame reads targets.result(kSsdoGi) etc. afterwards (all in
+// SHADER_READ_ONLY_OPTIMAL). Timer scopes: "ssdo_downsample", "ssao" or "ssdo", "ssdo_blur",
+// "ssdo_upsample".
+#pragma once
+
+#include <vector>
+
+#include "passes/ssdo_blur_pass.h"
+#include "passes/ssdo_downsample_pass.h"
+#include "passes/ssdo_pass.h"
+#include "passes/ssdo_upsample_pass.h"
+#include "ssdo/ssdo_reference.h"
+#include "ssdo/ssdo_targets.h"
+
+namespace lpv {
+
+class GpuTimer;
+class VulkanContext;
+
+struct SsdoChainOptions {
+    uint32_t factor = 1;  // 1 full, 2 half, 4 quarter resolution
+    bool blur = true;
+    // Which outputs are blurred and upsampled: gi and bent cone always; the direct and bounce
+    // terms only when their AOVs are wanted (each costs one more blur and upsample).
+    bool termImages = false;
+};
+
+struct SsdoChain {
+    SsdoDownsamplePass downsample;
+    SsdoPass ssdo;
+    SsdoBlurPass blur;
+    SsdoUpsamplePass upsample;
+    SsdoTargets targets;
+    VkDescriptorSet downsampleSet = VK_NULL_HANDLE;
+    SsdoPass::Bindings ssdoBindings;
+    std::vector<SsdoBlurPass::Job> blurJobs;
+    std::vector<SsdoUpsamplePass::Job> upsampleJobs;
+
+    // `sources`: the full-resolution G-buffer (ssdo_pass.h states the formats and layouts).
+    void create(VulkanContext& ctx, const SsdoSources& sources, uint32_t width, uint32_t height,
+                const SsdoChainOptions& options);
+    void record(VkCommandBuffer cmd, const gpu::ViewUniforms& view, const SsdoSettings& settings,
+                GpuTimer* timer = nullptr) const;
+    void destroy(VulkanContext& ctx);
+};
+
+}  // namespace lpv

@@ -1,0 +1,76 @@
+#include "ssdo/ssdo_targets.h"
+
+#include <stdexcept>
+
+namespace lpv {
+
+namespace {
+
+constexpr VkImageUsageFlags kUsage =
+    VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+
+Image image2D(VulkanContext& ctx, VkFormat format, uint32_t width, uint32_t height) {
+    return createImage(ctx, {.format = format, .extent = {width, height, 1}, .usage = kUsage});
+}
+
+uint64_t bytesOf(const Image& image) {
+    if (!image.image) return 0;
+    uint64_t texel = image.format == kSsdoDepthFormat ? 4 : 8;
+    return uint64_t(image.extent.width) * image.extent.height * texel;
+}
+
+}  // namespace
+
+SsdoTargets createSsdoTargets(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t factor, bool blur) {
+    if (factor != 1 && factor != 2 && factor != 4) throw std::invalid_argument("SSDO resolution factor must be 1, 2 or 4");
+    SsdoTargets t;
+    t.width = width;
+    t.height = height;
+    t.factor = factor;
+    t.blur = blur;
+    t.lowWidth = (width + factor - 1) / factor;
+    t.lowHeight = (height + factor - 1) / factor;
+    if (factor > 1) {
+        t.depth = image2D(ctx, kSsdoDepthFormat, t.lowWidth, t.lowHeight);
+        t.normal = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
+        t.light = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
+        t.albedo = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
+    }
+    for (uint32_t i = 0; i < kSsdoOutputCount; ++i) {
+        t.raw[i] = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
+        if (blur) t.blurred[i] = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
+        if (factor > 1) t.full[i] = image2D(ctx, kSsdoFormat, width, height);
+    }
+    return t;
+}
+
+void destroySsdoTargets(VulkanContext& ctx, SsdoTargets& t) {
+    for (Image* image : {&t.depth, &t.normal, &t.light, &t.albedo})
+        if (image->image) destroyImage(ctx, *image);
+    for (uint32_t i = 0; i < kSsdoOutputCount; ++i)
+        for (Image* image : {&t.raw[i], &t.blurred[i], &t.full[i]})
+            if (image->image) destroyImage(ctx, *image);
+    t = {};
+}
+
+uint64_t ssdoTargetBytes(const SsdoTargets& t) {
+    uint64_t bytes = bytesOf(t.depth) + bytesOf(t.normal) + bytesOf(t.light) + bytesOf(t.albedo);
+    for (uint32_t i = 0; i < kSsdoOutputCount; ++i) bytes += bytesOf(t.raw[i]) + bytesOf(t.blurred[i]) + bytesOf(t.full[i]);
+    return bytes;
+}
+
+void beginComputeWrites(VkCommandBuffer cmd, std::initializer_list<const Image*> images) {
+    for (const Image* image : images)
+        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                     0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+}
+
+void endComputeWrites(VkCommandBuffer cmd, std::initializer_list<const Image*> images) {
+    for (const Image* image : images)
+        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+}
+
+}  // namespace lpv
