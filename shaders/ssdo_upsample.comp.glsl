@@ -1,11 +1,11 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Depth- and normal-aware upsampling of one low-resolution SSDO output to the full resolution:
-// the four low-resolution texels around each full-resolution pixel, bilinear weights times
-// geometryWeight (ssdo_filter.glsl) against the full-resolution pixel's own depth and normal. When
-// no neighbour lies on the pixel's surface (all weights zero: a thin feature lost by the farthest-
-// depth downsample), the neighbour closest to the pixel's tangent plane is taken. Background
-// pixels take the low-resolution texel that covers them.
+// Depth- and normal-aware upsampling of up to four low-resolution SSDO outputs to the full
+// resolution, with one set of weights: the four low-resolution texels around each full-resolution
+// pixel, bilinear weights times geometryWeight (ssdo_filter.glsl) against the full-resolution
+// pixel's own depth and normal. When no neighbour lies on the pixel's surface (all weights zero: a
+// thin feature lost by the farthest-depth downsample), the neighbour closest to the pixel's
+// tangent plane is taken. Background pixels take the low-resolution texel that covers them.
 #include "gpu_types.h"
 #include "include/ssdo_filter.glsl"
 
@@ -15,8 +15,8 @@ layout(set = 0, binding = 0) uniform sampler2D depthTexture;      // full resolu
 layout(set = 0, binding = 1) uniform sampler2D normalTexture;     // full resolution
 layout(set = 0, binding = 2) uniform sampler2D lowDepthTexture;   // farthest depth per block
 layout(set = 0, binding = 3) uniform sampler2D lowNormalTexture;
-layout(set = 0, binding = 4) uniform sampler2D sourceTexture;     // low resolution
-layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D destination;
+layout(set = 0, binding = 4) uniform sampler2D sources[4];        // low resolution
+layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D destinations[4];
 
 layout(push_constant) uniform Push { SsdoFilterParams filterParams; };
 
@@ -25,10 +25,12 @@ void main() {
     ivec2 lowSize = textureSize(lowDepthTexture, 0);
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
     if (pixel.x >= size.x || pixel.y >= size.y) return;
+    uint count = filterParams.imageCount;
     float factor = float(filterParams.factor);
     float depth = texelFetch(depthTexture, pixel, 0).r;
     if (depth >= 1.0) {
-        imageStore(destination, pixel, texelFetch(sourceTexture, min(pixel / int(filterParams.factor), lowSize - 1), 0));
+        ivec2 cover = min(pixel / int(filterParams.factor), lowSize - 1);
+        SSDO_FOR_EACH_IMAGE(count, imageStore(destinations[k], pixel, texelFetch(sources[k], cover, 0)))
         return;
     }
     // Positions in full-resolution pixel units, so both grids reconstruct in the same frame:
@@ -39,29 +41,36 @@ void main() {
     vec2 lowCoord = (vec2(pixel) + 0.5) / factor - 0.5;
     ivec2 base = ivec2(floor(lowCoord));
     vec2 t = lowCoord - vec2(base);
-    vec4 sum = vec4(0.0);
+    ivec2 taps[4];
+    float weights[4];
     float weightSum = 0.0;
     float closest = 1e30;
-    vec4 closestValue = vec4(0.0);
-    for (int j = 0; j <= 1; ++j) {
-        for (int i = 0; i <= 1; ++i) {
-            ivec2 q = clamp(base + ivec2(i, j), ivec2(0), lowSize - 1);
-            float qDepth = texelFetch(lowDepthTexture, q, 0).r;
-            if (qDepth >= 1.0) continue;
-            vec3 qPosition = filterWorldPosition(filterParams.worldFromClip, (vec2(q) + 0.5) * factor, sizeF, qDepth);
-            vec3 qNormal = normalize(texelFetch(lowNormalTexture, q, 0).xyz);
-            vec4 value = texelFetch(sourceTexture, q, 0);
-            float bilinear = (i == 1 ? t.x : 1.0 - t.x) * (j == 1 ? t.y : 1.0 - t.y);
-            float w = bilinear * geometryWeight(filterParams, position, normal, qPosition, qNormal, qDepth);
-            sum += w * value;
-            weightSum += w;
-            float planeDistance = abs(dot(qPosition - position, normal));
-            if (planeDistance < closest) {
-                closest = planeDistance;
-                closestValue = value;
-            }
+    int closestTap = 0;
+    for (int n = 0; n < 4; ++n) {
+        ivec2 offset = ivec2(n & 1, n >> 1);
+        ivec2 q = clamp(base + offset, ivec2(0), lowSize - 1);
+        taps[n] = q;
+        weights[n] = 0.0;
+        float qDepth = texelFetch(lowDepthTexture, q, 0).r;
+        if (qDepth >= 1.0) continue;
+        vec3 qPosition = filterWorldPosition(filterParams.worldFromClip, (vec2(q) + 0.5) * factor, sizeF, qDepth);
+        vec3 qNormal = normalize(texelFetch(lowNormalTexture, q, 0).xyz);
+        float bilinear = (offset.x == 1 ? t.x : 1.0 - t.x) * (offset.y == 1 ? t.y : 1.0 - t.y);
+        weights[n] = bilinear * geometryWeight(filterParams, position, normal, qPosition, qNormal, qDepth);
+        weightSum += weights[n];
+        float planeDistance = abs(dot(qPosition - position, normal));
+        if (planeDistance < closest) {
+            closest = planeDistance;
+            closestTap = n;
         }
     }
-    vec4 result = weightSum > 1e-4 ? sum / weightSum : closestValue;
-    imageStore(destination, pixel, result);
+    if (weightSum <= 1e-4) {
+        for (int n = 0; n < 4; ++n) weights[n] = n == closestTap ? 1.0 : 0.0;
+        weightSum = 1.0;
+    }
+    SSDO_FOR_EACH_IMAGE(count, {
+        vec4 sum = vec4(0.0);
+        for (int n = 0; n < 4; ++n) sum += weights[n] * texelFetch(sources[k], taps[n], 0);
+        imageStore(destinations[k], pixel, sum / weightSum);
+    })
 }

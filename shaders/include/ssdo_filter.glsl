@@ -13,13 +13,24 @@ vec3 filterWorldPosition(mat4 worldFromClip, vec2 pixelCentre, vec2 size, float 
     return world.xyz / world.w;
 }
 
-// max(0, 1 - |n.(p' - p)| / sigma) * max(0, n.n')^power; zero for background neighbours.
+// max(0, 1 - |n.(p' - p)| / sigma) * max(0, n.n')^(2^k); zero for background neighbours. The
+// power by repeated squaring: pow() is an exp2/log2 pair, costly on a CPU rasteriser.
 float geometryWeight(SsdoFilterParams f, vec3 position, vec3 normal, vec3 otherPosition, vec3 otherNormal,
                      float otherDepth) {
     if (otherDepth >= 1.0) return 0.0;
     float plane = max(0.0, 1.0 - abs(dot(otherPosition - position, normal)) / f.planeSigma);
-    float facing = pow(max(0.0, dot(normal, otherNormal)), f.normalPower);
+    float facing = max(0.0, dot(normal, otherNormal));
+    for (uint i = 0u; i < f.normalSquarings; ++i) facing *= facing;
     return plane * facing;
 }
+
+// Up to four images filtered with one set of weights: the sources and destinations are arrays
+// indexed by constants only (no dynamic-indexing feature needed); imageCount says how many are
+// real (the unused slots are bound to the first image and neither read nor written).
+#define SSDO_FOR_EACH_IMAGE(count, STATEMENT) \
+    { const int k = 0; STATEMENT; } \
+    if (count > 1u) { const int k = 1; STATEMENT; } \
+    if (count > 2u) { const int k = 2; STATEMENT; } \
+    if (count > 3u) { const int k = 3; STATEMENT; }
 
 #endif

@@ -163,13 +163,18 @@ struct SsdoUniforms {
     uint pad1;
 };
 
-// Push constants of the depth- and normal-aware filters (ssdo_blur.comp, ssdo_upsample.comp).
+// Push constants of the depth- and normal-aware filters (ssdo_blur.comp, ssdo_upsample.comp) and of
+// ssdo_downsample.comp (factor only).
 struct SsdoFilterParams {
-    mat4 worldFromClip;  // reconstructs world positions from depth (camera's)
-    float planeSigma;    // world metres: weight falls to 0 at this distance from the centre's plane
-    float normalPower;   // weight max(0, n.n')^power
-    uint factor;         // upsample: low-resolution factor (2 or 4); blur: unused
+    mat4 worldFromClip;    // reconstructs world positions from depth (camera's)
+    float planeSigma;      // world metres: weight falls to 0 at this distance from the centre's plane
+    uint normalSquarings;  // normal weight max(0, n.n')^(2^normalSquarings)
+    uint factor;           // low-resolution factor (1, 2 or 4)
+    uint imageCount;       // blur/upsample: how many of the 4 source/destination slots are used
+    uint direction;        // blur: 0 horizontal, 1 vertical (the blur is separable)
     uint pad0;
+    uint pad1;
+    uint pad2;
 };
 
 #ifdef __cplusplus

@@ -1,12 +1,14 @@
 #include "passes/ssdo_blur_pass.h"
 
+#include <cassert>
+
 #include "core/gpu_timer.h"
 #include "core/vk_check.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
 #include "ssdo/ssdo_targets.h"
 
-static_assert(sizeof(gpu::SsdoFilterParams) == 80);  // push constants, within the 128-byte minimum
+static_assert(sizeof(gpu::SsdoFilterParams) == 96);  // push constants, within the 128-byte minimum
 
 namespace lpv {
 
@@ -18,7 +20,7 @@ gpu::SsdoFilterParams ssdoFilterParamsFor(const gpu::ViewUniforms& view, float r
     gpu::SsdoFilterParams p{};
     p.worldFromClip = view.worldFromClip;
     p.planeSigma = 0.25f * radius;
-    p.normalPower = 8.0f;
+    p.normalSquarings = 3;
     p.factor = factor;
     return p;
 }
@@ -26,44 +28,53 @@ gpu::SsdoFilterParams ssdoFilterParamsFor(const gpu::ViewUniforms& view, float r
 void SsdoBlurPass::create(VulkanContext& ctx, uint32_t maxJobs) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    std::vector<VkDescriptorPoolSize> sizes = {{sampled, 3 * maxJobs}, {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, maxJobs}};
+    std::vector<VkDescriptorPoolSize> sizes = {{sampled, 2 * (2 + kMaxImages) * maxJobs},
+                                               {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 2 * kMaxImages * maxJobs}};
     VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                        .maxSets = maxJobs,
+                                        .maxSets = 2 * maxJobs,
                                         .poolSizeCount = uint32_t(sizes.size()),
                                         .pPoolSizes = sizes.data()};
     VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
-    setLayout = createSetLayout(ctx, {{0, sampled, comp}, {1, sampled, comp}, {2, sampled, comp},
-                                      {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp}});
+    setLayout = createSetLayout(ctx, {{0, sampled, comp}, {1, sampled, comp}, {2, sampled, comp, kMaxImages},
+                                      {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp, kMaxImages}});
     layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::SsdoFilterParams), comp);
     pipeline = createComputePipeline(ctx, "ssdo_blur.comp", layout);
     sampler = createClampSampler(ctx, false);
 }
 
 SsdoBlurPass::Job SsdoBlurPass::bind(VulkanContext& ctx, VkImageView depth, VkImageLayout depthLayout,
-                                     VkImageView normal, const Image& source, const Image& destination) const {
-    Job job{allocateSet(ctx, pool, setLayout), &destination};
+                                     VkImageView normal, const std::vector<const Image*>& sources,
+                                     const std::vector<const Image*>& scratch,
+                                     const std::vector<const Image*>& destinations) const {
+    assert(!sources.empty() && sources.size() <= kMaxImages);
+    assert(sources.size() == destinations.size() && sources.size() == scratch.size());
+    Job job{allocateSet(ctx, pool, setLayout), allocateSet(ctx, pool, setLayout), scratch, destinations};
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    const VkImageLayout readOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    writeImageDescriptor(ctx, job.set, 0, sampled, depth, sampler, depthLayout);
-    writeImageDescriptor(ctx, job.set, 1, sampled, normal, sampler, readOnly);
-    writeImageDescriptor(ctx, job.set, 2, sampled, source.view, sampler, readOnly);
-    writeImageDescriptor(ctx, job.set, 3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, destination.view, VK_NULL_HANDLE,
-                         VK_IMAGE_LAYOUT_GENERAL);
+    for (VkDescriptorSet set : {job.horizontal, job.vertical}) {
+        writeImageDescriptor(ctx, set, 0, sampled, depth, sampler, depthLayout);
+        writeImageDescriptor(ctx, set, 1, sampled, normal, sampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    }
+    writeImageArrays(ctx, job.horizontal, 2, 3, sampler, sources, scratch, kMaxImages);
+    writeImageArrays(ctx, job.vertical, 2, 3, sampler, scratch, destinations, kMaxImages);
     return job;
 }
 
-void SsdoBlurPass::record(VkCommandBuffer cmd, const std::vector<Job>& jobs, const gpu::SsdoFilterParams& params,
+void SsdoBlurPass::record(VkCommandBuffer cmd, const Job& job, const gpu::SsdoFilterParams& params,
                           GpuTimer* timer) const {
-    if (jobs.empty()) return;
     if (timer) timer->begin(cmd, "ssdo_blur");
+    gpu::SsdoFilterParams p = params;
+    p.imageCount = uint32_t(job.destinations.size());
+    const VkExtent3D e = job.destinations[0]->extent;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-    for (const Job& job : jobs) {
-        beginComputeWrites(cmd, {job.destination});
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &job.set, 0, nullptr);
-        const VkExtent3D e = job.destination->extent;
+    for (uint32_t direction = 0; direction < 2; ++direction) {
+        const std::vector<const Image*>& written = direction == 0 ? job.scratch : job.destinations;
+        VkDescriptorSet set = direction == 0 ? job.horizontal : job.vertical;
+        p.direction = direction;
+        for (const Image* image : written) beginComputeWrites(cmd, {image});
+        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
         vkCmdDispatch(cmd, (e.width + kGroupSize - 1) / kGroupSize, (e.height + kGroupSize - 1) / kGroupSize, 1);
-        endComputeWrites(cmd, {job.destination});
+        for (const Image* image : written) endComputeWrites(cmd, {image});
     }
     if (timer) timer->end(cmd);
 }

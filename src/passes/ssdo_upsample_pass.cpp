@@ -1,5 +1,7 @@
 #include "passes/ssdo_upsample_pass.h"
 
+#include <cassert>
+
 #include "core/gpu_timer.h"
 #include "core/vk_check.h"
 #include "core/vk_context.h"
@@ -10,14 +12,14 @@ namespace lpv {
 
 namespace {
 constexpr uint32_t kGroupSize = 8;
-constexpr uint32_t kSampledInputs = 5;
+constexpr uint32_t kSampledInputs = 4;  // depth, normal, low depth, low normal; then the sources
 }  // namespace
 
 void SsdoUpsamplePass::create(VulkanContext& ctx, uint32_t maxJobs) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    std::vector<VkDescriptorPoolSize> sizes = {{sampled, kSampledInputs * maxJobs},
-                                               {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, maxJobs}};
+    std::vector<VkDescriptorPoolSize> sizes = {{sampled, (kSampledInputs + kMaxImages) * maxJobs},
+                                               {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMaxImages * maxJobs}};
     VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                         .maxSets = maxJobs,
                                         .poolSizeCount = uint32_t(sizes.size()),
@@ -25,7 +27,8 @@ void SsdoUpsamplePass::create(VulkanContext& ctx, uint32_t maxJobs) {
     VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
     std::vector<BindingDesc> bindings;
     for (uint32_t i = 0; i < kSampledInputs; ++i) bindings.push_back({i, sampled, comp});
-    bindings.push_back({kSampledInputs, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp});
+    bindings.push_back({kSampledInputs, sampled, comp, kMaxImages});
+    bindings.push_back({kSampledInputs + 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp, kMaxImages});
     setLayout = createSetLayout(ctx, bindings);
     layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::SsdoFilterParams), comp);
     pipeline = createComputePipeline(ctx, "ssdo_upsample.comp", layout);
@@ -33,34 +36,33 @@ void SsdoUpsamplePass::create(VulkanContext& ctx, uint32_t maxJobs) {
 }
 
 SsdoUpsamplePass::Job SsdoUpsamplePass::bind(VulkanContext& ctx, VkImageView depth, VkImageView normal,
-                                             const Image& lowDepth, const Image& lowNormal, const Image& source,
-                                             const Image& destination) const {
-    Job job{allocateSet(ctx, pool, setLayout), &destination};
+                                             const Image& lowDepth, const Image& lowNormal,
+                                             const std::vector<const Image*>& sources,
+                                             const std::vector<const Image*>& destinations) const {
+    assert(!sources.empty() && sources.size() == destinations.size() && sources.size() <= kMaxImages);
+    Job job{allocateSet(ctx, pool, setLayout), destinations};
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkImageLayout readOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     writeImageDescriptor(ctx, job.set, 0, sampled, depth, sampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
     writeImageDescriptor(ctx, job.set, 1, sampled, normal, sampler, readOnly);
     writeImageDescriptor(ctx, job.set, 2, sampled, lowDepth.view, sampler, readOnly);
     writeImageDescriptor(ctx, job.set, 3, sampled, lowNormal.view, sampler, readOnly);
-    writeImageDescriptor(ctx, job.set, 4, sampled, source.view, sampler, readOnly);
-    writeImageDescriptor(ctx, job.set, kSampledInputs, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, destination.view,
-                         VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
+    writeImageArrays(ctx, job.set, kSampledInputs, kSampledInputs + 1, sampler, sources, destinations, kMaxImages);
     return job;
 }
 
-void SsdoUpsamplePass::record(VkCommandBuffer cmd, const std::vector<Job>& jobs, const gpu::SsdoFilterParams& params,
+void SsdoUpsamplePass::record(VkCommandBuffer cmd, const Job& job, const gpu::SsdoFilterParams& params,
                               GpuTimer* timer) const {
-    if (jobs.empty()) return;
     if (timer) timer->begin(cmd, "ssdo_upsample");
+    gpu::SsdoFilterParams p = params;
+    p.imageCount = uint32_t(job.destinations.size());
+    for (const Image* image : job.destinations) beginComputeWrites(cmd, {image});
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-    for (const Job& job : jobs) {
-        beginComputeWrites(cmd, {job.destination});
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &job.set, 0, nullptr);
-        const VkExtent3D e = job.destination->extent;
-        vkCmdDispatch(cmd, (e.width + kGroupSize - 1) / kGroupSize, (e.height + kGroupSize - 1) / kGroupSize, 1);
-        endComputeWrites(cmd, {job.destination});
-    }
+    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &job.set, 0, nullptr);
+    const VkExtent3D e = job.destinations[0]->extent;
+    vkCmdDispatch(cmd, (e.width + kGroupSize - 1) / kGroupSize, (e.height + kGroupSize - 1) / kGroupSize, 1);
+    for (const Image* image : job.destinations) endComputeWrites(cmd, {image});
     if (timer) timer->end(cmd);
 }
 

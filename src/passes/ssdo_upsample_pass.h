@@ -1,7 +1,7 @@
 // Depth- and normal-aware upsampling of low-resolution SSDO outputs to the full resolution
 // (shaders/ssdo_upsample.comp.glsl): bilinear weights of the four low-resolution neighbours times
 // the tangent-plane and normal weights against the full-resolution pixel, falling back to the
-// neighbour nearest the pixel's plane. One descriptor set per (source, destination) pair.
+// neighbour nearest the pixel's plane. One job upsamples up to four images with one set of weights.
 // Inputs at entry: full-resolution depth (D32, DEPTH_READ_ONLY_OPTIMAL) and normal, the
 // low-resolution depth (R32F) and normal of ssdo_downsample_pass, the low-resolution source, all
 // but the depth in SHADER_READ_ONLY_OPTIMAL; unchanged at exit. Destination: full-resolution
@@ -19,9 +19,10 @@ class GpuTimer;
 class VulkanContext;
 
 struct SsdoUpsamplePass {
+    static constexpr uint32_t kMaxImages = 4;
     struct Job {
         VkDescriptorSet set = VK_NULL_HANDLE;
-        const Image* destination = nullptr;
+        std::vector<const Image*> destinations;
     };
 
     VkDescriptorPool pool = VK_NULL_HANDLE;
@@ -30,12 +31,12 @@ struct SsdoUpsamplePass {
     VkPipeline pipeline = VK_NULL_HANDLE;
     VkSampler sampler = VK_NULL_HANDLE;
 
-    void create(VulkanContext& ctx, uint32_t maxJobs = 8);
+    void create(VulkanContext& ctx, uint32_t maxJobs = 4);
+    // sources[i] (low resolution) is upsampled into destinations[i]; 1 to kMaxImages pairs.
     Job bind(VulkanContext& ctx, VkImageView depth, VkImageView normal, const Image& lowDepth, const Image& lowNormal,
-             const Image& source, const Image& destination) const;
-    // All jobs inside one timer scope "ssdo_upsample"; params.factor is the resolution factor.
-    void record(VkCommandBuffer cmd, const std::vector<Job>& jobs, const gpu::SsdoFilterParams& params,
-                GpuTimer* timer = nullptr) const;
+             const std::vector<const Image*>& sources, const std::vector<const Image*>& destinations) const;
+    // Timer scope "ssdo_upsample"; params.factor is the resolution factor.
+    void record(VkCommandBuffer cmd, const Job& job, const gpu::SsdoFilterParams& params, GpuTimer* timer = nullptr) const;
     void destroy(VulkanContext& ctx);
 };
 

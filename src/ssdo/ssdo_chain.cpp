@@ -20,22 +20,28 @@ void SsdoChain::create(VulkanContext& ctx, const SsdoSources& sources, uint32_t 
 
     std::vector<uint32_t> filtered = {kSsdoGi, kSsdoBentCone};
     if (options.termImages) filtered.insert(filtered.end(), {kSsdoDirect, kSsdoBounce});
+    std::vector<const Image*> raw, scratch, blurred, low, full;
     for (uint32_t output : filtered) {
-        if (options.blur)
-            blurJobs.push_back(blur.bind(ctx, atSsdoResolution.depth, atSsdoResolution.depthLayout,
-                                         atSsdoResolution.normal, targets.raw[output], targets.blurred[output]));
-        if (options.factor > 1)
-            upsampleJobs.push_back(upsample.bind(ctx, sources.depth, sources.normal, targets.depth, targets.normal,
-                                                 targets.atSsdoResolution(output), targets.full[output]));
+        raw.push_back(&targets.raw[output]);
+        scratch.push_back(&targets.scratch[output]);
+        blurred.push_back(&targets.blurred[output]);
+        low.push_back(&targets.atSsdoResolution(output));
+        full.push_back(&targets.full[output]);
     }
+    if (options.blur)
+        blurJob = blur.bind(ctx, atSsdoResolution.depth, atSsdoResolution.depthLayout, atSsdoResolution.normal, raw,
+                            scratch, blurred);
+    if (options.factor > 1)
+        upsampleJob = upsample.bind(ctx, sources.depth, sources.normal, targets.depth, targets.normal, low, full);
 }
 
 void SsdoChain::record(VkCommandBuffer cmd, const gpu::ViewUniforms& view, const SsdoSettings& settings,
                        GpuTimer* timer) const {
     if (targets.factor > 1) downsample.record(cmd, downsampleSet, targets, timer);
     ssdo.record(cmd, ssdoBindings, ssdoUniformsFor(view, settings), timer);
-    blur.record(cmd, blurJobs, ssdoFilterParamsFor(view, settings.radius), timer);
-    upsample.record(cmd, upsampleJobs, ssdoFilterParamsFor(view, settings.radius, targets.factor), timer);
+    if (blurJob.vertical) blur.record(cmd, blurJob, ssdoFilterParamsFor(view, settings.radius), timer);
+    if (upsampleJob.set)
+        upsample.record(cmd, upsampleJob, ssdoFilterParamsFor(view, settings.radius, targets.factor), timer);
 }
 
 void SsdoChain::destroy(VulkanContext& ctx) {

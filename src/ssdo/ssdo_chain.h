@@ -35,8 +35,8 @@ struct SsdoChain {
     SsdoTargets targets;
     VkDescriptorSet downsampleSet = VK_NULL_HANDLE;
     SsdoPass::Bindings ssdoBindings;
-    std::vector<SsdoBlurPass::Job> blurJobs;
-    std::vector<SsdoUpsamplePass::Job> upsampleJobs;
+    SsdoBlurPass::Job blurJob;          // empty when blur is off
+    SsdoUpsamplePass::Job upsampleJob;  // empty at full resolution
 
     // `sources`: the full-resolution G-buffer (ssdo_pass.h states the formats and layouts).
     void create(VulkanContext& ctx, const SsdoSources& sources, uint32_t width, uint32_t height,

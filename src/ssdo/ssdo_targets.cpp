@@ -1,5 +1,7 @@
 #include "ssdo/ssdo_targets.h"
 
+#include "core/vk_context.h"
+
 #include <stdexcept>
 
 namespace lpv {
@@ -38,7 +40,10 @@ SsdoTargets createSsdoTargets(VulkanContext& ctx, uint32_t width, uint32_t heigh
     }
     for (uint32_t i = 0; i < kSsdoOutputCount; ++i) {
         t.raw[i] = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
-        if (blur) t.blurred[i] = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
+        if (blur) {
+            t.scratch[i] = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
+            t.blurred[i] = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
+        }
         if (factor > 1) t.full[i] = image2D(ctx, kSsdoFormat, width, height);
     }
     return t;
@@ -48,14 +53,15 @@ void destroySsdoTargets(VulkanContext& ctx, SsdoTargets& t) {
     for (Image* image : {&t.depth, &t.normal, &t.light, &t.albedo})
         if (image->image) destroyImage(ctx, *image);
     for (uint32_t i = 0; i < kSsdoOutputCount; ++i)
-        for (Image* image : {&t.raw[i], &t.blurred[i], &t.full[i]})
+        for (Image* image : {&t.raw[i], &t.scratch[i], &t.blurred[i], &t.full[i]})
             if (image->image) destroyImage(ctx, *image);
     t = {};
 }
 
 uint64_t ssdoTargetBytes(const SsdoTargets& t) {
     uint64_t bytes = bytesOf(t.depth) + bytesOf(t.normal) + bytesOf(t.light) + bytesOf(t.albedo);
-    for (uint32_t i = 0; i < kSsdoOutputCount; ++i) bytes += bytesOf(t.raw[i]) + bytesOf(t.blurred[i]) + bytesOf(t.full[i]);
+    for (uint32_t i = 0; i < kSsdoOutputCount; ++i)
+        bytes += bytesOf(t.raw[i]) + bytesOf(t.scratch[i]) + bytesOf(t.blurred[i]) + bytesOf(t.full[i]);
     return bytes;
 }
 
@@ -71,6 +77,30 @@ void endComputeWrites(VkCommandBuffer cmd, std::initializer_list<const Image*> i
                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+}
+
+void writeImageArrays(VulkanContext& ctx, VkDescriptorSet set, uint32_t sourceBinding, uint32_t destinationBinding,
+                      VkSampler sampler, const std::vector<const Image*>& sources,
+                      const std::vector<const Image*>& destinations, uint32_t slots) {
+    std::vector<VkDescriptorImageInfo> sampled(slots), storage(slots);
+    for (uint32_t i = 0; i < slots; ++i) {
+        size_t used = i < sources.size() ? i : 0;
+        sampled[i] = {sampler, sources[used]->view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        storage[i] = {VK_NULL_HANDLE, destinations[used]->view, VK_IMAGE_LAYOUT_GENERAL};
+    }
+    VkWriteDescriptorSet writes[2] = {{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                       .dstSet = set,
+                                       .dstBinding = sourceBinding,
+                                       .descriptorCount = slots,
+                                       .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                       .pImageInfo = sampled.data()},
+                                      {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                       .dstSet = set,
+                                       .dstBinding = destinationBinding,
+                                       .descriptorCount = slots,
+                                       .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                                       .pImageInfo = storage.data()}};
+    vkUpdateDescriptorSets(ctx.device, 2, writes, 0, nullptr);
 }
 
 }  // namespace lpv

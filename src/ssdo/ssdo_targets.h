@@ -7,13 +7,15 @@
 // SHADER_READ_ONLY_OPTIMAL):
 //   factor > 1: ssdo_downsample   G-buffer        -> depth, normal, light, albedo (low)
 //               ssdo / ssao       (low) G-buffer  -> raw[]
-//               ssdo_blur         raw[]           -> blurred[]        (when blur is on)
+//               ssdo_blur         raw[]           -> scratch[] -> blurred[]   (when blur is on)
 //   factor > 1: ssdo_upsample     blurred[]/raw[] -> full[]
 // result(i) is the image the frame should read for output i.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <initializer_list>
+#include <vector>
 
 #include "core/vk_resources.h"
 
@@ -34,6 +36,7 @@ struct SsdoTargets {
     bool blur = true;
     Image depth, normal, light, albedo;  // factor > 1 only
     std::array<Image, kSsdoOutputCount> raw;
+    std::array<Image, kSsdoOutputCount> scratch;  // blur only: the horizontal pass
     std::array<Image, kSsdoOutputCount> blurred;  // blur only
     std::array<Image, kSsdoOutputCount> full;     // factor > 1 only
 
@@ -51,5 +54,12 @@ uint64_t ssdoTargetBytes(const SsdoTargets& targets);
 // visible to fragment and compute shaders).
 void beginComputeWrites(VkCommandBuffer cmd, std::initializer_list<const Image*> images);
 void endComputeWrites(VkCommandBuffer cmd, std::initializer_list<const Image*> images);
+
+// Fills the sampler array `sourceBinding` and the storage-image array `destinationBinding`
+// (`slots` elements each) of a filter set; slots past sources.size() repeat the first pair (they
+// are bound because the layout has them, and the shader neither reads nor writes them).
+void writeImageArrays(VulkanContext& ctx, VkDescriptorSet set, uint32_t sourceBinding, uint32_t destinationBinding,
+                      VkSampler sampler, const std::vector<const Image*>& sources,
+                      const std::vector<const Image*>& destinations, uint32_t slots);
 
 }  // namespace lpv
