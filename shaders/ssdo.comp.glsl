@@ -3,7 +3,7 @@
 // Screen-space ambient / directional occlusion, bent normal and bent cone, one invocation per
 // pixel of the (possibly downsampled) G-buffer. The same estimate as the CPU reference
 // src/ssdo/ssdo_reference.cpp (its header states the formulas; docs/SSDO.md derives them), with
-// the samples of shaders/shared/ssdo.h. Outputs (all RGBA16F, written for every pixel):
+// the samples of shaders/shared/ssdo.h (tabulated in the uniforms). Outputs (all RGBA16F, written for every pixel):
 //   gi:       rgb = direct + bounceStrength * bounce (E / pi, added to the diffuse light buffer),
 //             a = visibility V
 //   direct:   rgb = the ambient term E_d / pi, a = V
@@ -68,7 +68,7 @@ void main() {
     vec3 direct = vec3(0.0);
     vec3 bounce = vec3(0.0);
     for (uint k = 0u; k < count; ++k) {
-        vec4 s = ssdoSample(pattern, k, count);
+        vec4 s = params.samples[pattern * SSDO_MAX_SAMPLES + k];  // = ssdoSample(pattern, k, count)
         vec3 w = ssdoTangentToWorld(s.xyz, normal);
         vec3 samplePoint = position + (radius * s.w) * w;
 

@@ -161,6 +161,10 @@ struct SsdoUniforms {
     uint flags;           // SSDO_FLAG_*
     uint pad0;
     uint pad1;
+    // ssdoSample(p, k, sampleCount) of shaders/shared/ssdo.h at [p * 64 + k] (64 = SSDO_MAX_SAMPLES),
+    // evaluated once on the CPU: the shader reads the table instead of evaluating cos, sin and
+    // sqrt for every sample of every pixel (costly on a CPU rasteriser).
+    vec4 samples[16 * 64];
 };
 
 // Push constants of the depth- and normal-aware filters (ssdo_blur.comp, ssdo_upsample.comp) and of

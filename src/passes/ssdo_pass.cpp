@@ -9,7 +9,7 @@
 #include "core/vk_pipeline.h"
 
 // The std140 layout ssdo.comp.glsl assumes: ViewUniforms (224), 9 vec4, two 16-byte groups.
-static_assert(sizeof(gpu::SsdoUniforms) == 224 + 9 * 16 + 32);
+static_assert(sizeof(gpu::SsdoUniforms) == 224 + 9 * 16 + 32 + SSDO_PATTERN_COUNT * SSDO_MAX_SAMPLES * 16);
 static_assert(offsetof(gpu::SsdoUniforms, radius) == 224 + 9 * 16);
 
 namespace lpv {
@@ -32,6 +32,8 @@ gpu::SsdoUniforms ssdoUniformsFor(const gpu::ViewUniforms& view, const SsdoSetti
     u.sampleCount = std::clamp(settings.sampleCount, 1u, SSDO_MAX_SAMPLES);
     u.mode = settings.mode;
     u.flags = settings.bentCone ? SSDO_FLAG_BENT_CONE : 0u;
+    for (uint32_t p = 0; p < SSDO_PATTERN_COUNT; ++p)
+        for (uint32_t k = 0; k < u.sampleCount; ++k) u.samples[p * SSDO_MAX_SAMPLES + k] = gpu::ssdoSample(p, k, u.sampleCount);
     return u;
 }
 
