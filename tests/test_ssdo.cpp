@@ -23,6 +23,7 @@
 #include "core/vk_resources.h"
 #include "passes/ssdo_blur_pass.h"
 #include "passes/ssdo_pass.h"
+#include "passes/ssdo_temporal_pass.h"
 #include "ssdo/ssdo_chain.h"
 #include "ssdo/ssdo_reference.h"
 #include "ssdo_synthetic.h"
@@ -315,6 +316,94 @@ TEST_F(SsdoGpu, HalfAndQuarterResolutionFollowFullResolution) {
     destroyBuffers(g);
 }
 
+TEST_F(SsdoGpu, TemporalBlendsReprojectsAndRestartsAtDisocclusion) {
+    const uint32_t w = 64, h = 36;
+    const float blend = 0.25f;
+    lpv::test::SyntheticScene scene = lpv::test::flatPlaneScene(w, h);
+    lpv::SsdoBuffers first = lpv::test::rayCast(scene, w, h);
+    gpu::ViewUniforms view = lpv::viewUniformsFor(scene.camera, w, h);
+    // Input images that encode each pixel's world x: reprojection is right when the history it
+    // fetches holds the same world x as the pixel itself.
+    auto worldX = [&](const lpv::SsdoBuffers& b, const gpu::ViewUniforms& v) {
+        std::vector<glm::vec3> values(b.depth.size(), glm::vec3(0.0f));
+        for (int y = 0; y < int(h); ++y)
+            for (int x = 0; x < int(w); ++x) {
+                size_t i = b.index(x, y);
+                if (b.depth[i] < 1.0f) values[i] = glm::vec3(lpv::reconstructWorldPosition(v, w, h, x, y, b.depth[i]).x, 1.0f, 2.0f);
+            }
+        return values;
+    };
+    GpuBuffers g1 = uploadBuffers(first);
+    lpv::Image a = uploadHalf4(std::vector<glm::vec3>(first.depth.size(), glm::vec3(1.0f, 2.0f, 3.0f)), 1.0f, w, h);
+    lpv::Image b = uploadHalf4(std::vector<glm::vec3>(first.depth.size(), glm::vec3(3.0f, 2.0f, -1.0f)), 0.0f, w, h);
+
+    lpv::SsdoTemporalPass temporal;
+    temporal.create(*ctx_, w, h, 1);
+    // Frame 1 (no history): the output is the input. Frame 2, static camera: mix(a, b, blend).
+    temporal.bind(*ctx_, g1.depth.view, g1.normal.view, {&a});
+    ctx_->submitAndWait([&](VkCommandBuffer cmd) { temporal.record(cmd, view, view, blend); });
+    Readback out1 = read(temporal.result(0));
+    temporal.bind(*ctx_, g1.depth.view, g1.normal.view, {&b});
+    ctx_->submitAndWait([&](VkCommandBuffer cmd) { temporal.record(cmd, view, view, blend); });
+    Readback out2 = read(temporal.result(0));
+    int foreground = 0;
+    for (size_t i = 0; i < first.depth.size(); ++i) {
+        EXPECT_EQ(out1.at(i), glm::vec4(1.0f, 2.0f, 3.0f, 1.0f));
+        glm::vec4 expected = first.depth[i] < 1.0f ? glm::mix(glm::vec4(1, 2, 3, 1), glm::vec4(3, 2, -1, 0), blend)
+                                                   : glm::vec4(3, 2, -1, 0);  // background: no history
+        foreground += first.depth[i] < 1.0f;
+        for (int c = 0; c < 4; ++c) EXPECT_NEAR(out2.at(i)[c], expected[c], 2e-3f) << "pixel " << i;
+    }
+    EXPECT_GT(foreground, int(w * h / 2));
+
+    // Frame 3: the floor jumps up by 0.3 m under a static camera: every history sample is another
+    // surface, so the output restarts from the input (a).
+    lpv::test::SyntheticScene raised = scene;
+    raised.planes[0].offset = 0.3f;
+    lpv::SsdoBuffers moved = lpv::test::rayCast(raised, w, h);
+    GpuBuffers g2 = uploadBuffers(moved);
+    temporal.bind(*ctx_, g2.depth.view, g2.normal.view, {&a});
+    ctx_->submitAndWait([&](VkCommandBuffer cmd) { temporal.record(cmd, view, view, blend); });
+    Readback out3 = read(temporal.result(0));
+    for (size_t i = 0; i < moved.depth.size(); ++i) EXPECT_EQ(out3.at(i), glm::vec4(1.0f, 2.0f, 3.0f, 1.0f)) << i;
+
+    // Frames 4-5: the camera moves sideways by 0.2 m; the inputs hold world x. With reprojection
+    // the history holds the same world x up to one pixel footprint (about 0.05 m here), without it
+    // the error would be the camera's whole shift.
+    temporal.reset();
+    lpv::test::SyntheticScene shifted = scene;
+    shifted.camera = lpv::test::lookAtCamera({0.5f, 2.0f, 3.0f}, {0.2f, 0, 0}, w, h);
+    gpu::ViewUniforms view2 = lpv::viewUniformsFor(shifted.camera, w, h);
+    lpv::SsdoBuffers second = lpv::test::rayCast(shifted, w, h);
+    GpuBuffers g3 = uploadBuffers(second);
+    lpv::Image x1 = uploadHalf4(worldX(first, view), 1.0f, w, h);
+    lpv::Image x2 = uploadHalf4(worldX(second, view2), 1.0f, w, h);
+    temporal.bind(*ctx_, g1.depth.view, g1.normal.view, {&x1});
+    ctx_->submitAndWait([&](VkCommandBuffer cmd) { temporal.record(cmd, view, view, blend); });
+    temporal.bind(*ctx_, g3.depth.view, g3.normal.view, {&x2});
+    ctx_->submitAndWait([&](VkCommandBuffer cmd) { temporal.record(cmd, view2, view, blend); });
+    Readback out5 = read(temporal.result(0));
+    std::vector<glm::vec3> truth = worldX(second, view2), unreprojected = worldX(first, view);
+    double error = 0.0, naive = 0.0;
+    int n = 0;
+    for (size_t i = 0; i < second.depth.size(); ++i) {
+        if (second.depth[i] >= 1.0f || first.depth[i] >= 1.0f) continue;
+        error += std::abs(out5.at(i).x - truth[i].x);
+        naive += std::abs((1.0f - blend) * unreprojected[i].x + blend * truth[i].x - truth[i].x);
+        ++n;
+    }
+    error /= n;
+    naive /= n;
+    EXPECT_LT(error, 0.03) << "naive " << naive;
+    EXPECT_GT(naive, 0.1);
+
+    temporal.destroy(*ctx_);
+    for (lpv::Image* image : {&a, &b, &x1, &x2}) lpv::destroyImage(*ctx_, *image);
+    destroyBuffers(g1);
+    destroyBuffers(g2);
+    destroyBuffers(g3);
+}
+
 // Per-pass times at 640x360 on the corner scene (not a check: run by hand with
 // --gtest_also_run_disabled_tests --gtest_filter=SsdoGpu.DISABLED_Timings; docs/SSDO.md).
 TEST_F(SsdoGpu, DISABLED_Timings) {
@@ -342,5 +431,26 @@ TEST_F(SsdoGpu, DISABLED_Timings) {
         std::printf("\n");
         chain.destroy(*ctx_);
     }
+    // Temporal accumulation of gi and bent cone at full resolution.
+    lpv::SsdoChain chain;
+    chain.create(*ctx_, g.sources(), w, h, {.factor = 1, .blur = true});
+    lpv::SsdoTemporalPass temporal;
+    temporal.create(*ctx_, w, h, 2);
+    temporal.bind(*ctx_, g.depth.view, g.normal.view,
+                  {&chain.targets.result(lpv::kSsdoGi), &chain.targets.result(lpv::kSsdoBentCone)});
+    lpv::GpuTimer timer(*ctx_);
+    for (int frame = 0; frame < 6; ++frame) {
+        ctx_->submitAndWait([&](VkCommandBuffer cmd) {
+            timer.reset(cmd);
+            chain.record(cmd, view, settingsFor(SSDO_MODE_SSDO, false, 16), &timer);
+            temporal.record(cmd, view, view, 0.2f, 0.02f, &timer);
+        });
+        timer.collect(frame >= 1);
+    }
+    std::printf("mode ssdo samples 16 factor 1 + temporal:");
+    for (const lpv::TimingSummary& s : timer.summaries()) std::printf("  %s %.2f ms", s.name.c_str(), s.medianMs);
+    std::printf("\n");
+    temporal.destroy(*ctx_);
+    chain.destroy(*ctx_);
     destroyBuffers(g);
 }

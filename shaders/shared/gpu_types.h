@@ -181,6 +181,19 @@ struct SsdoFilterParams {
     uint pad2;
 };
 
+// Temporal accumulation of SSDO results (ssdo_temporal.comp): reprojection into the previous
+// frame and a disocclusion test. A uniform buffer (std140).
+struct SsdoTemporalUniforms {
+    mat4 worldFromClip;          // this frame's camera
+    mat4 previousClipFromWorld;  // last frame's camera
+    mat4 previousWorldFromClip;
+    vec4 cameraPosition;         // this frame's, xyz world
+    float blend;                 // weight of this frame: out = mix(history, current, blend)
+    float planeTolerance;        // history kept when |n.(p_prev - p)| < planeTolerance * |p - camera|
+    uint imageCount;             // 1..4
+    uint historyValid;           // 0 on the first frame or after a reset: history ignored
+};
+
 #ifdef __cplusplus
 }  // namespace gpu
 #endif

@@ -1,0 +1,142 @@
+#include "passes/ssdo_temporal_pass.h"
+
+#include <cassert>
+#include <cstring>
+
+#include "core/gpu_timer.h"
+#include "core/vk_check.h"
+#include "core/vk_context.h"
+#include "core/vk_pipeline.h"
+#include "ssdo/ssdo_targets.h"
+
+static_assert(sizeof(gpu::SsdoTemporalUniforms) == 3 * 64 + 2 * 16);
+
+namespace lpv {
+
+namespace {
+constexpr uint32_t kGroupSize = 8;
+constexpr VkImageUsageFlags kUsage =
+    VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+}  // namespace
+
+void SsdoTemporalPass::create(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t images) {
+    assert(images >= 1 && images <= kMaxImages);
+    imageCount = images;
+    const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
+    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    std::vector<VkDescriptorPoolSize> sizes = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
+                                               {sampled, 2 * (3 + 2 * kMaxImages)},
+                                               {storage, 2 * (kMaxImages + 1)}};
+    VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                        .maxSets = 2,
+                                        .poolSizeCount = uint32_t(sizes.size()),
+                                        .pPoolSizes = sizes.data()};
+    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
+    setLayout = createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, comp},
+                                      {1, sampled, comp},
+                                      {2, sampled, comp},
+                                      {3, sampled, comp},
+                                      {4, sampled, comp, kMaxImages},
+                                      {5, sampled, comp, kMaxImages},
+                                      {6, storage, comp, kMaxImages},
+                                      {7, storage, comp}});
+    layout = createPipelineLayout(ctx, {setLayout}, 0, comp);
+    pipeline = createComputePipeline(ctx, "ssdo_temporal.comp", layout);
+    sampler = createClampSampler(ctx, false);
+    for (uint32_t p = 0; p < 2; ++p) {
+        for (uint32_t i = 0; i < images; ++i)
+            accumulated[p].push_back(
+                createImage(ctx, {.format = kSsdoFormat, .extent = {width, height, 1}, .usage = kUsage}));
+        depth[p] = createImage(ctx, {.format = kSsdoDepthFormat, .extent = {width, height, 1}, .usage = kUsage});
+        uniforms[p] = createBuffer(ctx, sizeof(gpu::SsdoTemporalUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+        sets[p] = allocateSet(ctx, pool, setLayout);
+    }
+    // The history starts in SHADER_READ_ONLY_OPTIMAL like every result, so the first frame's
+    // descriptors are valid (its contents are ignored: historyValid is false).
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        for (uint32_t p = 0; p < 2; ++p) {
+            for (const Image& image : accumulated[p]) {
+                beginComputeWrites(cmd, {&image});
+                endComputeWrites(cmd, {&image});
+            }
+            beginComputeWrites(cmd, {&depth[p]});
+            endComputeWrites(cmd, {&depth[p]});
+        }
+    });
+}
+
+void SsdoTemporalPass::bind(VulkanContext& ctx, VkImageView depthView, VkImageView normalView,
+                            const std::vector<const Image*>& sources) {
+    assert(sources.size() == imageCount);
+    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    const VkImageLayout readOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    for (uint32_t p = 0; p < 2; ++p) {
+        VkDescriptorSet set = sets[p];
+        std::vector<const Image*> written, read;
+        for (uint32_t i = 0; i < imageCount; ++i) {
+            written.push_back(&accumulated[p][i]);
+            read.push_back(&accumulated[1 - p][i]);
+        }
+        writeBufferDescriptor(ctx, set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms[p].buffer);
+        writeImageDescriptor(ctx, set, 1, sampled, depthView, sampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
+        writeImageDescriptor(ctx, set, 2, sampled, normalView, sampler, readOnly);
+        writeImageDescriptor(ctx, set, 3, sampled, depth[1 - p].view, sampler, readOnly);
+        // sources -> written (bindings 4 and 6), then the history array (binding 5) on its own.
+        writeImageArrays(ctx, set, 4, 6, sampler, sources, written, kMaxImages);
+        std::vector<VkDescriptorImageInfo> history(kMaxImages);
+        for (uint32_t i = 0; i < kMaxImages; ++i) history[i] = {sampler, read[i < read.size() ? i : 0]->view, readOnly};
+        VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                   .dstSet = set,
+                                   .dstBinding = 5,
+                                   .descriptorCount = kMaxImages,
+                                   .descriptorType = sampled,
+                                   .pImageInfo = history.data()};
+        vkUpdateDescriptorSets(ctx.device, 1, &write, 0, nullptr);
+        writeImageDescriptor(ctx, set, 7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, depth[p].view, VK_NULL_HANDLE,
+                             VK_IMAGE_LAYOUT_GENERAL);
+    }
+}
+
+void SsdoTemporalPass::record(VkCommandBuffer cmd, const gpu::ViewUniforms& view, const gpu::ViewUniforms& previousView,
+                              float blend, float planeTolerance, GpuTimer* timer) {
+    gpu::SsdoTemporalUniforms u{};
+    u.worldFromClip = view.worldFromClip;
+    u.previousClipFromWorld = previousView.clipFromWorld;
+    u.previousWorldFromClip = previousView.worldFromClip;
+    u.cameraPosition = view.cameraPosition;
+    u.blend = blend;
+    u.planeTolerance = planeTolerance;
+    u.imageCount = imageCount;
+    u.historyValid = historyValid ? 1u : 0u;
+    std::memcpy(uniforms[current].mapped, &u, sizeof(u));
+
+    if (timer) timer->begin(cmd, "ssdo_temporal");
+    for (const Image& image : accumulated[current]) beginComputeWrites(cmd, {&image});
+    beginComputeWrites(cmd, {&depth[current]});
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &sets[current], 0, nullptr);
+    const VkExtent3D e = depth[current].extent;
+    vkCmdDispatch(cmd, (e.width + kGroupSize - 1) / kGroupSize, (e.height + kGroupSize - 1) / kGroupSize, 1);
+    for (const Image& image : accumulated[current]) endComputeWrites(cmd, {&image});
+    endComputeWrites(cmd, {&depth[current]});
+    if (timer) timer->end(cmd);
+    current = 1 - current;
+    historyValid = true;
+}
+
+void SsdoTemporalPass::destroy(VulkanContext& ctx) {
+    for (uint32_t p = 0; p < 2; ++p) {
+        for (Image& image : accumulated[p]) destroyImage(ctx, image);
+        destroyImage(ctx, depth[p]);
+        destroyBuffer(ctx, uniforms[p]);
+    }
+    vkDestroySampler(ctx.device, sampler, nullptr);
+    vkDestroyPipeline(ctx.device, pipeline, nullptr);
+    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
+    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    vkDestroyDescriptorPool(ctx.device, pool, nullptr);
+    *this = {};
+}
+
+}  // namespace lpv
