@@ -13,6 +13,7 @@
 #include "gpu_types.h"
 #include "sh.h"
 #include "ssdo.h"
+#include "include/ssdo_filter.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -26,10 +27,11 @@ layout(set = 0, binding = 6, rgba16f) uniform writeonly image2D directImage;
 layout(set = 0, binding = 7, rgba16f) uniform writeonly image2D bounceImage;
 layout(set = 0, binding = 8, rgba16f) uniform writeonly image2D bentConeImage;
 
-vec3 worldPosition(ivec2 pixel, vec2 size, float depth) {
-    vec2 ndc = (vec2(pixel) + 0.5) / size * 2.0 - 1.0;
-    vec4 world = params.view.worldFromClip * vec4(ndc, depth, 1.0);
-    return world.xyz / world.w;
+// World position of G-buffer texel `pixel` (at the SSDO resolution) with the given depth and
+// normal.w (the downsample's pixel choice; ignored at full resolution).
+vec3 worldPosition(ivec2 pixel, vec2 fullSize, float depth, float encodedOffset) {
+    vec2 centre = ssdoPixelCentre(pixel, params.factor, encodedOffset);
+    return filterWorldPosition(params.view.worldFromClip, centre, fullSize, depth);
 }
 
 SH9Color ambientSh() {
@@ -53,10 +55,12 @@ void main() {
     }
 
     vec2 sizeF = vec2(size);
+    vec2 fullSize = params.factor > 1u ? params.view.viewport.xy : sizeF;
     uint count = clamp(params.sampleCount, 1u, SSDO_MAX_SAMPLES);
     float radius = params.radius;
-    vec3 position = worldPosition(pixel, sizeF, depth);
-    vec3 normal = normalize(texelFetch(normalTexture, pixel, 0).xyz);
+    vec4 normalTexel = texelFetch(normalTexture, pixel, 0);
+    vec3 position = worldPosition(pixel, fullSize, depth, normalTexel.w);
+    vec3 normal = normalize(normalTexel.xyz);
     float sampleArea = SSDO_PI * radius * radius / float(count);
     float minDistance = SSDO_BOUNCE_MIN_DISTANCE * radius;
     uint pattern = ssdoPattern(pixel.x, pixel.y);
@@ -83,8 +87,9 @@ void main() {
             if (all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, size))) {
                 float blockerDepth = texelFetch(depthTexture, q, 0).r;
                 if (blockerDepth < 1.0) {
-                    blockerPosition = worldPosition(q, sizeF, blockerDepth);
-                    blockerNormal = normalize(texelFetch(normalTexture, q, 0).xyz);
+                    vec4 blockerNormalTexel = texelFetch(normalTexture, q, 0);
+                    blockerPosition = worldPosition(q, fullSize, blockerDepth, blockerNormalTexel.w);
+                    blockerNormal = normalize(blockerNormalTexel.xyz);
                     float height = dot(samplePoint - blockerPosition, blockerNormal);
                     blocked = height < -SSDO_PLANE_BIAS * radius && height > -SSDO_RANGE * radius;
                 }

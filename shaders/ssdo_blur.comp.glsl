@@ -30,9 +30,12 @@ void main() {
         SSDO_FOR_EACH_IMAGE(count, imageStore(destinations[k], pixel, texelFetch(sources[k], pixel, 0)))
         return;
     }
-    vec2 sizeF = vec2(size);
-    vec3 position = filterWorldPosition(filterParams.worldFromClip, vec2(pixel) + 0.5, sizeF, depth);
-    vec3 normal = normalize(texelFetch(normalTexture, pixel, 0).xyz);
+    uint factor = filterParams.factor;
+    vec2 fullSize = factor > 1u ? vec2(filterParams.fullWidth, filterParams.fullHeight) : vec2(size);
+    vec4 normalTexel = texelFetch(normalTexture, pixel, 0);
+    vec3 position = filterWorldPosition(filterParams.worldFromClip, ssdoPixelCentre(pixel, factor, normalTexel.w),
+                                        fullSize, depth);
+    vec3 normal = normalize(normalTexel.xyz);
     const float axisWeights[5] = float[5](0.5, 1.0, 1.0, 1.0, 0.5);
     ivec2 step = filterParams.direction == 0u ? ivec2(1, 0) : ivec2(0, 1);
     vec4 sums[4] = vec4[4](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
@@ -42,8 +45,10 @@ void main() {
         if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
         float qDepth = texelFetch(depthTexture, q, 0).r;
         if (qDepth >= 1.0) continue;
-        vec3 qPosition = filterWorldPosition(filterParams.worldFromClip, vec2(q) + 0.5, sizeF, qDepth);
-        vec3 qNormal = normalize(texelFetch(normalTexture, q, 0).xyz);
+        vec4 qNormalTexel = texelFetch(normalTexture, q, 0);
+        vec3 qPosition = filterWorldPosition(filterParams.worldFromClip, ssdoPixelCentre(q, factor, qNormalTexel.w),
+                                             fullSize, qDepth);
+        vec3 qNormal = normalize(qNormalTexel.xyz);
         float w = axisWeights[t + 2] * geometryWeight(filterParams, position, normal, qPosition, qNormal, qDepth);
         if (w <= 0.0) continue;
         SSDO_FOR_EACH_IMAGE(count, sums[k] += w * texelFetch(sources[k], q, 0))

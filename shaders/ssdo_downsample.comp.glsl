@@ -3,7 +3,9 @@
 // Downsampling of the G-buffer for half- and quarter-resolution SSDO: each low-resolution texel
 // takes the pixel of its factor x factor block with the FARTHEST depth (as the thesis recommends:
 // the background behind an edge is kept, so occluders do not grow), and that same pixel's normal,
-// direct light and albedo, so the four values always describe one surface point.
+// direct light and albedo, so the four values always describe one surface point; normal.w holds
+// that pixel's index in the block (ssdo_filter.glsl ssdoPixelCentre) so that later passes
+// reconstruct its position exactly.
 #include "gpu_types.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -27,6 +29,7 @@ void main() {
     int factor = int(filterParams.factor);
     ivec2 origin = pixel * factor;
     ivec2 farthest = min(origin, size - 1);
+    int farthestOffset = 0;
     float farthestDepth = -1.0;
     for (int j = 0; j < factor; ++j) {
         for (int i = 0; i < factor; ++i) {
@@ -35,11 +38,13 @@ void main() {
             if (d > farthestDepth) {
                 farthestDepth = d;
                 farthest = q;
+                farthestOffset = (q.x - origin.x) + factor * (q.y - origin.y);
             }
         }
     }
     imageStore(lowDepth, pixel, vec4(farthestDepth));
-    imageStore(lowNormal, pixel, texelFetch(normalTexture, farthest, 0));
+    // normal.w (the specular power, unused by SSDO) carries which pixel of the block was taken.
+    imageStore(lowNormal, pixel, vec4(texelFetch(normalTexture, farthest, 0).xyz, float(farthestOffset)));
     imageStore(lowLight, pixel, texelFetch(lightTexture, farthest, 0));
     imageStore(lowAlbedo, pixel, texelFetch(albedoTexture, farthest, 0));
 }

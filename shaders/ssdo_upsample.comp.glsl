@@ -33,8 +33,8 @@ void main() {
         SSDO_FOR_EACH_IMAGE(count, imageStore(destinations[k], pixel, texelFetch(sources[k], cover, 0)))
         return;
     }
-    // Positions in full-resolution pixel units, so both grids reconstruct in the same frame:
-    // low texel i covers full pixels [i f, (i + 1) f), its centre is at (i + 0.5) f.
+    // Positions in full-resolution pixel units, so both grids reconstruct in the same frame: a low
+    // texel's position is that of the full-resolution pixel the downsample chose for it.
     vec2 sizeF = vec2(size);
     vec3 position = filterWorldPosition(filterParams.worldFromClip, vec2(pixel) + 0.5, sizeF, depth);
     vec3 normal = normalize(texelFetch(normalTexture, pixel, 0).xyz);
@@ -53,8 +53,10 @@ void main() {
         weights[n] = 0.0;
         float qDepth = texelFetch(lowDepthTexture, q, 0).r;
         if (qDepth >= 1.0) continue;
-        vec3 qPosition = filterWorldPosition(filterParams.worldFromClip, (vec2(q) + 0.5) * factor, sizeF, qDepth);
-        vec3 qNormal = normalize(texelFetch(lowNormalTexture, q, 0).xyz);
+        vec4 qNormalTexel = texelFetch(lowNormalTexture, q, 0);
+        vec3 qPosition = filterWorldPosition(filterParams.worldFromClip,
+                                             ssdoPixelCentre(q, filterParams.factor, qNormalTexel.w), sizeF, qDepth);
+        vec3 qNormal = normalize(qNormalTexel.xyz);
         float bilinear = (offset.x == 1 ? t.x : 1.0 - t.x) * (offset.y == 1 ? t.y : 1.0 - t.y);
         weights[n] = bilinear * geometryWeight(filterParams, position, normal, qPosition, qNormal, qDepth);
         weightSum += weights[n];

@@ -77,7 +77,9 @@ protected:
         if (!ctx_) GTEST_SKIP() << "no usable Vulkan device: " << skipReason_;
     }
     void TearDown() override {
-        if (ctx_) EXPECT_EQ(ctx_->validationMessageCount(), 0u);
+        if (ctx_) {
+            EXPECT_EQ(ctx_->validationMessageCount(), 0u);
+        }
     }
 
     static lpv::Image upload(const void* data, VkDeviceSize bytes, VkFormat format, uint32_t w, uint32_t h,
@@ -172,8 +174,9 @@ protected:
         }
         EXPECT_LE(mismatched, reference.size() / 100) << mismatched << " of " << reference.size() << " pixels differ";
         EXPECT_LT(visibilityError / reference.size(), 1e-3);
-        if (settings.mode == SSDO_MODE_SSDO && buffers.light[0] != buffers.light.back())
+        if (settings.mode == SSDO_MODE_SSDO && buffers.light[0] != buffers.light.back()) {
             EXPECT_GT(largestBounce, 0.0f);  // the comparison covers a non-zero bounce
+        }
         pass_.destroyBindings(*ctx_, bindings);
         lpv::destroySsdoTargets(*ctx_, targets);
         destroyBuffers(gpuBuffers);
@@ -265,7 +268,9 @@ TEST_F(SsdoGpu, BlurRemovesInterleavingWithoutCrossingTheCorner) {
             EXPECT_GT(b.r, 2.0f * b.g) << "floor pixel " << i;
             ++redFloor;
         }
-        if (buffers.normal[i].x > 0.5f && b.r > 1e-3f) EXPECT_NEAR(b.r, b.g, 0.02f * b.r) << "wall pixel " << i;
+        if (buffers.normal[i].x > 0.5f && b.r > 1e-3f) {
+            EXPECT_NEAR(b.r, b.g, 0.02f * b.r) << "wall pixel " << i;
+        }
     }
     EXPECT_GT(redFloor, 50);
     chain.destroy(*ctx_);

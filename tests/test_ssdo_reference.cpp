@@ -102,14 +102,18 @@ TEST(SsdoSamples, PairsCancelTangentiallyAndPatternsAreUniformInSolidAngle) {
             sum += glm::dvec3(s);
             meanZ += s.z;
             meanZ2 += s.z * s.z;
-            if (k < pairs) EXPECT_EQ(gpu::ssdoSample(p, k + pairs, count).z, s.z);  // partner
+            if (k < pairs) {
+                EXPECT_EQ(gpu::ssdoSample(p, k + pairs, count).z, s.z);  // partner
+            }
         }
         // One value of cos(theta) per stratum of width 1 / M: the pattern's mean is 1/2 within 1/(2M).
         EXPECT_NEAR(sum.z / count, 0.5, 0.5 / pairs + 1e-6) << "pattern " << p;
         EXPECT_NEAR(sum.x, 0.0, 1e-5) << "pattern " << p;
         EXPECT_NEAR(sum.y, 0.0, 1e-5) << "pattern " << p;
         // Different patterns are different sets.
-        if (p > 0) EXPECT_NE(gpu::ssdoSample(p, 0, count).z, gpu::ssdoSample(0, 0, count).z);
+        if (p > 0) {
+            EXPECT_NE(gpu::ssdoSample(p, 0, count).z, gpu::ssdoSample(0, 0, count).z);
+        }
     }
     meanZ /= count * SSDO_PATTERN_COUNT;
     meanZ2 /= count * SSDO_PATTERN_COUNT;

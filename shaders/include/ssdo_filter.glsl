@@ -13,6 +13,18 @@ vec3 filterWorldPosition(mat4 worldFromClip, vec2 pixelCentre, vec2 size, float 
     return world.xyz / world.w;
 }
 
+// Centre, in full-resolution pixels, of the pixel a G-buffer texel stands for. At full resolution
+// (factor 1) the texel itself; on the downsampled G-buffer the pixel of its factor x factor block
+// that ssdo_downsample.comp chose (the farthest one), whose index i + factor * j the downsample
+// stores in normal.w: positions are then reconstructed exactly on the surface, not at the block
+// centre with another pixel's depth (which would leave them off slanted surfaces and self-occlude).
+vec2 ssdoPixelCentre(ivec2 texel, uint factor, float encodedOffset) {
+    if (factor <= 1u) return vec2(texel) + 0.5;
+    int offset = int(encodedOffset + 0.5);
+    int f = int(factor);
+    return vec2(texel * f + ivec2(offset % f, offset / f)) + 0.5;
+}
+
 // max(0, 1 - |n.(p' - p)| / sigma) * max(0, n.n')^(2^k); zero for background neighbours. The
 // power by repeated squaring: pow() is an exp2/log2 pair, costly on a CPU rasteriser.
 float geometryWeight(SsdoFilterParams f, vec3 position, vec3 normal, vec3 otherPosition, vec3 otherNormal,

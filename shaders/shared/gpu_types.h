@@ -151,7 +151,7 @@ struct LuminanceStats {
 // Screen-space directional occlusion (shaders/ssdo.comp.glsl; shaders/shared/ssdo.h, docs/SSDO.md).
 // A uniform buffer (std140): the struct members are all 16-byte aligned.
 struct SsdoUniforms {
-    ViewUniforms view;    // the camera; view.viewport is ignored (the pass uses its images' size)
+    ViewUniforms view;    // the camera; view.viewport = the full-resolution size (read when factor > 1)
     vec4 ambientSh[9];    // SH9 radiance of the ambient light, rgb per coefficient (sh.h order), w unused
     float radius;         // r_max, world metres
     float bounceStrength; // 1 = physical one-bounce term
@@ -159,8 +159,9 @@ struct SsdoUniforms {
     uint sampleCount;     // 1..SSDO_MAX_SAMPLES
     uint mode;            // SSDO_MODE_*
     uint flags;           // SSDO_FLAG_*
+    uint factor;          // 1 at full resolution; 2 or 4 on the downsampled G-buffer (view.viewport
+                          // is then the full size, and normal.w the chosen pixel of each block)
     uint pad0;
-    uint pad1;
     // ssdoSample(p, k, sampleCount) of shaders/shared/ssdo.h at [p * 64 + k] (64 = SSDO_MAX_SAMPLES),
     // evaluated once on the CPU: the shader reads the table instead of evaluating cos, sin and
     // sqrt for every sample of every pixel (costly on a CPU rasteriser).
@@ -176,9 +177,9 @@ struct SsdoFilterParams {
     uint factor;           // low-resolution factor (1, 2 or 4)
     uint imageCount;       // blur/upsample: how many of the 4 source/destination slots are used
     uint direction;        // blur: 0 horizontal, 1 vertical (the blur is separable)
+    float fullWidth;       // full-resolution size, for positions on the downsampled G-buffer
+    float fullHeight;
     uint pad0;
-    uint pad1;
-    uint pad2;
 };
 
 // Temporal accumulation of SSDO results (ssdo_temporal.comp): reprojection into the previous

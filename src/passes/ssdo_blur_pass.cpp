@@ -22,6 +22,8 @@ gpu::SsdoFilterParams ssdoFilterParamsFor(const gpu::ViewUniforms& view, float r
     p.planeSigma = 0.25f * radius;
     p.normalSquarings = 3;
     p.factor = factor;
+    p.fullWidth = view.viewport.x;
+    p.fullHeight = view.viewport.y;
     return p;
 }
 

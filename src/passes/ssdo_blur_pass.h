@@ -22,7 +22,8 @@ class GpuTimer;
 class VulkanContext;
 
 // Filter parameters for r_max = radius: the plane weight reaches zero at radius / 4 from the
-// centre's tangent plane, the normal weight is cos^8 (3 squarings).
+// centre's tangent plane, the normal weight is cos^8 (3 squarings). factor: the SSDO resolution
+// factor (view.viewport holds the full size).
 gpu::SsdoFilterParams ssdoFilterParamsFor(const gpu::ViewUniforms& view, float radius, uint32_t factor = 1);
 
 struct SsdoBlurPass {

@@ -22,7 +22,7 @@ enum Binding : uint32_t { kParams = 0, kDepth = 1, kNormal = 2, kLight = 3, kAlb
 
 }  // namespace
 
-gpu::SsdoUniforms ssdoUniformsFor(const gpu::ViewUniforms& view, const SsdoSettings& settings) {
+gpu::SsdoUniforms ssdoUniformsFor(const gpu::ViewUniforms& view, const SsdoSettings& settings, uint32_t factor) {
     gpu::SsdoUniforms u{};
     u.view = view;
     for (int i = 0; i < 9; ++i) u.ambientSh[i] = glm::vec4(settings.ambient.c[i], 0.0f);
@@ -32,6 +32,7 @@ gpu::SsdoUniforms ssdoUniformsFor(const gpu::ViewUniforms& view, const SsdoSetti
     u.sampleCount = std::clamp(settings.sampleCount, 1u, SSDO_MAX_SAMPLES);
     u.mode = settings.mode;
     u.flags = settings.bentCone ? SSDO_FLAG_BENT_CONE : 0u;
+    u.factor = factor;
     for (uint32_t p = 0; p < SSDO_PATTERN_COUNT; ++p)
         for (uint32_t k = 0; k < u.sampleCount; ++k) u.samples[p * SSDO_MAX_SAMPLES + k] = gpu::ssdoSample(p, k, u.sampleCount);
     return u;

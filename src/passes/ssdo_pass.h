@@ -38,7 +38,9 @@ struct SsdoSources {
 
 // The uniforms for a camera, an SH9 ambient radiance and the settings (the same struct the CPU
 // reference takes, so a test can run both on one description).
-gpu::SsdoUniforms ssdoUniformsFor(const gpu::ViewUniforms& view, const SsdoSettings& settings);
+// factor: 1 when the pass reads the full-resolution G-buffer, 2 or 4 on the downsampled one
+// (view.viewport must then hold the full size).
+gpu::SsdoUniforms ssdoUniformsFor(const gpu::ViewUniforms& view, const SsdoSettings& settings, uint32_t factor = 1);
 
 struct SsdoPass {
     // One descriptor set and one uniform buffer per input/output combination.

@@ -38,8 +38,8 @@ void SsdoChain::create(VulkanContext& ctx, const SsdoSources& sources, uint32_t 
 void SsdoChain::record(VkCommandBuffer cmd, const gpu::ViewUniforms& view, const SsdoSettings& settings,
                        GpuTimer* timer) const {
     if (targets.factor > 1) downsample.record(cmd, downsampleSet, targets, timer);
-    ssdo.record(cmd, ssdoBindings, ssdoUniformsFor(view, settings), timer);
-    if (blurJob.vertical) blur.record(cmd, blurJob, ssdoFilterParamsFor(view, settings.radius), timer);
+    ssdo.record(cmd, ssdoBindings, ssdoUniformsFor(view, settings, targets.factor), timer);
+    if (blurJob.vertical) blur.record(cmd, blurJob, ssdoFilterParamsFor(view, settings.radius, targets.factor), timer);
     if (upsampleJob.set)
         upsample.record(cmd, upsampleJob, ssdoFilterParamsFor(view, settings.radius, targets.factor), timer);
 }

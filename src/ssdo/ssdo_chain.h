@@ -41,6 +41,8 @@ struct SsdoChain {
     // `sources`: the full-resolution G-buffer (ssdo_pass.h states the formats and layouts).
     void create(VulkanContext& ctx, const SsdoSources& sources, uint32_t width, uint32_t height,
                 const SsdoChainOptions& options);
+    // view.viewport must hold the full size (width, height, 1/width, 1/height), as the frame's
+    // camera ViewUniforms do.
     void record(VkCommandBuffer cmd, const gpu::ViewUniforms& view, const SsdoSettings& settings,
                 GpuTimer* timer = nullptr) const;
     void destroy(VulkanContext& ctx);
