@@ -217,6 +217,7 @@ double meanOf(const Readback& r, const lpv::SsdoBuffers& b, int channel, bool fl
 }  // namespace
 
 TEST_F(SsdoGpu, FlatPlaneMatchesReference) {
+    EXPECT_TRUE(ctx_->validationEnabled());  // "validation clean" below means something
     const uint32_t w = 96, h = 54;
     for (uint32_t mode : {SSDO_MODE_AO, SSDO_MODE_SSDO}) expectMatchesReference(lpv::test::flatPlaneScene(w, h), w, h, settingsFor(mode, false));
 }
