@@ -155,6 +155,53 @@ struct LuminanceStats {
     float exposureScale;  // the final multiplier applied to radiance before the operator
 };
 
+// Screen-space directional occlusion (shaders/ssdo.comp.glsl; shaders/shared/ssdo.h, docs/SSDO.md).
+// A uniform buffer (std140): the struct members are all 16-byte aligned.
+struct SsdoUniforms {
+    ViewUniforms view;    // the camera; view.viewport = the full-resolution size (read when factor > 1)
+    vec4 ambientSh[9];    // SH9 radiance of the ambient light, rgb per coefficient (sh.h order), w unused
+    float radius;         // r_max, world metres
+    float bounceStrength; // 1 = physical one-bounce term
+    float ambientIntensity;  // multiplies ambientSh
+    uint sampleCount;     // 1..SSDO_MAX_SAMPLES
+    uint mode;            // SSDO_MODE_*
+    uint flags;           // SSDO_FLAG_*
+    uint factor;          // 1 at full resolution; 2 or 4 on the downsampled G-buffer (view.viewport
+                          // is then the full size, and normal.w the chosen pixel of each block)
+    uint pad0;
+    // ssdoSample(p, k, sampleCount) of shaders/shared/ssdo.h at [p * 64 + k] (64 = SSDO_MAX_SAMPLES),
+    // evaluated once on the CPU: the shader reads the table instead of evaluating cos, sin and
+    // sqrt for every sample of every pixel (costly on a CPU rasteriser).
+    vec4 samples[16 * 64];
+};
+
+// Push constants of the depth- and normal-aware filters (ssdo_blur.comp, ssdo_upsample.comp) and of
+// ssdo_downsample.comp (factor only).
+struct SsdoFilterParams {
+    mat4 worldFromClip;    // reconstructs world positions from depth (camera's)
+    float planeSigma;      // world metres: weight falls to 0 at this distance from the centre's plane
+    uint normalSquarings;  // normal weight max(0, n.n')^(2^normalSquarings)
+    uint factor;           // low-resolution factor (1, 2 or 4)
+    uint imageCount;       // blur/upsample: how many of the 4 source/destination slots are used
+    uint direction;        // blur: 0 horizontal, 1 vertical (the blur is separable)
+    float fullWidth;       // full-resolution size, for positions on the downsampled G-buffer
+    float fullHeight;
+    uint pad0;
+};
+
+// Temporal accumulation of SSDO results (ssdo_temporal.comp): reprojection into the previous
+// frame and a disocclusion test. A uniform buffer (std140).
+struct SsdoTemporalUniforms {
+    mat4 worldFromClip;          // this frame's camera
+    mat4 previousClipFromWorld;  // last frame's camera
+    mat4 previousWorldFromClip;
+    vec4 cameraPosition;         // this frame's, xyz world
+    float blend;                 // weight of this frame: out = mix(history, current, blend)
+    float planeTolerance;        // history kept when |n.(p_prev - p)| < planeTolerance * |p - camera|
+    uint imageCount;             // 1..4
+    uint historyValid;           // 0 on the first frame or after a reset: history ignored
+};
+
 #ifdef __cplusplus
 }  // namespace gpu
 #endif
