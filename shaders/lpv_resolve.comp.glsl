@@ -10,6 +10,9 @@
 // the cell size doubles. The outermost cascade fades to zero over the same band (unless it holds
 // the whole scene): past it the LPV knows nothing, and a fade shows less than a cut. Negative 2-band irradiance (ringing behind
 // strong lobes) is clamped to 0.
+// With params.bentCone the irradiance is looked up through the SSDO bent cone instead of the
+// normal's hemisphere (shConeIrradianceFromIntensity2, TECHNIQUES section 5); the lookup point
+// still moves along the normal.
 #include "gpu_types.h"
 #include "lpv_types.h"
 #include "sh.h"
@@ -23,11 +26,13 @@ layout(set = 0, binding = 3, std430) readonly buffer Resolve { LpvResolveParams 
 // Per cascade the accumulated SH, [cell][channel] vec4 (lpv_volume.h).
 layout(set = 0, binding = 4, std430) readonly buffer Accumulated { vec4 sh[]; } accumulated[LPV_MAX_CASCADES];
 layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D indirectLight;
+// Bent normal xyz, cos(aperture) w (read only when params.bentCone is 1).
+layout(set = 0, binding = 6) uniform sampler2D bentConeTexture;
 
 // Trilinear sample of one cascade at continuous cell coordinates u (cell centres at i + 0.5),
 // clamped to the outermost cell centres like the CPU reference's sampleTrilinear; then the
 // irradiance of each channel.
-vec3 cascadeIrradiance(int cascade, vec3 u, vec3 normal, float cellSize) {
+vec3 cascadeIrradiance(int cascade, vec3 u, vec3 normal, vec4 cone, float cellSize) {
     int n = params.gridSize;
     vec3 t = clamp(u - 0.5, vec3(0.0), vec3(float(n - 1)));
     ivec3 i0 = min(ivec3(floor(t)), ivec3(n - 2));
@@ -42,7 +47,9 @@ vec3 cascadeIrradiance(int cascade, vec3 u, vec3 normal, float cellSize) {
         for (int c = 0; c < 3; ++c) intensity[c] += weight * accumulated[cascade].sh[base + c];
     }
     vec3 irradiance;
-    for (int c = 0; c < 3; ++c) irradiance[c] = shIrradianceFromIntensity2(intensity[c], normal, cellSize);
+    for (int c = 0; c < 3; ++c)
+        irradiance[c] = params.bentCone != 0u ? shConeIrradianceFromIntensity2(intensity[c], cone.xyz, cone.w, cellSize)
+                                              : shIrradianceFromIntensity2(intensity[c], normal, cellSize);
     return irradiance;
 }
 
@@ -59,6 +66,7 @@ void main() {
     vec4 world = view.worldFromClip * vec4(ndc, depth, 1.0);
     vec3 position = world.xyz / world.w;
     vec3 normal = normalize(texelFetch(gbufferNormalSpecPower, pixel, 0).xyz);
+    vec4 cone = params.bentCone != 0u ? texelFetch(bentConeTexture, pixel, 0) : vec4(normal, 0.0);
 
     vec3 irradiance = vec3(0.0);
     float remaining = 1.0;
@@ -74,7 +82,7 @@ void main() {
         bool keep = i == params.cascadeCount - 1 && params.fadeOutermost == 0u;
         if (margin < (keep ? -0.5 : 0.0)) continue;
         float weight = keep || params.blendBand <= 0.0 ? 1.0 : clamp(margin / params.blendBand, 0.0, 1.0);
-        irradiance += remaining * weight * cascadeIrradiance(i, u, normal, cascade.cellSize);
+        irradiance += remaining * weight * cascadeIrradiance(i, u, normal, cone, cascade.cellSize);
         remaining *= 1.0 - weight;
     }
     irradiance = max(irradiance, vec3(0.0)) * params.intensity;

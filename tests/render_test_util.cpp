@@ -101,8 +101,17 @@ RenderedFrame renderSceneForTest(const std::string& scenePath, uint32_t width, u
 
     RenderedFrame frame;
     {
-        Renderer renderer(ctx, scene, config);
+        const bool occlusion = parseGiMethod(config.giMethod).occlusion != GiOcclusion::None;
+        std::vector<std::string> extra;
+        if (occlusion) extra = {"ssdo_direct", "ssdo_bounce"};
+        Renderer renderer(ctx, scene, config, extra);
         for (uint32_t i = 0; i < config.warmup + config.frames; ++i) renderer.renderFrame(i >= config.warmup);
+        if (occlusion) {
+            frame.ao = renderer.readback("ao");
+            frame.bentNormal = renderer.readback("bent_normal");
+            frame.ssdoDirect = renderer.readback("ssdo_direct");
+            frame.ssdoBounce = renderer.readback("ssdo_bounce");
+        }
         frame.display = toRgba8(renderer.readback("display"));
         frame.hdr = renderer.readback("hdr");
         frame.direct = renderer.readback("direct");

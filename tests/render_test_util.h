@@ -30,6 +30,9 @@ struct RenderedFrame {
     HostImage albedo;    // linear diffuse albedo, 3 channels
     HostImage normal;    // world-space shading normal, 3 channels
     HostImage depth;     // view distance along -Z, 1 channel
+    // With ssao or ssdo in gi.method (else empty): visibility (1 channel), bent normal, and the
+    // SSDO direct and bounce terms as radiance.
+    HostImage ao, bentNormal, ssdoDirect, ssdoBounce;
     CameraState camera;  // the camera the frame was rendered with
     uint32_t validationMessages = 0;
     std::vector<std::string> sceneWarnings;

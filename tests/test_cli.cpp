@@ -215,6 +215,77 @@ TEST_F(Cli, OutOfRangeLpvKeysAreRejected) {
         {"lpv.debug_cascade"}));
 }
 
+TEST_F(Cli, OutOfRangeScreenSpaceKeysAreRejected) {
+    for (const char* bad : {"ssdo.samples=1", "ssdo.samples=65", "ssdo.radius=0", "ssdo.radius=11",
+                            "ssdo.bounce_strength=-1", "ssdo.bounce_strength=5", "ssdo.temporal_blend=0",
+                            "ssdo.temporal_blend=2", "ambient.intensity=-1", "ambient.intensity=101"}) {
+        std::string key = std::string(bad).substr(0, std::string(bad).find('='));
+        EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=ssdo", "--set", bad})),
+                                          {key}))
+            << bad;
+    }
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "ssdo.resolution=eighth"})),
+                                      {"ssdo.resolution"}));
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "ambient.enabled=maybe"})),
+                                      {"ambient.enabled"}));
+    // Views and AOVs of the occlusion need a method that has it.
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "render.debug_view=ao"})),
+                                      {"render.debug_view", "gi.method"}));
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--aov", "bent_normal"})),
+                                      {"bent_normal", "gi.method"}));
+}
+
+TEST_F(Cli, MissingOrMalformedEnvironmentMap) {
+    std::string missing = (dir_ / "no_such_sky.exr").string();
+    EXPECT_TRUE(failsWithOneErrorLine(
+        runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=ambient", "--set", "ambient.environment=" + missing})),
+        {"ambient.environment", "no_such_sky.exr"}));
+    fs::path garbage = writeTextFile(dir_ / "not_an_image.exr", "this is not an EXR file\n");
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=ssdo", "--set",
+                                                                             "ambient.environment=" + garbage.string()})),
+                                      {"ambient.environment", "not_an_image.exr"}));
+    // A valid EXR that is not a 2:1 lat-long map.
+    std::vector<float> square(8 * 8 * 3, 1.0f);
+    std::string squarePath = (dir_ / "square.exr").string();
+    writeExr(squarePath, 8, 8, square.data(), 3);
+    EXPECT_TRUE(failsWithOneErrorLine(
+        runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=ssao", "--set", "ambient.environment=" + squarePath})),
+        {"ambient.environment", "square.exr"}));
+    // Methods without the ambient light never read the file.
+    EXPECT_EQ(runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=lpv", "--set", "ambient.environment=" + missing}))
+                  .exitCode,
+              0);
+}
+
+TEST_F(Cli, DefaultEnvironmentResolvesFromAnyWorkingDirectory) {
+    // The shipped sky is found relative to the repository root, whatever the working directory
+    // (the test runs from the build tree).
+    ProcessResult r = runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=ambient", "--validate"}));
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
+TEST_F(Cli, EveryGiMethodRendersAndOnlyNoneHasNoIndirectLight) {
+    for (const char* method : {"none", "ambient", "ssao", "ssdo", "lpv", "lpv+ssao", "lpv+ssdo", "lpv+ssdo+bentcone"}) {
+        fs::path out = dir_ / std::string(method);
+        std::vector<std::string> aovs = {"--aov", "indirect"};
+        if (std::string(method).find("ss") != std::string::npos) aovs[1] += ",ao,bent_normal,ssdo_direct,ssdo_bounce";
+        std::vector<std::string> extra = {"--set", std::string("gi.method=") + method, "--validate"};
+        extra.insert(extra.end(), aovs.begin(), aovs.end());
+        ProcessResult r = runLpv(renderArgs(cornellBox(), out, extra));
+        ASSERT_EQ(r.exitCode, 0) << method << ": " << r.err;
+        FloatRgbImage indirect = readExr((out / "indirect.exr").string());
+        double sum = 0.0;
+        for (float v : indirect.rgb) sum += v;
+        if (std::string(method) == "none") {
+            EXPECT_EQ(sum, 0.0) << method;
+        } else {
+            EXPECT_GT(sum, 0.0) << method;
+        }
+        for (const char* aov : {"ao", "bent_normal", "ssdo_direct", "ssdo_bounce"})
+            EXPECT_EQ(fs::exists(out / (std::string(aov) + ".exr")), aovs[1].find(aov) != std::string::npos) << method << " " << aov;
+    }
+}
+
 TEST_F(Cli, UnknownOption) {
     EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--bogus-flag"})), {"--bogus-flag"}));
 }

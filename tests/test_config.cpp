@@ -52,7 +52,7 @@ std::string overrideError(const std::string& keyEqualsValue) {
 
 TEST(Config, KeysAreUniqueDottedAndInDeclarationOrder) {
     std::vector<std::string> keys = lpv::configKeys();
-    EXPECT_EQ(keys.size(), 43u);
+    EXPECT_EQ(keys.size(), 53u);
     EXPECT_EQ(keys.front(), "render.width");
     EXPECT_EQ(keys.back(), "lpv.debug_slice");
     std::set<std::string> unique(keys.begin(), keys.end());
@@ -244,9 +244,29 @@ TEST(ConfigOverride, MalformedValues) {
 TEST(ConfigOverride, UnknownEnumListsAllowedValues) {
     EXPECT_EQ(overrideError("tonemap.exposure_mode=sometimes"),
               "--set: tonemap.exposure_mode = \"sometimes\" is not one of: auto, manual");
-    std::string message = overrideError("render.debug_view=ao");
+    std::string message = overrideError("render.debug_view=sparkles");
     EXPECT_TRUE(contains(message, "render.debug_view")) << message;
     EXPECT_TRUE(contains(message, "final, albedo, normal, depth, diffuse_light, specular_light")) << message;
+}
+
+TEST(ConfigGiMethod, EveryMethodNamesItsParts) {
+    using lpv::GiOcclusion;
+    EXPECT_FALSE(lpv::parseGiMethod("none").lpv);
+    EXPECT_FALSE(lpv::parseGiMethod("none").ambient);
+    EXPECT_TRUE(lpv::parseGiMethod("ambient").ambient);
+    EXPECT_EQ(lpv::parseGiMethod("ambient").occlusion, GiOcclusion::None);
+    EXPECT_EQ(lpv::parseGiMethod("ssao").occlusion, GiOcclusion::Ssao);
+    EXPECT_FALSE(lpv::parseGiMethod("ssdo").lpv);
+    EXPECT_FALSE(lpv::parseGiMethod("lpv").ambient);
+    EXPECT_EQ(lpv::parseGiMethod("lpv+ssao").occlusion, GiOcclusion::Ssao);
+    EXPECT_TRUE(lpv::parseGiMethod("lpv+ssdo").lpv);
+    EXPECT_FALSE(lpv::parseGiMethod("lpv+ssdo").bentCone);
+    EXPECT_TRUE(lpv::parseGiMethod("lpv+ssdo+bentcone").bentCone);
+    EXPECT_EQ(lpv::parseGiMethod("lpv+ssdo+bentcone").occlusion, GiOcclusion::Ssdo);
+    EXPECT_THROW(lpv::parseGiMethod("ssdo+lpv"), lpv::InputError);
+    EXPECT_EQ(lpv::ssdoResolutionFactor("full"), 1u);
+    EXPECT_EQ(lpv::ssdoResolutionFactor("half"), 2u);
+    EXPECT_EQ(lpv::ssdoResolutionFactor("quarter"), 4u);
 }
 
 TEST(ConfigValidate, ChecksStoredValuesAgainstTheirKeys) {

@@ -135,11 +135,11 @@ TEST_F(LpvFrame, MultipleBouncesAddLightButLessThanTheFirstBounce) {
 // ---- stability
 
 TEST_F(LpvFrame, SubCellCameraMoveLeavesEveryCascadeBitIdentical) {
-    // Manual cascades around the camera; G-buffer occlusion off: the G-buffer surfels come from
-    // the camera's pixels, so they (rightly) change with any camera move (docs/LPV.md).
+    // Manual cascades around the camera, G-buffer occlusion at its default (off): with it on, the
+    // G-buffer surfels are the camera's pixels and (rightly) change with any camera move (docs/LPV.md).
     // The cascades are pushed half an extent ahead so that the innermost holds the box.
     Config config = configWith({"lpv.mode=manual", "lpv.cascades=3", "lpv.extent=1.28", "lpv.view_offset=0.5",
-                                "lpv.iterations=6", "lpv.gbuffer_occlusion=false"});
+                                "lpv.iterations=6"});
     Scene a = loadScene("cornell_box.gltf", config);
     const float cell = 1.28f / 32.0f;
     glm::vec3 eye(a.cameras[0].worldFromView[3]);

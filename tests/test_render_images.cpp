@@ -2,8 +2,10 @@
 // compared with goldens (tests/goldens, lavapipe), plus physical facts that hold whatever the
 // goldens say: wall colours, where the spot light reaches, shadows, the alpha cut-out, and
 // absolute radiance against closed-form values (checks the radiometric units end to end).
+#include <algorithm>
 #include <cmath>
 #include <exception>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -96,6 +98,46 @@ TEST(RenderImages, CourtyardCascadesMatchGolden) {
 }
 TEST(RenderImages, CornellBoxWithoutGiMatchesGolden) {
     expectGolden("cornell_box.gltf", "cornell_box_direct", {"gi.method=none"});
+}
+
+// Every gi.method on both scenes, small (160x120): gi_<scene>_<method> with '+' written as '_'.
+// The shipped sky carries its own sun disc and is as bright as the scenes' lights (the Cornell box
+// is closed, so it is a pure fill light there): at a quarter of its radiance the direct light's
+// shadows, the contact shadows and the bounce stay readable.
+class GiMethodGolden : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
+
+TEST_P(GiMethodGolden, MatchesGolden) {
+    const auto& [sceneName, method] = GetParam();
+    std::vector<std::string> settings = goldenSettings({"gi.method=" + method});
+    settings.push_back("ambient.intensity=0.25");
+    RenderedFrame frame = renderSceneForTest(scene(sceneName + ".gltf"), 160, 120, settings);
+    EXPECT_EQ(frame.validationMessages, 0u);
+    std::string name = "gi_" + sceneName + "_" + method;
+    std::replace(name.begin(), name.end(), '+', '_');
+    EXPECT_TRUE(matchesGolden(frame.display, name));
+}
+
+INSTANTIATE_TEST_SUITE_P(RenderImages, GiMethodGolden,
+                         ::testing::Combine(::testing::Values("cornell_box", "courtyard"),
+                                            ::testing::Values("none", "ambient", "ssao", "ssdo", "lpv", "lpv+ssao",
+                                                              "lpv+ssdo", "lpv+ssdo+bentcone")),
+                         [](const auto& info) {
+                             std::string name = std::get<0>(info.param) + "_" + std::get<1>(info.param);
+                             std::replace(name.begin(), name.end(), '+', '_');
+                             return name;
+                         });
+
+TEST(RenderImages, CornellBoxAoViewMatchesGolden) {
+    RenderedFrame frame = renderSceneForTest(scene("cornell_box.gltf"), 160, 120,
+                                             goldenSettings({"gi.method=ssdo", "render.debug_view=ao"}));
+    EXPECT_EQ(frame.validationMessages, 0u);
+    EXPECT_TRUE(matchesGolden(frame.display, "gi_cornell_box_ao_view"));
+}
+TEST(RenderImages, CornellBoxBentNormalViewMatchesGolden) {
+    RenderedFrame frame = renderSceneForTest(scene("cornell_box.gltf"), 160, 120,
+                                             goldenSettings({"gi.method=ssdo", "render.debug_view=bent_normal"}));
+    EXPECT_EQ(frame.validationMessages, 0u);
+    EXPECT_TRUE(matchesGolden(frame.display, "gi_cornell_box_bent_normal_view"));
 }
 
 // ---- the Cornell box (scripts/gen_scenes.py: red wall at x = -0.275, green wall at x = 0.278,

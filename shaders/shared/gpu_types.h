@@ -146,6 +146,9 @@ struct TonemapParams {
 #define DEBUG_VIEW_RSM_POSITION 9u
 #define DEBUG_VIEW_LPV_SLICE 10u
 #define DEBUG_VIEW_GEOMETRY_SLICE 11u
+// Drawn by ssdo_debug.comp after the tone map (SSAO or SSDO methods only).
+#define DEBUG_VIEW_AO 12u           // visibility V as grey
+#define DEBUG_VIEW_BENT_NORMAL 13u  // bent normal xyz * 0.5 + 0.5 (background black)
 
 // Result of the luminance reduction (written by exposure.comp, read by tonemap.frag).
 struct LuminanceStats {
@@ -200,6 +203,21 @@ struct SsdoTemporalUniforms {
     float planeTolerance;        // history kept when |n.(p_prev - p)| < planeTolerance * |p - camera|
     uint imageCount;             // 1..4
     uint historyValid;           // 0 on the first frame or after a reset: history ignored
+};
+
+// GI combine (gi_combine.comp): what each gi.method adds to the indirect light buffer
+// (docs/SSDO.md, "Composition order"). A uniform buffer (std140).
+#define GI_COMBINE_AMBIENT 1u        // + E_ambient(n) / pi from ambientSh (the plain SH ambient)
+#define GI_COMBINE_LPV 2u            // + the LPV resolve's irradiance / pi
+#define GI_COMBINE_LPV_OCCLUDED 4u   //   ... times the screen-space visibility V (gi.a)
+#define GI_COMBINE_SCREEN_SPACE 8u   // + the SSAO/SSDO gi image's rgb (occluded ambient, bounce)
+
+struct GiCombineParams {
+    vec4 ambientSh[9];  // SH9 radiance of the ambient light times ambient.intensity, rgb (sh.h order)
+    uint flags;         // GI_COMBINE_*
+    uint width;
+    uint height;
+    uint pad0;
 };
 
 #ifdef __cplusplus

@@ -114,6 +114,10 @@ struct LpvResolveParams {
     uint width;               // output size
     uint height;
     uint fadeOutermost;       // 0 when the outermost cascade holds the whole scene
+    uint bentCone;            // 1: look up through the bent cone image (xyz axis, w cos aperture)
+    uint pad0;
+    uint pad1;
+    uint pad2;
 };
 
 // LPV debug views (lpv_debug.comp): RSM layer 0, or a z slice of one cascade.

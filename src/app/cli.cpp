@@ -6,7 +6,8 @@
 namespace lpv {
 
 const std::vector<std::string>& knownAovs() {
-    static const std::vector<std::string> names = {"direct", "indirect", "albedo", "normal", "depth"};
+    static const std::vector<std::string> names = {"direct", "indirect", "albedo", "normal", "depth",
+                                                   "ao", "bent_normal", "ssdo_direct", "ssdo_bounce"};
     return names;
 }
 
@@ -29,7 +30,8 @@ std::string usageText() {
          "  --camera I            glTF camera index (render.camera)\n"
          "  --out DIR             output folder (default out/): frame.png, frame.exr, <aov>.exr\n"
          "  --stats FILE.json     write device, config, per-pass GPU times and scene stats\n"
-         "  --aov LIST            comma-separated extra EXR outputs: direct, indirect, albedo, normal, depth\n"
+         "  --aov LIST            comma-separated extra EXR outputs: direct, indirect, albedo, normal, depth;\n"
+         "                        with ssao or ssdo in gi.method: ao, bent_normal, ssdo_direct, ssdo_bounce\n"
          "  --device NAME|INDEX   pick a Vulkan device (default: a discrete GPU, else the first one)\n"
          "  --validate            enable the Vulkan validation layer; any message fails the run (exit 2)\n"
          "\n"
@@ -69,7 +71,9 @@ RenderOptions parseRenderArguments(const std::vector<std::string>& args) {
                 if (name.empty()) continue;
                 const auto& known = knownAovs();
                 if (std::find(known.begin(), known.end(), name) == known.end())
-                    throw InputError("--aov: unknown AOV '" + name + "' (known: direct, indirect, albedo, normal, depth)");
+                    throw InputError("--aov: unknown AOV '" + name +
+                                     "' (known: direct, indirect, albedo, normal, depth, ao, bent_normal, ssdo_direct, "
+                                     "ssdo_bounce)");
                 if (std::find(options.aovs.begin(), options.aovs.end(), name) == options.aovs.end())
                     options.aovs.push_back(name);
             }
@@ -81,6 +85,10 @@ RenderOptions parseRenderArguments(const std::vector<std::string>& args) {
     if (!configPath.empty()) applyConfigFile(options.config, configPath);
     for (const std::string& o : overrides) applyOverride(options.config, o);
     validateConfig(options.config);
+    const bool occlusion = parseGiMethod(options.config.giMethod).occlusion != GiOcclusion::None;
+    for (const std::string& aov : options.aovs)
+        if (!occlusion && (aov == "ao" || aov == "bent_normal" || aov == "ssdo_direct" || aov == "ssdo_bounce"))
+            throw InputError("--aov " + aov + " needs a gi.method with ssao or ssdo (it is " + options.config.giMethod + ")");
     return options;
 }
 

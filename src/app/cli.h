@@ -14,7 +14,7 @@ struct RenderOptions {
     Config config;
     std::string outDir = "out";
     std::string statsPath;          // "" = no stats JSON
-    std::vector<std::string> aovs;  // direct, albedo, normal, depth
+    std::vector<std::string> aovs;  // knownAovs()
     std::string device;             // "" = auto
     bool validate = false;
 };

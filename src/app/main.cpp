@@ -44,7 +44,7 @@ int runRender(const std::vector<std::string>& args) {
                          std::to_string(scene.cameras.size()) + " camera(s)");
 
     VulkanContext ctx(ContextOptions{.validation = options.validate, .device = options.device});
-    Renderer renderer(ctx, scene, config);
+    Renderer renderer(ctx, scene, config, options.aovs);
     std::vector<double> cpuFrameMs;
     for (uint32_t frame = 0; frame < config.warmup + config.frames; ++frame) {
         auto start = std::chrono::steady_clock::now();

@@ -46,7 +46,7 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "render.debug_view",
          .member = &Config::debugView,
          .allowed = {"final", "albedo", "normal", "depth", "diffuse_light", "specular_light", "indirect_light", "rsm_flux",
-                     "rsm_normal", "rsm_position", "lpv_slice", "geometry_slice"}},
+                     "rsm_normal", "rsm_position", "lpv_slice", "geometry_slice", "ao", "bent_normal"}},
         {.name = "camera.fit_fov_deg", .member = &Config::fitFovDeg, .minValue = 1, .maxValue = 170},
         {.name = "sun.elevation_deg", .member = &Config::sunElevationDeg, .minValue = -90, .maxValue = 90},
         {.name = "sun.azimuth_deg", .member = &Config::sunAzimuthDeg, .minValue = -360, .maxValue = 360},
@@ -69,7 +69,19 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "tonemap.key", .member = &Config::exposureKey, .minValue = 0.001, .maxValue = 10},
         {.name = "tonemap.white_point", .member = &Config::whitePoint, .minValue = 0.01, .maxValue = 1e6},
         {.name = "tonemap.saturation", .member = &Config::saturation, .minValue = 0, .maxValue = 1},
-        {.name = "gi.method", .member = &Config::giMethod, .allowed = {"none", "lpv"}},
+        {.name = "gi.method",
+         .member = &Config::giMethod,
+         .allowed = {"none", "ambient", "ssao", "ssdo", "lpv", "lpv+ssao", "lpv+ssdo", "lpv+ssdo+bentcone"}},
+        {.name = "ambient.enabled", .member = &Config::ambientEnabled},
+        {.name = "ambient.environment", .member = &Config::ambientEnvironment},
+        {.name = "ambient.intensity", .member = &Config::ambientIntensity, .minValue = 0, .maxValue = 100},
+        {.name = "ssdo.samples", .member = &Config::ssdoSamples, .minValue = 2, .maxValue = 64},
+        {.name = "ssdo.radius", .member = &Config::ssdoRadius, .minValue = 0.01, .maxValue = 10},
+        {.name = "ssdo.resolution", .member = &Config::ssdoResolution, .allowed = {"full", "half", "quarter"}},
+        {.name = "ssdo.blur", .member = &Config::ssdoBlur},
+        {.name = "ssdo.bounce_strength", .member = &Config::ssdoBounceStrength, .minValue = 0, .maxValue = 4},
+        {.name = "ssdo.temporal", .member = &Config::ssdoTemporal},
+        {.name = "ssdo.temporal_blend", .member = &Config::ssdoTemporalBlend, .minValue = 0.01, .maxValue = 1},
         {.name = "lpv.mode", .member = &Config::lpvMode, .allowed = {"auto", "manual"}},
         {.name = "lpv.cascades", .member = &Config::lpvCascades, .minValue = 1, .maxValue = 6},
         {.name = "lpv.cells", .member = &Config::lpvCells, .minValue = 8, .maxValue = 64},
@@ -439,8 +451,18 @@ void validateConfig(const Config& config) {
     // Cross-key rules go here.
     const bool lpvView = config.debugView.rfind("rsm_", 0) == 0 || config.debugView == "lpv_slice" ||
                          config.debugView == "geometry_slice";
-    if (lpvView && config.giMethod != "lpv") {
-        throw InputError("render.debug_view = " + config.debugView + " needs gi.method = lpv (it is " + config.giMethod + ")");
+    const GiMethod method = parseGiMethod(config.giMethod);
+    if (lpvView && !method.lpv) {
+        throw InputError("render.debug_view = " + config.debugView + " needs a gi.method with the LPV (it is " +
+                         config.giMethod + ")");
+    }
+    const bool occlusionView = config.debugView == "ao" || config.debugView == "bent_normal";
+    if (occlusionView && method.occlusion == GiOcclusion::None) {
+        throw InputError("render.debug_view = " + config.debugView + " needs a gi.method with ssao or ssdo (it is " +
+                         config.giMethod + ")");
+    }
+    if (config.ambientEnvironment.empty()) {
+        throw InputError("ambient.environment is empty (give a lat-long EXR path)");
     }
     if (config.lpvDebugCascade >= config.lpvCascades && config.lpvMode == "manual") {
         throw InputError("lpv.debug_cascade = " + std::to_string(config.lpvDebugCascade) + " is not below lpv.cascades = " +
@@ -451,6 +473,23 @@ void validateConfig(const Config& config) {
         throw InputError("render.width x render.height = " + std::to_string(uint64_t(config.width) * config.height) +
                          " pixels exceeds " + std::to_string(maxPixels));
     }
+}
+
+GiMethod parseGiMethod(const std::string& name) {
+    if (name == "none") return {};
+    if (name == "ambient") return {.ambient = true};
+    if (name == "ssao") return {.ambient = true, .occlusion = GiOcclusion::Ssao};
+    if (name == "ssdo") return {.ambient = true, .occlusion = GiOcclusion::Ssdo};
+    if (name == "lpv") return {.lpv = true};
+    if (name == "lpv+ssao") return {.lpv = true, .ambient = true, .occlusion = GiOcclusion::Ssao};
+    if (name == "lpv+ssdo") return {.lpv = true, .ambient = true, .occlusion = GiOcclusion::Ssdo};
+    if (name == "lpv+ssdo+bentcone")
+        return {.lpv = true, .ambient = true, .occlusion = GiOcclusion::Ssdo, .bentCone = true};
+    throw InputError("gi.method = \"" + name + "\" is not a known method");
+}
+
+uint32_t ssdoResolutionFactor(const std::string& resolution) {
+    return resolution == "half" ? 2u : resolution == "quarter" ? 4u : 1u;
 }
 
 nlohmann::json configToJson(const Config& config) {

@@ -23,7 +23,8 @@ struct Config {
     int32_t cameraIndex = 0;     // render.camera  [0, 1023] which glTF camera
     bool frustumCulling = true;  // render.frustum_culling
     // render.debug_view: final, albedo, normal, depth, diffuse_light, specular_light, indirect_light;
-    // with the LPV: rsm_flux, rsm_normal, rsm_position, lpv_slice, geometry_slice (docs/LPV.md)
+    // with the LPV: rsm_flux, rsm_normal, rsm_position, lpv_slice, geometry_slice (docs/LPV.md);
+    // with SSAO or SSDO: ao, bent_normal (docs/SSDO.md)
     std::string debugView = "final";
 
     // camera.* (used when the scene has no camera)
@@ -54,7 +55,25 @@ struct Config {
     float saturation = 1.0f;                      // tonemap.saturation  [0, 1]
 
     // gi.*
-    std::string giMethod = "lpv";  // gi.method: none, lpv
+    // gi.method: none, ambient, ssao, ssdo, lpv, lpv+ssao, lpv+ssdo, lpv+ssdo+bentcone (docs/SSDO.md
+    // gives the composition of each)
+    std::string giMethod = "lpv";
+
+    // ambient.* (SH ambient light, docs/SSDO.md): used by every method but none and lpv.
+    bool ambientEnabled = true;      // ambient.enabled
+    // ambient.environment: lat-long EXR; a relative path is relative to the repository root
+    // (LPV_DATA_DIR overrides it), an absolute path is used as given.
+    std::string ambientEnvironment = "scenes/environments/sky.exr";
+    float ambientIntensity = 1.0f;   // ambient.intensity [0, 100] multiplies the environment radiance
+
+    // ssdo.* (screen-space occlusion, docs/SSDO.md): used by the methods with ssao or ssdo.
+    uint32_t ssdoSamples = 16;             // ssdo.samples         [2, 64] per pixel (even keeps the pair symmetry)
+    float ssdoRadius = 0.5f;               // ssdo.radius          [0.01, 10] r_max, world metres
+    std::string ssdoResolution = "full";   // ssdo.resolution: full, half, quarter
+    bool ssdoBlur = true;                  // ssdo.blur            depth- and normal-aware blur
+    float ssdoBounceStrength = 1.0f;       // ssdo.bounce_strength [0, 4] one-bounce term (1 = physical)
+    bool ssdoTemporal = false;             // ssdo.temporal        accumulation with reprojection
+    float ssdoTemporalBlend = 0.2f;        // ssdo.temporal_blend  [0.01, 1] weight of the new frame
 
     // lpv.* (docs/LPV.md). In auto mode the cascade count, extents and iterations come from the
     // scene bounds and the camera (src/lpv/lpv_cascades.h); the manual keys are then ignored.
@@ -66,7 +85,7 @@ struct Config {
     float lpvViewOffset = 0.0f;          // lpv.view_offset     [0, 0.5] cascade centres pushed ahead along the view, in extents
     uint32_t lpvRsmResolution = 256;     // lpv.rsm_resolution  [64, 2048] RSM texels per side, per light
     bool lpvOcclusion = true;            // lpv.occlusion       geometry volume blocks propagation
-    bool lpvGbufferOcclusion = true;     // lpv.gbuffer_occlusion camera G-buffer surfels join the geometry volume
+    bool lpvGbufferOcclusion = false;    // lpv.gbuffer_occlusion camera G-buffer surfels join the geometry volume (view-dependent)
     uint32_t lpvGbufferStride = 4;       // lpv.gbuffer_stride  [1, 16] one surfel per stride x stride pixels
     bool lpvMultipleBounces = false;     // lpv.multiple_bounces blocked light is re-emitted with the blocker's albedo
     float lpvInjectionOffset = 0.5f;     // lpv.injection_offset [0, 2] VPLs move this many cells along their normal
@@ -77,6 +96,20 @@ struct Config {
     uint32_t lpvDebugCoefficient = 0;    // lpv.debug_coefficient [0, 3] SH coefficient shown by debug_view lpv_slice
     float lpvDebugSlice = 0.5f;          // lpv.debug_slice     [0, 1] z slice (fraction of the grid) shown
 };
+
+// What a gi.method string turns on (docs/SSDO.md, "Composition order").
+enum class GiOcclusion { None, Ssao, Ssdo };
+struct GiMethod {
+    bool lpv = false;      // the LPV's irradiance
+    bool ambient = false;  // the SH ambient light (unless ambient.enabled is false)
+    GiOcclusion occlusion = GiOcclusion::None;
+    bool bentCone = false;  // LPV and ambient looked up through the SSDO bent cone
+};
+// Throws InputError for a name the gi.method key does not allow.
+GiMethod parseGiMethod(const std::string& name);
+
+// ssdo.resolution as a downsampling factor: full 1, half 2, quarter 4.
+uint32_t ssdoResolutionFactor(const std::string& resolution);
 
 // Applies every key of a flat JSON object file to `config` (keys missing from the file keep
 // their current values). Throws InputError naming the file on I/O or JSON errors, naming the

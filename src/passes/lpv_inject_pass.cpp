@@ -16,7 +16,7 @@ static_assert(sizeof(gpu::LpvVpl) == 48);
 static_assert(sizeof(gpu::LpvSurfel) == 48);
 static_assert(sizeof(gpu::LpvExtractParams) == 32);
 static_assert(sizeof(gpu::RsmLayerParams) == 16);
-static_assert(sizeof(gpu::LpvResolveParams) == 6 * 16 + 32);
+static_assert(sizeof(gpu::LpvResolveParams) == 6 * 16 + 48);
 static_assert(sizeof(gpu::LpvInjectParams) == 48);
 static_assert(sizeof(gpu::LpvPropagateParams) == 16);
 

@@ -1,7 +1,10 @@
 // LPV resolve (shaders/lpv_resolve.comp.glsl): the cascades' accumulated SH, looked up per pixel
-// (trilinear, offset along the normal, blended across cascade borders), as irradiance / pi into
-// RenderTargets::indirectLight (GENERAL). Inputs: G-buffer depth and normal, the views buffer, the
-// volumes' accumulated buffers. Timer scope "lpv_resolve".
+// (trilinear, offset along the normal, blended across cascade borders), as irradiance / pi into an
+// RGBA16F storage image kept in GENERAL (RenderTargets::indirectLight when the LPV is the only GI,
+// else RenderTargets::lpvLight for the GI combine pass). Inputs: G-buffer depth and normal, the
+// views buffer, the volumes' accumulated buffers and, optionally, the SSDO bent cone image
+// (SHADER_READ_ONLY_OPTIMAL; the irradiance is then looked up through the cone).
+// Timer scope "lpv_resolve".
 #pragma once
 
 #include <vector>
@@ -22,10 +25,12 @@ struct LpvResolvePass {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkPipeline pipeline = VK_NULL_HANDLE;
     Buffer params;  // host-visible LpvResolveParams
+    bool bentCone = false;
 
     // volumes: the cascades, innermost first (at most LPV_MAX_CASCADES).
+    // output: the image written; bentCone: VK_NULL_HANDLE for the plain normal lookup.
     void create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& targets, const Buffer& views,
-                const std::vector<LpvVolume>& volumes);
+                const std::vector<LpvVolume>& volumes, const Image& output, VkImageView bentCone = VK_NULL_HANDLE);
     void update(const gpu::LpvResolveParams& resolveParams);
     void record(VkCommandBuffer cmd, const RenderTargets& targets, GpuTimer& timer) const;
     void destroy(VulkanContext& ctx);

@@ -14,7 +14,7 @@ uint32_t LpvGi::viewCount(const Scene& scene) { return countRsmLayers(scene); }
 
 LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, const Config& config, const GpuScene& gpuScene,
              const RenderTargets& targets, const Buffer& views, const Buffer& lights, const glm::vec3& eye,
-             const glm::vec3& viewDirection)
+             const glm::vec3& viewDirection, const Image& resolveOutput, VkImageView bentCone)
     : ctx_(ctx), scene_(scene), config_(config) {
     // The cascade count is fixed here; prepare() re-places the cascades every frame.
     info_.plan = planLpvCascades(config, scene.bounds, eye, viewDirection);
@@ -38,7 +38,7 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
         injectBindings_.push_back(injectPass_.bind(ctx, volumes_.back(), vpls_.buffer, surfels_.buffer));
         propagateBindings_.push_back(propagatePass_.bind(ctx, volumes_.back()));
     }
-    resolvePass_.create(ctx, pool, targets, views, volumes_);
+    resolvePass_.create(ctx, pool, targets, views, volumes_, resolveOutput, bentCone);
     debugPass_.create(ctx, pool, rsm_, volumes_[std::min<size_t>(config.lpvDebugCascade, volumes_.size() - 1)], targets);
     pixelAngle_ = 0.0f;
 
@@ -138,7 +138,7 @@ void LpvGi::recordResolve(VkCommandBuffer cmd, const FrameData& frame) {
 namespace lpv {
 
 void LpvGi::recordDebugView(VkCommandBuffer cmd, const FrameData& frame, uint32_t debugView) {
-    if (debugView < DEBUG_VIEW_RSM_FLUX) return;
+    if (debugView < DEBUG_VIEW_RSM_FLUX || debugView > DEBUG_VIEW_GEOMETRY_SLICE) return;
     gpu::LpvDebugParams params{};
     params.boundsMin = scene_.bounds.min;
     params.boundsMax = scene_.bounds.max;

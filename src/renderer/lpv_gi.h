@@ -4,7 +4,9 @@
 //   recordRsm (after the shadow maps): rsm
 //   recordVolumes (after the G-buffer): lpv_inject (VPLs into every cascade), lpv_geometry (RSM
 //     and G-buffer surfels into every geometry volume), lpv_propagate_c<i> (per cascade)
-//   recordResolve (after the light pre-pass): lpv_resolve, into RenderTargets::indirectLight
+//   recordResolve (after the light pre-pass, and after the SSDO chain when it looks up through
+//     the bent cone): lpv_resolve, into RenderTargets::indirectLight or, combined with other GI,
+//     into the image the GI combine pass reads (renderer/screen_space_gi.h)
 //   recordDebugView (after the tone map): the LPV debug views, when one is selected.
 #pragma once
 
@@ -36,10 +38,11 @@ struct LpvFrameInfo {
 
 class LpvGi {
 public:
-    // views: the GpuScene views buffer; lights: the lights buffer.
+    // views: the GpuScene views buffer; lights: the lights buffer; resolveOutput: the image the
+    // resolve writes (GENERAL); bentCone: the SSDO bent cone to look up through, or VK_NULL_HANDLE.
     LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, const Config& config, const GpuScene& gpuScene,
           const RenderTargets& targets, const Buffer& views, const Buffer& lights, const glm::vec3& eye,
-          const glm::vec3& viewDirection);
+          const glm::vec3& viewDirection, const Image& resolveOutput, VkImageView bentCone = VK_NULL_HANDLE);
     ~LpvGi();
     LpvGi(const LpvGi&) = delete;
     LpvGi& operator=(const LpvGi&) = delete;

@@ -28,6 +28,8 @@ uint32_t debugViewId(const std::string& name) {
     if (name == "rsm_position") return DEBUG_VIEW_RSM_POSITION;
     if (name == "lpv_slice") return DEBUG_VIEW_LPV_SLICE;
     if (name == "geometry_slice") return DEBUG_VIEW_GEOMETRY_SLICE;
+    if (name == "ao") return DEBUG_VIEW_AO;
+    if (name == "bent_normal") return DEBUG_VIEW_BENT_NORMAL;
     return DEBUG_VIEW_FINAL;
 }
 
@@ -48,13 +50,13 @@ std::vector<uint32_t> cullDraws(const Scene& scene, const glm::mat4& clipFromWor
 
 }  // namespace
 
-Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config)
+Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config, const std::vector<std::string>& aovs)
     : ctx_(ctx), scene_(scene), config_(config) {
     uint32_t shadowLayers = 0, pointLights = 0;
     countShadowMaps(scene, shadowLayers, pointLights);
-    const bool useLpv = config.giMethod == "lpv";
+    const bool useLpv = parseGiMethod(config.giMethod).lpv;
     uint32_t maxViews = 1 + shadowLayers + 6 * pointLights + (useLpv ? LpvGi::viewCount(scene) : 0);
-    pool_ = createDescriptorPool(ctx, uint32_t(scene.materials.size()) + 16);
+    pool_ = createDescriptorPool(ctx, uint32_t(scene.materials.size()) + 20);
     gpuScene_ = uploadScene(ctx, scene, pool_, maxViews, config.textureAnisotropy);
     targets_ = createRenderTargets(ctx, config.width, config.height, shadowLayers, config.shadowResolution, pointLights,
                                    config.pointShadowResolution);
@@ -66,10 +68,17 @@ Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config)
     lightPrepass_.create(ctx, pool_, gpuScene_, targets_, lightsBuffer_);
     composePass_.create(ctx, pool_, gpuScene_, targets_);
     tonemapPass_.create(ctx, pool_, targets_);
+    if (ScreenSpaceGi::needed(config)) {
+        auto wanted = [&](const char* name) { return std::find(aovs.begin(), aovs.end(), name) != aovs.end(); };
+        screenSpace_ = std::make_unique<ScreenSpaceGi>(ctx, pool_, config, targets_, wanted("ssdo_direct") || wanted("ssdo_bounce"));
+    }
     if (useLpv) {
+        // Alone, the LPV resolve writes the indirect light itself; combined, the GI combine pass does.
         const Camera& cam = scene.cameras.at(size_t(config.cameraIndex));
         lpv_ = std::make_unique<LpvGi>(ctx, pool_, scene, config, gpuScene_, targets_, gpuScene_.views, lightsBuffer_,
-                                       glm::vec3(cam.worldFromView[3]), -glm::normalize(glm::vec3(cam.worldFromView[2])));
+                                       glm::vec3(cam.worldFromView[3]), -glm::normalize(glm::vec3(cam.worldFromView[2])),
+                                       screenSpace_ ? screenSpace_->lpvLight() : targets_.indirectLight,
+                                       screenSpace_ ? screenSpace_->lpvBentCone() : VK_NULL_HANDLE);
     }
 
     frame_.scene = &scene_;
@@ -92,6 +101,7 @@ Renderer::~Renderer() {
     vkDestroyFence(ctx_.device, fence_, nullptr);
     vkFreeCommandBuffers(ctx_.device, ctx_.commandPool, 1, &cmd_);
     lpv_.reset();
+    screenSpace_.reset();
     tonemapPass_.destroy(ctx_);
     composePass_.destroy(ctx_);
     lightPrepass_.destroy(ctx_);
@@ -122,6 +132,7 @@ void Renderer::prepareFrame() {
     views.insert(views.end(), lights.shadowViews.begin(), lights.shadowViews.end());
     frame_.cameraYfov = camera_.yfov;
     if (lpv_) lpv_->prepare(eye, -glm::normalize(glm::vec3(cam.worldFromView[2])), views, frame_);
+    if (screenSpace_) screenSpace_->prepare(views[0]);
     std::memcpy(gpuScene_.views.mapped, views.data(), views.size() * sizeof(gpu::ViewUniforms));
     if (!lights.lights.empty())
         std::memcpy(lightsBuffer_.mapped, lights.lights.data(), lights.lights.size() * sizeof(gpu::LightParams));
@@ -155,10 +166,13 @@ void Renderer::recordFrame(VkCommandBuffer cmd) {
     gbufferPass_.record(cmd, frame_);
     if (lpv_) lpv_->recordVolumes(cmd, frame_);
     lightPrepass_.record(cmd, frame_);
+    if (screenSpace_) screenSpace_->recordOcclusion(cmd, frame_);
     if (lpv_) lpv_->recordResolve(cmd, frame_);
+    if (screenSpace_) screenSpace_->recordCombine(cmd, frame_);
     composePass_.record(cmd, frame_);
     tonemapPass_.record(cmd, frame_, tonemapParams_);
     if (lpv_) lpv_->recordDebugView(cmd, frame_, tonemapParams_.debugView);
+    if (screenSpace_) screenSpace_->recordDebugView(cmd, frame_, tonemapParams_.debugView);
 }
 
 void Renderer::renderFrame(bool countTimings) {
@@ -194,7 +208,37 @@ HostImage Renderer::readback(const std::string& name) {
     if (name == "albedo") return readbackImageAs(targets_.albedo, read, 3);
     if (name == "normal") return readbackImageAs(targets_.normalSpecPower, read, 3);
     if (name == "depth") return readbackImageAs(targets_.depth, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, 1);
+    if (name == "ao" || name == "bent_normal" || name == "ssdo_direct" || name == "ssdo_bounce")
+        return readbackScreenSpace(name);
     throw InputError("unknown image '" + name + "'");
+}
+
+HostImage Renderer::readbackScreenSpace(const std::string& name) {
+    if (!screenSpace_ || !screenSpace_->hasOcclusion())
+        throw InputError("the " + name + " image needs a gi.method with ssao or ssdo (it is " + config_.giMethod + ")");
+    const bool term = name == "ssdo_direct" || name == "ssdo_bounce";
+    if (term && !screenSpace_->hasTermImages())
+        throw InputError("the " + name + " image was not asked for when the renderer was created");
+    const SsdoOutput output = name == "ao"            ? kSsdoGi
+                              : name == "bent_normal" ? kSsdoBentCone
+                              : name == "ssdo_direct" ? kSsdoDirect
+                                                      : kSsdoBounce;
+    HostImage texels = readbackImageAs(screenSpace_->result(output), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, 4);
+    const size_t pixels = size_t(texels.width) * texels.height;
+    HostImage out{texels.width, texels.height, name == "ao" ? 1u : 3u, {}};
+    out.pixels.resize(pixels * out.channels);
+    HostImage albedo = term ? readbackImageAs(targets_.albedo, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, 3) : HostImage{};
+    // The bounce AOV is what the frame adds: bounce_strength times the one-bounce term.
+    const float scale = name == "ssdo_bounce" ? screenSpace_->settings().bounceStrength : 1.0f;
+    for (size_t i = 0; i < pixels; ++i) {
+        if (name == "ao") {
+            out.pixels[i] = texels.pixels[i * 4 + 3];
+            continue;
+        }
+        for (uint32_t c = 0; c < 3; ++c)
+            out.pixels[i * 3 + c] = texels.pixels[i * 4 + c] * (term ? scale * albedo.pixels[i * 3 + c] : 1.0f);
+    }
+    return out;
 }
 
 HostImage Renderer::readbackImageAs(const Image& target, VkImageLayout layout, uint32_t channels) {
@@ -236,7 +280,7 @@ HostImage Renderer::readbackImageAs(const Image& target, VkImageLayout layout, u
 
 uint64_t Renderer::gpuMemoryBytes() const {
     return renderTargetBytes(targets_) + gpuScene_.vertices.size + gpuScene_.indices.size + gpuScene_.textureBytes +
-           (lpv_ ? lpv_->info().memoryBytes : 0);
+           (lpv_ ? lpv_->info().memoryBytes : 0) + (screenSpace_ ? screenSpace_->memoryBytes() : 0);
 }
 
 }  // namespace lpv

@@ -16,6 +16,7 @@
 #include "passes/tonemap_pass.h"
 #include "renderer/light_setup.h"
 #include "renderer/lpv_gi.h"
+#include "renderer/screen_space_gi.h"
 
 namespace lpv {
 
@@ -35,7 +36,9 @@ struct HostImage {
 
 class Renderer {
 public:
-    Renderer(VulkanContext& ctx, const Scene& scene, const Config& config);
+    // aovs: the readback() names the caller will ask for beyond the always-available ones (the
+    // SSDO terms cost extra filtering and are kept only when asked for).
+    Renderer(VulkanContext& ctx, const Scene& scene, const Config& config, const std::vector<std::string>& aovs = {});
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -49,7 +52,9 @@ public:
 
     // Read back after renderFrame(). Names: "display" (RGBA8 as 0..1 floats, 4 channels),
     // "hdr", "direct" (hdr minus indirect), "indirect" (the GI's radiance alone), "albedo",
-    // "normal" (3 channels), "depth" (1 channel, view distance along -Z).
+    // "normal" (3 channels), "depth" (1 channel, view distance along -Z); with SSAO or SSDO:
+    // "ao" (1 channel, visibility V), "bent_normal" (3 channels, world), and when asked for at
+    // construction "ssdo_direct", "ssdo_bounce" (radiance: albedo times the term).
     HostImage readback(const std::string& name);
 
     const GpuTimer& timer() const { return *timer_; }
@@ -60,9 +65,12 @@ public:
     const FrameData& frameData() const { return frame_; }
     // The LPV, when gi.method uses it (else null).
     const LpvGi* lpv() const { return lpv_.get(); }
+    // The ambient / SSAO / SSDO part, when gi.method uses it (else null).
+    const ScreenSpaceGi* screenSpace() const { return screenSpace_.get(); }
 
 private:
     HostImage readbackImageAs(const Image& image, VkImageLayout layout, uint32_t channels);
+    HostImage readbackScreenSpace(const std::string& name);
 
     VulkanContext& ctx_;
     const Scene& scene_;
@@ -77,6 +85,7 @@ private:
     LightPrepass lightPrepass_;
     ComposePass composePass_;
     TonemapPass tonemapPass_;
+    std::unique_ptr<ScreenSpaceGi> screenSpace_;  // before lpv_: the LPV resolve reads its images
     std::unique_ptr<LpvGi> lpv_;
     FrameData frame_;
     CameraState camera_;

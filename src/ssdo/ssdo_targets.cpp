@@ -8,8 +8,9 @@ namespace lpv {
 
 namespace {
 
-constexpr VkImageUsageFlags kUsage =
-    VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+// TRANSFER_DST: the frame copies the temporal accumulation's output over the results.
+constexpr VkImageUsageFlags kUsage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                     VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
 
 Image image2D(VulkanContext& ctx, VkFormat format, uint32_t width, uint32_t height) {
     return createImage(ctx, {.format = format, .extent = {width, height, 1}, .usage = kUsage});

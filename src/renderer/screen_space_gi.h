@@ -1,0 +1,84 @@
+// The SH ambient light, the screen-space occlusion (SSAO or SSDO, bent cones) and the GI combine,
+// for every gi.method but none and lpv (docs/SSDO.md). Owns the environment's SH9, the SSDO chain
+// (src/ssdo/ssdo_chain), the optional temporal accumulation, the LPV light image the LPV resolve
+// writes when it is combined with the rest, and the GI combine pass. The renderer calls:
+//   prepare (CPU, before recording): this frame's camera
+//   recordOcclusion (after the light pre-pass, which the bounce reads; before the LPV resolve,
+//     which reads the bent cone): ssdo_downsample, ssao or ssdo, ssdo_blur, ssdo_upsample,
+//     ssdo_temporal (each when used)
+//   recordCombine (after the LPV resolve, before compose): gi_combine, into
+//     RenderTargets::indirectLight
+//   recordDebugView (after the tone map): the ao and bent_normal debug views, when selected
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "config/config.h"
+#include "passes/gi_combine_pass.h"
+#include "passes/ssdo_debug_pass.h"
+#include "passes/ssdo_temporal_pass.h"
+#include "renderer/frame_data.h"
+#include "sh.h"
+#include "ssdo/ssdo_chain.h"
+
+namespace lpv {
+
+class VulkanContext;
+
+// ambient.environment as a file path: absolute paths as given, relative ones below the repository
+// root (the LPV_DATA_DIR environment variable overrides the root compiled into the build).
+std::string resolveEnvironmentPath(const std::string& configured);
+
+class ScreenSpaceGi {
+public:
+    // Whether gi.method needs this module (anything but none and lpv).
+    static bool needed(const Config& config);
+
+    // termImages: keep the SSDO direct and bounce terms at full resolution (for their AOVs).
+    // Loads the environment when the method uses the ambient light and ambient.enabled is on
+    // (InputError naming ambient.environment and the file when it is missing or malformed).
+    ScreenSpaceGi(VulkanContext& ctx, VkDescriptorPool pool, const Config& config, const RenderTargets& targets,
+                  bool termImages);
+    ~ScreenSpaceGi();
+    ScreenSpaceGi(const ScreenSpaceGi&) = delete;
+    ScreenSpaceGi& operator=(const ScreenSpaceGi&) = delete;
+
+    // The image the LPV resolve writes instead of RenderTargets::indirectLight (GENERAL).
+    const Image& lpvLight() const { return lpvLight_; }
+    // The bent cone for the LPV resolve: VK_NULL_HANDLE unless gi.method is lpv+ssdo+bentcone.
+    VkImageView lpvBentCone() const;
+
+    void prepare(const gpu::ViewUniforms& camera);
+    void recordOcclusion(VkCommandBuffer cmd, const FrameData& frame);
+    void recordCombine(VkCommandBuffer cmd, const FrameData& frame);
+    // Draws DEBUG_VIEW_AO / DEBUG_VIEW_BENT_NORMAL over the output; other views: nothing.
+    void recordDebugView(VkCommandBuffer cmd, const FrameData& frame, uint32_t debugView);
+
+    // Whether SSAO/SSDO runs (else the results below do not exist).
+    bool hasOcclusion() const { return method_.occlusion != GiOcclusion::None; }
+    bool hasTermImages() const { return termImages_; }
+    // Full-resolution results (SHADER_READ_ONLY_OPTIMAL after the frame): kSsdoGi (rgb GI light,
+    // a visibility), kSsdoDirect, kSsdoBounce (only with termImages), kSsdoBentCone.
+    const Image& result(SsdoOutput output) const { return chain_.targets.result(output); }
+    const gpu::SH9Color& ambientSh() const { return ambient_; }
+    const SsdoSettings& settings() const { return settings_; }
+    uint64_t memoryBytes() const;
+
+private:
+    VulkanContext& ctx_;
+    Config config_;
+    GiMethod method_;
+    bool termImages_ = false;
+    gpu::SH9Color ambient_{};  // SH9 radiance of the environment (zero when the ambient is off)
+    SsdoSettings settings_;
+    SsdoChain chain_;
+    std::unique_ptr<SsdoTemporalPass> temporal_;
+    std::vector<SsdoOutput> temporalOutputs_;
+    Image lpvLight_;
+    GiCombinePass combinePass_;
+    SsdoDebugPass debugPass_;  // created with the occlusion only
+    gpu::ViewUniforms camera_{}, previousCamera_{};
+};
+
+}  // namespace lpv
