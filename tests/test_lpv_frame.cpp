@@ -14,6 +14,7 @@
 #include "render_test_util.h"
 #include "renderer/light_setup.h"
 #include "renderer/renderer.h"
+#include "scene/camera.h"
 #include "scene/gltf_loader.h"
 #include "scene/scene_defaults.h"
 
@@ -46,6 +47,11 @@ struct LpvSnapshot {
     std::vector<uint8_t> vpls;
     HostImage indirect;
     HostImage normal;
+    HostImage albedo;
+    HostImage depth;
+    CameraState camera;
+    std::vector<ShGrid> grids;  // per cascade, the accumulated SH as the CPU reference's grid
+    LpvPlan plan;
 };
 
 class LpvFrame : public ::testing::Test {
@@ -69,6 +75,13 @@ protected:
         snapshot.vpls = readbackBuffer(*ctx_, renderer.lpv()->vplBuffer());
         snapshot.indirect = renderer.readback("indirect");
         snapshot.normal = renderer.readback("normal");
+        snapshot.albedo = renderer.readback("albedo");
+        snapshot.depth = renderer.readback("depth");
+        snapshot.camera = renderer.camera();
+        snapshot.plan = renderer.lpv()->info().plan;
+        for (size_t i = 0; i < snapshot.plan.cascades.size(); ++i)
+            snapshot.grids.push_back(
+                readbackShGrid(*ctx_, renderer.lpv()->volumes()[i].accumulated, snapshot.plan.cascades[i].placement));
         return snapshot;
     }
 
@@ -130,6 +143,51 @@ TEST_F(LpvFrame, MultipleBouncesAddLightButLessThanTheFirstBounce) {
     EXPECT_GT(ratio, 1.05f);
     EXPECT_LT(ratio, 2.0f);
     RecordProperty("multiple_bounce_ratio", std::to_string(ratio));
+}
+
+// ---- the resolve against the CPU reference's lookup
+
+TEST_F(LpvFrame, ResolveMatchesTheReferenceLookup) {
+    // One scene-fixed cascade (auto): per pixel, the indirect radiance must be
+    // albedo / pi * E(n) of the CPU reference's trilinear lookup at the point moved half a cell
+    // along the normal (clamped at zero), from the very grid the GPU propagated.
+    Config config = configWith({});
+    Scene scene = loadScene("cornell_box.gltf", config);
+    LpvSnapshot frame = render(scene, config);
+    ASSERT_EQ(frame.grids.size(), 1u);
+    ASSERT_TRUE(frame.plan.sceneCentred);
+    const ShGrid& grid = frame.grids[0];
+    const float offset = config.lpvSampleOffset * grid.placement.cellSize;
+    const CameraState& cam = frame.camera;
+    glm::mat4 viewFromClip = glm::inverse(clipFromViewPerspective(cam.yfov, cam.aspect, cam.znear, cam.zfar));
+    int compared = 0;
+    double worst = 0.0, largest = 0.0;
+    for (uint32_t y = 3; y < kHeight; y += 7) {
+        for (uint32_t x = 3; x < kWidth; x += 7) {
+            size_t i = size_t(y) * kWidth + x;
+            float distance = frame.depth.pixels[i];
+            if (distance >= cam.zfar * 0.999f) continue;  // background
+            glm::vec2 ndc = (glm::vec2(x, y) + 0.5f) / glm::vec2(kWidth, kHeight) * 2.0f - 1.0f;
+            glm::vec4 onRay = viewFromClip * glm::vec4(ndc, 0.5f, 1.0f);
+            glm::vec3 inView = glm::vec3(onRay) / onRay.w;
+            glm::vec3 world = glm::vec3(cam.worldFromView * glm::vec4(inView * (distance / -inView.z), 1.0f));
+            glm::vec3 n = glm::normalize(glm::vec3(frame.normal.pixels[i * 3], frame.normal.pixels[i * 3 + 1],
+                                                   frame.normal.pixels[i * 3 + 2]));
+            glm::vec3 e = glm::max(irradianceAt(grid, world + n * offset, n), glm::vec3(0.0f));
+            for (int c = 0; c < 3; ++c) {
+                double expected = frame.albedo.pixels[i * 3 + c] / 3.14159265358979 * e[c];
+                double got = frame.indirect.pixels[i * 3 + c];
+                worst = std::max(worst, std::abs(got - expected));
+                largest = std::max(largest, expected);
+            }
+            ++compared;
+        }
+    }
+    ASSERT_GT(compared, 100);
+    ASSERT_GT(largest, 0.0);
+    // RGBA16F light buffers, 8-bit albedo: 1 % of the brightest value (measured 0.14 %).
+    EXPECT_LT(worst, 0.01 * largest) << "worst " << worst << " of " << largest;
+    RecordProperty("worst_relative_to_largest", std::to_string(worst / largest));
 }
 
 // ---- stability
