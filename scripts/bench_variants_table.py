@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Tables of the LPV benchmark (scripts/bench_lpv.sh): per variant, the median over runs of each
-run's per-frame median GPU time of every LPV pass, the LPV total, the rest of the frame and the
-propagation time per cascade step.
+"""Table of a variant benchmark (scripts/bench_variants.sh): per variant, the median over runs of
+each run's per-frame median GPU time of every pass, the GI passes' total (LPV, SSAO/SSDO, combine),
+the rest of the frame, and with an LPV the propagation time per cascade step and its memory.
 
-usage: bench_lpv_table.py OUT_DIR VARIANT_COUNT
-Reads OUT_DIR/v<i>.name and OUT_DIR/v<i>_run<r>.json; writes OUT_DIR/bench_lpv.json.
+usage: bench_variants_table.py OUT_DIR VARIANT_COUNT
+Reads OUT_DIR/v<i>.name and OUT_DIR/v<i>_run<r>.json; writes OUT_DIR/bench.json.
 """
 import glob
 import json
@@ -12,7 +12,8 @@ import os
 import statistics
 import sys
 
-LPV_PASSES = ("rsm", "lpv_inject", "lpv_geometry", "lpv_resolve")
+# Passes the direct-lighting frame has without any GI; everything else counts as GI cost.
+DIRECT_PASSES = ("shadow", "gbuffer", "light_prepass", "compose", "exposure", "tonemap")
 
 
 def pass_ms(run, name):
@@ -23,7 +24,7 @@ def summarise(runs):
     names = [p["name"] for p in runs[0]["passes"]]
     per_pass = {n: statistics.median(pass_ms(r, n) for r in runs) for n in names}
     propagate = [n for n in names if n.startswith("lpv_propagate_c")]
-    lpv_total = [sum(pass_ms(r, n) for n in names if n in LPV_PASSES or n in propagate) for r in runs]
+    gi_total = [sum(pass_ms(r, n) for n in names if n not in DIRECT_PASSES) for r in runs]
     frame = [r["frame_gpu_ms_median"] for r in runs]
     lpv = runs[0].get("lpv") or {}
     steps = sum(c["iterations"] for c in lpv.get("cascades", []))
@@ -33,10 +34,10 @@ def summarise(runs):
         "propagate_ms": statistics.median(prop),
         "propagate_steps": steps,
         "ms_per_step": statistics.median(prop) / steps if steps else 0.0,
-        "lpv_ms": statistics.median(lpv_total),
+        "gi_ms": statistics.median(gi_total),
         "frame_ms": statistics.median(frame),
         "frame_range_ms": [min(frame), max(frame)],
-        "rest_ms": statistics.median(f - l for f, l in zip(frame, lpv_total)),
+        "rest_ms": statistics.median(f - g for f, g in zip(frame, gi_total)),
         "cascades": lpv.get("cascades", []),
         "cells": lpv.get("cells"),
         "memory_bytes": lpv.get("memory_bytes", 0),
@@ -61,18 +62,33 @@ def main(argv):
     first = json.load(open(glob.glob(os.path.join(out, "v0_run*.json"))[0]))
     meta = {"device": first["device"], "driver": first["driver"], "resolution": first["resolution"],
             "frames": first["frames"], "warmup": first["warmup"], "scene": first["scene"]["path"]}
-    with open(os.path.join(out, "bench_lpv.json"), "w") as f:
+    with open(os.path.join(out, "bench.json"), "w") as f:
         json.dump({**meta, "variants": results}, f, indent=2)
     print(f"{meta['device']} ({meta['driver']}), {meta['resolution'][0]}x{meta['resolution'][1]}, {meta['scene']}, "
           f"{results[0]['runs']} runs x {meta['frames']} frames (+{meta['warmup']} warm-up), medians in ms")
     print()
-    print("| variant | rsm | inject | geometry | propagate (steps) | ms/step | resolve | LPV total | rest of frame | frame | LPV MiB |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    # Columns: the GI passes any variant has, in first-seen order; propagation summed over cascades.
+    columns = []
     for r in results:
-        p = r["passes"]
-        print(f"| {r['variant']} | {p.get('rsm', 0):.2f} | {p.get('lpv_inject', 0):.2f} | {p.get('lpv_geometry', 0):.2f} "
-              f"| {r['propagate_ms']:.2f} ({r['propagate_steps']}) | {r['ms_per_step']:.3f} | {p.get('lpv_resolve', 0):.2f} "
-              f"| {r['lpv_ms']:.2f} | {r['rest_ms']:.2f} | {r['frame_ms']:.2f} | {r['memory_bytes'] / 2**20:.1f} |")
+        for name in r["passes"]:
+            shown = "lpv_propagate" if name.startswith("lpv_propagate_c") else name
+            if name not in DIRECT_PASSES and shown not in columns:
+                columns.append(shown)
+    has_lpv = any(r["propagate_steps"] for r in results)
+    header = ["variant"] + columns + (["ms/step", "LPV MiB"] if has_lpv else []) + ["GI total", "rest of frame", "frame"]
+    print("| " + " | ".join(header) + " |")
+    print("|---|" + "---:|" * (len(header) - 1))
+    for r in results:
+        cells = [r["variant"]]
+        for c in columns:
+            if c == "lpv_propagate":
+                cells.append(f"{r['propagate_ms']:.2f} ({r['propagate_steps']})" if r["propagate_steps"] else "")
+            else:
+                cells.append(f"{r['passes'][c]:.2f}" if c in r["passes"] else "")
+        if has_lpv:
+            cells += [f"{r['ms_per_step']:.3f}" if r["propagate_steps"] else "", f"{r['memory_bytes'] / 2**20:.1f}"]
+        cells += [f"{r['gi_ms']:.2f}", f"{r['rest_ms']:.2f}", f"{r['frame_ms']:.2f}"]
+        print("| " + " | ".join(cells) + " |")
     return 0
 
 
