@@ -11,6 +11,7 @@ cd "$repo_root"
 source scripts/env.sh
 runs="${RUNS:-5}"
 scene="${SCENE:-scenes/cornell_box.gltf}"
+rm -rf out/bench
 mkdir -p out/bench
 for ((i = 0; i < runs; i++)); do
     ./build/lpv render --scene "$scene" --width 640 --height 360 --warmup "${WARMUP:-5}" --frames "${FRAMES:-30}" \
