@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs the accuracy toolkit from the repository's venv: scripts/lpvlab.sh compare ... | reference ...
+# Runs the accuracy toolkit from the repository's venv: scripts/lpvlab.sh COMMAND ...
+# (reference, compare, noise-floor, sweep, report, pick, stability, accuracy; --help lists them).
 set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$repo_root/scripts/setup_python.sh"

@@ -66,6 +66,21 @@ TEST(LpvCascades, SubCellCameraMoveKeepsEveryCascadeAndOneCellMoveShiftsIt) {
     EXPECT_FLOAT_EQ(c.cascades[0].placement.origin.x - a.cascades[0].placement.origin.x, cell);
 }
 
+TEST(LpvCascades, WithoutSnappingTheCascadesFollowTheCameraExactly) {
+    lpv::Aabb scene = box(glm::vec3(-50.0f), glm::vec3(50.0f));
+    lpv::Config config = manual(2, 8.0f);
+    config.lpvGridSnap = false;
+    const glm::vec3 eye(0.31f, 1.07f, -2.2f);
+    lpv::LpvPlan a = lpv::planLpvCascades(config, scene, eye, kForward);
+    lpv::LpvPlan b = lpv::planLpvCascades(config, scene, eye + glm::vec3(0.01f, 0.0f, 0.0f), kForward);
+    for (size_t i = 0; i < 2; ++i) {
+        const lpv::GridPlacement& p = a.cascades[i].placement;
+        glm::vec3 centre = p.origin + 0.5f * p.cellSize * float(p.size);
+        EXPECT_NEAR(glm::length(centre - eye), 0.0f, 1e-5f) << i;
+        EXPECT_FALSE(sameGrid(p, b.cascades[i].placement)) << i;  // a 1 cm move moves every cascade
+    }
+}
+
 TEST(LpvCascades, ViewOffsetPushesCascadesAhead) {
     lpv::Aabb scene = box(glm::vec3(-50.0f), glm::vec3(50.0f));
     lpv::Config config = manual(2, 8.0f);

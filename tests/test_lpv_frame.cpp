@@ -237,6 +237,9 @@ TEST_F(LpvFrame, SubTexelLightMoveLeavesTheVplSetIdentical) {
     EXPECT_TRUE(sb.vpls == sc.vpls);
     EXPECT_TRUE(sb.accumulated == sc.accumulated);
     EXPECT_FALSE(sb.vpls == sfar.vpls);
+    // Without the snapping (lpv.rsm_snap=false) the same small move changes the VPLs.
+    Config exact = configWith({"lpv.rsm_snap=false"});
+    EXPECT_FALSE(render(b, exact).vpls == render(c, exact).vpls);
 }
 
 // ---- cascades

@@ -33,7 +33,7 @@ import os
 
 import numpy as np
 
-from .errors import ToolkitError
+from .errors import ToolkitError, load_json_file
 from .gltf import Camera, Light
 
 _LIGHT_TYPES = {"directional": "directional", "spot": "spot", "point": "point", 0: "directional", 1: "spot",
@@ -62,13 +62,7 @@ def _number(desc, key, where, default=None):
 def load_camera_json(path):
     """(Camera or None, list of Light or None) from a renderer stats JSON."""
     path = os.fspath(path)
-    if not os.path.isfile(path):
-        raise ToolkitError(f"{path}: file not found")
-    try:
-        with open(path, encoding="utf-8") as f:
-            doc = json.load(f)
-    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise ToolkitError(f"{path}: not valid JSON ({exc})") from None
+    doc = load_json_file(path)
     if not isinstance(doc, dict):
         raise ToolkitError(f"{path}: top level must be an object")
     camera = None

@@ -1,4 +1,7 @@
-"""Command line: python -m lpvlab {compare,reference} ... (JSON on stdout, or --table)."""
+"""Command line: python -m lpvlab {compare,reference,noise-floor,sweep,report,pick,stability,accuracy} ...
+
+JSON on stdout, or a table with --table; progress bars on stderr.
+"""
 
 import argparse
 import json
@@ -34,6 +37,42 @@ def _cmd_reference(args):
     _print_report(report, reference.format_table, args.table)
 
 
+def _cmd_noise_floor(args):
+    from . import references
+
+    _print_report(references.run_noise_floor(args), references.format_noise_floor_table, args.table)
+
+
+def _cmd_sweep(args):
+    from . import sweep
+
+    _print_report(sweep.run_sweep(args), sweep.format_table, args.table)
+
+
+def _cmd_report(args):
+    from . import report
+
+    _print_report(report.run_report(args), report.format_table, args.table)
+
+
+def _cmd_pick(args):
+    from . import pick
+
+    _print_report(pick.run_pick(args), pick.format_table, args.table)
+
+
+def _cmd_stability(args):
+    from . import stability
+
+    _print_report(stability.run_stability(args), stability.format_table, args.table)
+
+
+def _cmd_accuracy(args):
+    from . import accuracy
+
+    _print_report(accuracy.run_accuracy(args), accuracy.format_table, args.table)
+
+
 class _Parser(argparse.ArgumentParser):
     def error(self, message):
         # argparse prints usage plus the message; keep it to the one line the toolkit promises.
@@ -50,6 +89,22 @@ def build_parser():
     p = sub.add_parser("reference", help="render a Mitsuba 3 reference of a glTF scene")
     add_reference_arguments(p)
     p.set_defaults(func=_cmd_reference)
+    from . import references
+
+    p = sub.add_parser("noise-floor", help="score a second-seed render against a reference (its noise floor)")
+    references.add_noise_floor_arguments(p)
+    p.set_defaults(func=_cmd_noise_floor)
+    from . import accuracy, pick, report, stability, sweep
+
+    for name, module, func, text in (
+            ("sweep", sweep, _cmd_sweep, "render and score a grid of settings x GI methods (configs/sweeps/)"),
+            ("report", report, _cmd_report, "charts, tables and image grids from sweep results"),
+            ("pick", pick, _cmd_pick, "per scene, the cheapest setting within a margin of the best error"),
+            ("stability", stability, _cmd_stability, "frame-to-frame stability along camera/light paths"),
+            ("accuracy", accuracy, _cmd_accuracy, "regenerate docs/ACCURACY.md (sweep, report, pick, stability)")):
+        p = sub.add_parser(name, help=text)
+        module.add_arguments(p)
+        p.set_defaults(func=func)
     return parser
 
 
@@ -68,6 +123,10 @@ def add_reference_arguments(parser):
                         help="comma-separated subset of direct,one_bounce,full")
     parser.add_argument("--integrator", choices=["auto", "path", "volpath"], default="auto",
                         help="auto: volpath when a material is alpha-masked (see reference.py), else path")
+    parser.add_argument("--pixel-type", choices=["float", "half"], default="float",
+                        help="EXR pixel type (half: committed references, half the size)")
+    parser.add_argument("--keep-meshes", action=argparse.BooleanOptionalAction, default=True,
+                        help="keep the PLY files Mitsuba read in OUT/meshes (--no-keep-meshes deletes them)")
     parser.add_argument("--table", action="store_true", help="print a table instead of JSON")
 
 

@@ -40,11 +40,21 @@ def read_rgb(path):
     return np.stack([p.astype(np.float32) for p in planes], axis=-1)
 
 
-def write_rgb(path, image, compression="zip"):
-    """Writes an HxWx3 array as float32 R, G, B channels (ZIP compression by default)."""
+_PIXEL_TYPES = {"float": np.float32, "half": np.float16}
+
+
+def write_rgb(path, image, compression="zip", pixel_type="float"):
+    """Writes an HxWx3 array as R, G, B channels (ZIP compression by default).
+
+    pixel_type "float" stores float32; "half" stores float16 (half the size, about three
+    significant digits, used for committed references whose noise is far above that).
+    """
     image = np.asarray(image, dtype=np.float32)
     if image.ndim != 3 or image.shape[2] != 3:
         raise ValueError(f"write_rgb expects HxWx3, got shape {image.shape}")
+    if pixel_type == "half" and np.abs(image).max(initial=0.0) > np.finfo(np.float16).max:
+        raise ValueError("write_rgb: values exceed the half-float range")
+    image = image.astype(_PIXEL_TYPES[pixel_type])
     header = {
         "compression": _COMPRESSIONS[compression],
         "type": OpenEXR.scanlineimage,

@@ -15,6 +15,7 @@ the direct light's noise and come out less noisy than independent renders would.
 import json
 import os
 import platform
+import shutil
 import time
 
 import numpy as np
@@ -120,18 +121,20 @@ def run_reference(args):
             if not np.all(np.isfinite(image)):
                 warnings.append(f"{name}: {int(np.count_nonzero(~np.isfinite(image)))} non-finite values set to 0")
                 image = np.nan_to_num(image, nan=0.0, posinf=0.0, neginf=0.0)
-            exr.write_rgb(os.path.join(args.out, f"{name}.exr"), image)
+            exr.write_rgb(os.path.join(args.out, f"{name}.exr"), image, pixel_type=args.pixel_type)
 
     origin, target, up = look_at_from_world_from_view(camera.world_from_view)
     report = {
-        "scene": os.path.abspath(args.scene),
-        "out": os.path.abspath(args.out),
+        # As given on the command line: committed references must not carry this machine's paths.
+        "scene": args.scene,
+        "out": args.out,
         "images": {name: f"{name}.exr" for name in names},
         "width": args.width,
         "height": args.height,
         "spp": args.spp,
         "pass_spp": args.pass_spp,
         "seed": args.seed,
+        "pixel_type": args.pixel_type,
         "integrator": {"type": integrator_type, "max_depth": depths,
                        "note": "full uses a finite max_depth cap standing in for all bounces"},
         "camera": {"source": source["camera"], "origin": origin.tolist(), "target": target.tolist(),
@@ -144,6 +147,8 @@ def run_reference(args):
         "host": {"python": platform.python_version(), "machine": platform.machine(), "cpus": os.cpu_count()},
         "warnings": warnings,
     }
+    if not args.keep_meshes:
+        shutil.rmtree(os.path.join(args.out, "meshes"), ignore_errors=True)
     with open(os.path.join(args.out, "reference.json"), "w", encoding="utf-8") as f:
         json.dump(report, f, indent=2, default=lambda v: v.tolist() if hasattr(v, "tolist") else str(v))
     return report

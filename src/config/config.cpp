@@ -88,6 +88,8 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "lpv.iterations", .member = &Config::lpvIterations, .minValue = 1, .maxValue = 128},
         {.name = "lpv.extent", .member = &Config::lpvExtent, .minValue = 0.01, .maxValue = 1e5},
         {.name = "lpv.view_offset", .member = &Config::lpvViewOffset, .minValue = 0, .maxValue = 0.5},
+        {.name = "lpv.grid_snap", .member = &Config::lpvGridSnap},
+        {.name = "lpv.rsm_snap", .member = &Config::lpvRsmSnap},
         {.name = "lpv.rsm_resolution", .member = &Config::lpvRsmResolution, .minValue = 64, .maxValue = 2048},
         {.name = "lpv.occlusion", .member = &Config::lpvOcclusion},
         {.name = "lpv.gbuffer_occlusion", .member = &Config::lpvGbufferOcclusion},

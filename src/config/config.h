@@ -83,6 +83,8 @@ struct Config {
     uint32_t lpvIterations = 8;          // lpv.iterations      [1, 128] propagation steps (manual)
     float lpvExtent = 8.0f;              // lpv.extent          [0.01, 1e5] world edge of the innermost cascade (manual)
     float lpvViewOffset = 0.0f;          // lpv.view_offset     [0, 0.5] cascade centres pushed ahead along the view, in extents
+    bool lpvGridSnap = true;             // lpv.grid_snap       camera-centred cascades snap to whole cells (off: for stability studies)
+    bool lpvRsmSnap = true;              // lpv.rsm_snap        RSM frusta snap to whole texels / the spot snap grid (off: ditto)
     uint32_t lpvRsmResolution = 256;     // lpv.rsm_resolution  [64, 2048] RSM texels per side, per light
     bool lpvOcclusion = true;            // lpv.occlusion       geometry volume blocks propagation
     bool lpvGbufferOcclusion = false;    // lpv.gbuffer_occlusion camera G-buffer surfels join the geometry volume (view-dependent)

@@ -23,6 +23,16 @@ float farthestCornerChebyshev(const Aabb& b, const glm::vec3& centre) {
 
 }  // namespace
 
+namespace {
+
+// The camera-centred placement: snapped to whole cells unless snapping is off (stability studies).
+GridPlacement cameraPlacement(const Config& config, const glm::vec3& centre, float cellSize, int cells) {
+    if (config.lpvGridSnap) return snappedPlacement(centre, cellSize, cells);
+    return GridPlacement{.origin = centre - glm::vec3(cellSize * float(cells) * 0.5f), .cellSize = cellSize, .size = cells};
+}
+
+}  // namespace
+
 GridPlacement snappedPlacement(const glm::vec3& centre, float cellSize, int cells) {
     // The grid's min corner sits on a multiple of the cell size: for even N the centre snaps to
     // a cell corner, so any point within the same cell yields the same grid.
@@ -39,7 +49,7 @@ LpvPlan planLpvCascades(const Config& config, const Aabb& bounds, const glm::vec
         for (uint32_t i = 0; i < config.lpvCascades; ++i) {
             float extent = config.lpvExtent * std::exp2(float(i));
             glm::vec3 centre = eye + viewDirection * (config.lpvViewOffset * extent);
-            plan.cascades.push_back({snappedPlacement(centre, extent / float(cells), cells), int(config.lpvIterations)});
+            plan.cascades.push_back({cameraPlacement(config, centre, extent / float(cells), cells), int(config.lpvIterations)});
         }
         return plan;
     }
@@ -62,7 +72,7 @@ LpvPlan planLpvCascades(const Config& config, const Aabb& bounds, const glm::vec
         while (count < kMaxLpvCascades && innermost * std::exp2(float(count - 1)) < needed) ++count;
         for (int i = 0; i < count; ++i) {
             float extent = innermost * std::exp2(float(i));
-            plan.cascades.push_back({snappedPlacement(eye, extent / float(cells), cells), 0});
+            plan.cascades.push_back({cameraPlacement(config, eye, extent / float(cells), cells), 0});
         }
     }
     for (LpvCascade& c : plan.cascades)

@@ -4,7 +4,8 @@
 //
 // Placement rule for camera-centred cascades (both modes): cascade i has extent E_i = E_0 * 2^i and
 // cell s_i = E_i / N. Its centre is the camera (pushed ahead by view_offset * E_i along the view),
-// snapped to whole cells of s_i, so a camera move of less than one cell changes nothing.
+// snapped to whole cells of s_i, so a camera move of less than one cell changes nothing
+// (lpv.grid_snap=false turns the snapping off, to measure what it buys).
 //
 // Auto rule ("model no more than the scene needs"):
 // - D = the largest edge of the scene bounds; one cascade must cover D plus one cell of margin on

@@ -28,15 +28,15 @@ struct DirectionalView {
     float texel;  // world size of one texel
 };
 
-DirectionalView directionalView(const Aabb& bounds, const glm::vec3& dir, uint32_t resolution) {
+DirectionalView directionalView(const Aabb& bounds, const glm::vec3& dir, uint32_t resolution, bool snap = true) {
     const glm::vec3 center = bounds.center();
     const float radius = std::max(0.5f * glm::length(bounds.extent()), 1e-3f);
     glm::vec3 eye = center - dir * radius * 2.0f;
     glm::mat4 viewFromWorld = glm::lookAt(eye, center, upVectorFor(dir));
     float texel = 2.0f * radius / float(resolution);
     glm::vec4 origin = viewFromWorld * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-    glm::vec2 snap = glm::vec2(origin) - glm::floor(glm::vec2(origin) / texel) * texel;
-    viewFromWorld = glm::translate(glm::mat4(1.0f), glm::vec3(-snap, 0.0f)) * viewFromWorld;
+    glm::vec2 shift = snap ? glm::vec2(origin) - glm::floor(glm::vec2(origin) / texel) * texel : glm::vec2(0.0f);
+    viewFromWorld = glm::translate(glm::mat4(1.0f), glm::vec3(-shift, 0.0f)) * viewFromWorld;
     glm::mat4 clipFromView = clipFromViewOrthographic(-radius, radius, -radius, radius, radius * 0.5f, radius * 3.5f);
     return {viewFromWorld, clipFromView, eye, texel};
 }
@@ -71,7 +71,7 @@ uint32_t countRsmLayers(const Scene& scene) {
     return layers;
 }
 
-RsmSetup buildRsmSetup(const Scene& scene, uint32_t resolution, uint32_t firstViewIndex) {
+RsmSetup buildRsmSetup(const Scene& scene, uint32_t resolution, uint32_t firstViewIndex, bool snap) {
     RsmSetup setup;
     for (uint32_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
@@ -80,7 +80,7 @@ RsmSetup buildRsmSetup(const Scene& scene, uint32_t resolution, uint32_t firstVi
         glm::mat4 viewFromWorld, clipFromView;
         glm::vec3 eye;
         if (light.type == LightType::Directional) {
-            DirectionalView v = directionalView(scene.bounds, glm::normalize(light.direction), resolution);
+            DirectionalView v = directionalView(scene.bounds, glm::normalize(light.direction), resolution, snap);
             viewFromWorld = v.viewFromWorld;
             clipFromView = v.clipFromView;
             eye = v.eye;
@@ -95,7 +95,7 @@ RsmSetup buildRsmSetup(const Scene& scene, uint32_t resolution, uint32_t firstVi
             float step = spotRsmSnapStep(light, scene.bounds, resolution);
             glm::mat3 lightFromWorld(exact.viewFromWorld);
             glm::vec3 inLight = lightFromWorld * light.position;
-            eye = glm::transpose(lightFromWorld) * (glm::floor(inLight / step) * step);
+            eye = snap ? glm::transpose(lightFromWorld) * (glm::floor(inLight / step) * step) : light.position;
             SpotView snapped = spotView(light, scene.bounds, eye);
             viewFromWorld = snapped.viewFromWorld;
             clipFromView = snapped.clipFromView;

@@ -30,7 +30,9 @@ struct RsmSetup {
 // How many RSM layers the scene's lights need (spot + directional).
 uint32_t countRsmLayers(const Scene& scene);
 
-RsmSetup buildRsmSetup(const Scene& scene, uint32_t resolution, uint32_t firstViewIndex);
+// snap = false (lpv.rsm_snap) places the RSMs exactly (directional: no texel snapping; spot: the
+// exact light position), to measure what the snapping buys.
+RsmSetup buildRsmSetup(const Scene& scene, uint32_t resolution, uint32_t firstViewIndex, bool snap = true);
 
 // A spot light's RSM eye snaps to a grid aligned with the light's view axes, of this step: one RSM
 // texel's footprint at half the scene's diagonal. Moves within one grid cell leave the RSM (and so

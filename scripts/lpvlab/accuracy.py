@@ -1,0 +1,288 @@
+"""The `accuracy` subcommand: regenerates docs/ACCURACY.md from scratch.
+
+Runs, in order: the sweep configs/sweeps/accuracy.json (every scene with a committed reference x
+every GI method), the report of it (charts into docs/accuracy/), the picks, and the stability
+paths in configs/paths/; then writes docs/ACCURACY.md with the method table, the Pareto chart,
+the stability table and the failure-case table. Methods the renderer does not have yet show up
+as "pending" with the renderer's own message. Finished sweep points are cached under --work, so
+a second run only renders what changed (a rebuilt renderer re-renders everything).
+"""
+
+import argparse
+import datetime
+import os
+import time
+
+from .errors import ToolkitError
+from .pick import pick_scene, point_error, point_time
+from .sweep import GI_METHODS, load_results
+
+FAILURE_SCENES = {
+    "leak_wall": "thin wall (2 cm) between a lit and a dark room: light leaking",
+    "offscreen_occluder": "sunlit red block just off screen: screen-space blind spot",
+    "cascade_span": "48 m street: crosses every cascade border (seams)",
+    "far_light": "24 m hall lit down its far half: range limit of the propagation",
+}
+
+
+def add_arguments(parser):
+    parser.add_argument("--sweep", default=os.path.join("configs", "sweeps", "accuracy.json"))
+    parser.add_argument("--paths", default=os.path.join("configs", "paths"), help="stability path files")
+    parser.add_argument("--binary", default=os.path.join("build", "lpv"))
+    parser.add_argument("--work", default=os.path.join("out", "accuracy"), help="sweep results and cache")
+    parser.add_argument("--doc", default=os.path.join("docs", "ACCURACY.md"))
+    parser.add_argument("--figures", default=os.path.join("docs", "accuracy"), help="charts linked from --doc")
+    parser.add_argument("--metric", default="full.hdr_flip")
+    parser.add_argument("--margin", type=float, default=0.05)
+    parser.add_argument("--jobs", type=int, default=1)
+    parser.add_argument("--scheduler", help="Dask scheduler for the sweep, tcp://HOST:PORT")
+    parser.add_argument("--stability-frames", type=int, help="override the paths' frame counts")
+    parser.add_argument("--table", action="store_true", help="print a table instead of JSON")
+
+
+def _fmt(value, digits=3):
+    if value is None:
+        return "-"
+    if isinstance(value, int) and not isinstance(value, bool):
+        return str(value)
+    return f"{value:.{digits}g}"
+
+
+def _md(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + " --- |" * len(header)]
+    return "\n".join(lines + ["| " + " | ".join(str(c) for c in r) + " |" for r in rows])
+
+
+def _methods(points):
+    present = {p["method"] for p in points}
+    return [m for m in GI_METHODS if m in present] + sorted(present - set(GI_METHODS))
+
+
+def _best(points, metric):
+    usable = [p for p in points if p["status"] == "ok" and point_error(p, metric) is not None]
+    return min(usable, key=lambda p: point_error(p, metric)) if usable else None
+
+
+def _pending(points):
+    messages = sorted({p["message"] for p in points if p["status"] != "ok" and p["message"]})
+    return "pending: " + (messages[0] if messages else "no successful point")
+
+
+def method_table(by_scene, metric):
+    rows = []
+    for scene, points in by_scene.items():
+        for method in _methods(points):
+            mine = [p for p in points if p["method"] == method]
+            ok = [p for p in mine if p["status"] == "ok"]
+            best_full = _best(mine, "full.hdr_flip")
+            best_ind = _best(mine, "indirect.hdr_flip")
+            if not ok:
+                rows.append([scene, method, f"0/{len(mine)}", _pending(mine), "", "", "", ""])
+                continue
+            fastest = min(ok, key=point_time)
+            rows.append([scene, method, f"{len(ok)}/{len(mine)}",
+                         f"{_fmt(point_error(best_full, 'full.hdr_flip'))} ({best_full['label']}, "
+                         f"{_fmt(point_time(best_full))} ms)" if best_full else "-",
+                         _fmt((best_full.get("full") or {}).get("relmse")) if best_full else "-",
+                         f"{_fmt(point_error(best_ind, 'indirect.hdr_flip'))} ({best_ind['label']})" if best_ind
+                         else "- (no indirect AOV)",
+                         f"{_fmt(point_time(fastest))}",
+                         f"{_fmt(point_error(fastest, metric))}"])
+    return _md(["scene", "method", "points ok", "best full HDR-FLIP (setting, GPU ms)", "its full relMSE",
+                "best indirect HDR-FLIP", "fastest GPU ms", f"fastest's {metric}"], rows)
+
+
+def auto_summary(chose):
+    """What lpv.mode=auto chose, in a few words: cascades, cell sizes, iterations."""
+    cascades = chose.get("cascades") if isinstance(chose, dict) else None
+    if not isinstance(cascades, list) or not cascades:
+        return str(chose)
+    cells = "/".join(f"{c.get('cell_size', 0):.3g}" for c in cascades)
+    steps = "/".join(str(c.get("iterations", "?")) for c in cascades)
+    return (f"{len(cascades)} cascade{'s' if len(cascades) > 1 else ''} of {chose.get('cells', '?')}^3, "
+            f"cells {cells} m, {steps} steps")
+
+
+def pick_table(by_scene, metric, margin):
+    rows = []
+    for scene, points in by_scene.items():
+        picked = pick_scene(points, metric, margin, 0.0)
+        if picked is None:
+            rows.append([scene, "-", "-", "-", "-"])
+            continue
+        auto = "; ".join(f"{_fmt(a['error'])} at {_fmt(a['frame_gpu_ms'])} ms "
+                         f"({'within' if a['within_margin'] else 'outside'} the margin)"
+                         + (f"; chose {auto_summary(a['auto_chose'])}" if "auto_chose" in a else "")
+                         for a in picked["auto"]) or "no auto point"
+        pick = picked["pick"]
+        rows.append([scene, f"{pick['method']}, {pick['label']}", f"{_fmt(pick['error'])} at "
+                     f"{_fmt(pick['frame_gpu_ms'])} ms", f"{_fmt(picked['best']['error'])} "
+                     f"({picked['best']['method']}, {picked['best']['label']})", auto])
+    return _md(["scene", f"pick (cheapest within {margin:.0%} of the best)", f"its {metric}", "best", "lpv.mode=auto"],
+               rows)
+
+
+def failure_table(by_scene, metric):
+    rows = []
+    for scene, text in FAILURE_SCENES.items():
+        points = by_scene.get(scene)
+        if not points:
+            rows.append([scene, text, "-", "not in the sweep", "", ""])
+            continue
+        for k, method in enumerate(_methods(points)):
+            text = FAILURE_SCENES[scene] if k == 0 else ""
+            mine = [p for p in points if p["method"] == method]
+            best = _best(mine, metric)
+            if best is None:
+                rows.append([scene, text, method, _pending(mine), "", ""])
+                continue
+            regions = best.get("regions") or {}
+            ok = [p for p in mine if p["status"] == "ok" and p.get("regions")]
+            # The best setting's value, and the range over all the method's settings: a failure such
+            # as leaking shows in some settings (coarse cells, no occlusion) and not in the best one.
+            def spread(name):
+                if len(ok) < 2:
+                    return ""
+                values = [p["regions"]["test"][name] for p in ok]
+                return f" (settings: {_fmt(min(values))} to {_fmt(max(values))})"
+
+            region_text = "; ".join(
+                f"{name}: {_fmt(value)} vs {_fmt(regions.get('reference', {}).get(name))}{spread(name)}"
+                for name, value in (regions.get("test") or {}).items()) or "-"
+            rows.append([scene, text, method, f"{_fmt(point_error(best, 'full.hdr_flip'))} / "
+                         f"{_fmt((best.get('full') or {}).get('relmse'))}",
+                         _fmt(point_error(best, "indirect.hdr_flip")) if best.get("indirect") else "- (no AOV)",
+                         region_text])
+    return _md(["scene", "what fails", "method", "full HDR-FLIP / relMSE (best setting)", "indirect HDR-FLIP",
+                "mean luminance in region: best setting vs reference (range over settings)"], rows)
+
+
+def stability_table(report):
+    rows = []
+    for name, entry in report["paths"].items():
+        for variant, r in entry["variants"].items():
+            if r["status"] != "ok":
+                rows.append([name, variant, f"pending: {r['message']}", "", "", "", ""])
+                continue
+            cells = []
+            for image in ("indirect", "full"):
+                s = r["images"].get(image)
+                cells += (["-", "-"] if s is None else
+                          [f"{_fmt(s['diff_p50'])} / {_fmt(s['diff_p95'])} ({_fmt(s['diff_p95_rel'])})",
+                           f"{_fmt(s['flip_mean'])} / {_fmt(s['flip_max'])}"])
+            rows.append([name, variant] + cells + [_fmt(r["mean_luminance_full"])])
+    return _md(["path", "variant", "indirect: abs. diff p50 / p95 (p95 / mean)", "indirect: FLIP mean / max",
+                "full: abs. diff p50 / p95 (p95 / mean)", "full: FLIP mean / max", "mean luminance (full)"], rows)
+
+
+def noise_table(floors):
+    rows = [[scene, _fmt((f or {}).get("spp")), _fmt(((f or {}).get("full") or {}).get("hdr_flip")),
+             _fmt(((f or {}).get("full") or {}).get("relmse")), _fmt(((f or {}).get("indirect") or {}).get("hdr_flip")),
+             _fmt(((f or {}).get("indirect") or {}).get("relmse"))] for scene, f in floors.items()]
+    return _md(["scene", "spp", "full HDR-FLIP", "full relMSE", "indirect HDR-FLIP", "indirect relMSE"], rows)
+
+
+def run_accuracy(args):
+    from . import report as report_module
+    from . import stability, sweep
+
+    t0 = time.perf_counter()
+    timings = {}
+    sweep_args = argparse.Namespace(sweep=args.sweep, out=os.path.join(args.work, "sweep"), binary=args.binary,
+                                    jobs=args.jobs, scheduler=args.scheduler, cache=None, no_cache=False)
+    summary = sweep.run_sweep(sweep_args)
+    timings["sweep"] = time.perf_counter() - t0
+    results = load_results(summary["results_json"])
+    t1 = time.perf_counter()
+    report_args = argparse.Namespace(results=[summary["results_json"]], out=args.figures, metric=args.metric,
+                                     margin=args.margin, budgets_ms=None, targets=None,
+                                     title="Speed against accuracy: sweep report")
+    report_module.run_report(report_args)
+    timings["report"] = time.perf_counter() - t1
+    t2 = time.perf_counter()
+    stability_args = argparse.Namespace(paths=[args.paths], binary=args.binary, out=os.path.join(args.work, "stability"),
+                                        frames=args.stability_frames, size=None, keep_frames=False)
+    stable = stability.run_stability(stability_args)
+    timings["stability"] = time.perf_counter() - t2
+    if stable.get("renderer_sha256") != results.get("renderer", {}).get("sha256"):
+        raise ToolkitError(f"{args.binary} changed between the sweep and the stability paths; run it again")
+    timings["total"] = time.perf_counter() - t0
+
+    by_scene = {}
+    for p in results["points"]:
+        by_scene.setdefault(p["scene"], []).append(p)
+    if not by_scene:
+        raise ToolkitError(f"{args.sweep}: the sweep has no points")
+    figures = os.path.relpath(args.figures, os.path.dirname(os.path.abspath(args.doc)) or ".")
+    renderer = results.get("renderer", {})
+    device = next((p["stats"]["device"] for p in results["points"] if p.get("stats")), "unknown device")
+    lines = [
+        "# Accuracy: speed against error of every GI method",
+        "",
+        "Generated by `scripts/lpvlab.sh accuracy` (do not edit by hand). That one command renders the sweep",
+        f"`{results['sweep']['path']}` (cached per point under `{args.work}/`), the report (charts in",
+        f"`{args.figures}/`), the picks and the stability paths in `{args.paths}/`, and rewrites this file.",
+        f"This run took {timings['total']:.0f} s "
+        + ("from an empty cache" if summary["cached"] == 0 else
+           f"with {summary['cached']} of {summary['points']} points from the cache (an empty cache renders all, "
+           f"about {timings['sweep'] / max(summary['rendered'], 1):.1f} s each here)")
+        + f": sweep of {summary['points']} points {timings['sweep']:.0f} s, report {timings['report']:.0f} s, "
+        f"stability {timings['stability']:.0f} s, on {device}, {os.cpu_count()} CPU cores; renderer sha256 "
+        f"{renderer.get('sha256', '?')[:12]}, {datetime.date.today().isoformat()}.",
+        "",
+        "Errors are against the committed path-traced references in `tests/data/references/` (Mitsuba 3,",
+        "320x240, see docs/REFERENCE.md); times are median GPU frame times on lavapipe, one point at a time.",
+        "HDR-FLIP: 0 = identical, 1 = maximal; relMSE as in docs/REFERENCE.md. 'Indirect' scores the renderer's",
+        "indirect AOV against reference full - direct; where the renderer has no such AOV yet it is marked.",
+        "",
+        "## Methods",
+        "",
+        method_table(by_scene, args.metric),
+        "",
+        "## Error against frame time",
+        "",
+        f"One point per setting, coloured by method, Pareto front in black ({args.metric}; dashed: the",
+        "reference's own noise floor, below which no score means anything).",
+        "",
+        f"![Pareto chart]({figures}/pareto.png)",
+        "",
+        f"Per-pass times: ![passes]({figures}/passes.png). Image grids, equal-time and equal-error tables for",
+        f"every scene: [{figures}/report.md]({figures}/report.md).",
+        "",
+        "## Picks: the least model each scene needs",
+        "",
+        pick_table(by_scene, args.metric, args.margin),
+        "",
+        "## Failure cases",
+        "",
+        failure_table(by_scene, args.metric),
+        "",
+        "## Temporal stability",
+        "",
+        "Frame-to-frame change along the paths in configs/paths/ (each frame a separate renderer run):",
+        "percentiles of |Y_t - Y_(t-1)| over all pixels (linear luminance; in brackets divided by the mean",
+        "luminance of the full frame) and frame-to-frame HDR-FLIP, of the indirect AOV and of the full frame.",
+        "A static camera must give exactly 0. The 'none' variant shows what the direct light alone does",
+        "(shadow-map texels, parallax): the LPV's own flicker is the excess of 'lpv' over 'none'.",
+        "",
+        stability_table(stable),
+        "",
+        "## Reference noise floor",
+        "",
+        "Second seed scored against the committed reference (same spp).",
+        "",
+        noise_table(results.get("noise_floor", {})),
+        "",
+    ]
+    os.makedirs(os.path.dirname(os.path.abspath(args.doc)), exist_ok=True)
+    with open(args.doc, "w", encoding="utf-8") as f:
+        f.write("\n".join(lines))
+    return {"doc": args.doc, "figures": args.figures, "timings_s": timings, "points": summary["points"],
+            "rendered": summary["rendered"], "failed": summary["failed"]}
+
+
+def format_table(report):
+    t = report["timings_s"]
+    return (f"wrote {report['doc']} and {report['figures']}/ in {t['total']:.0f} s "
+            f"(sweep {t['sweep']:.0f} s, report {t['report']:.0f} s, stability {t['stability']:.0f} s); "
+            f"{report['points']} points, {report['rendered']} rendered, {report['failed']} failed")
