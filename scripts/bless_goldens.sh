@@ -12,7 +12,7 @@ cd "$repo_root"
 if [[ -z "${VK_ICD_FILENAMES:-}" && -z "${VK_DRIVER_FILES:-}" ]]; then
     export VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
 fi
-filter='RenderImages.*'
+filter='RenderImages*'  # also the parameterised RenderImages/GiMethodGolden.*
 if [[ $# -gt 0 && "$1" == --gtest_filter=* ]]; then
     filter="${1#--gtest_filter=}"
     shift

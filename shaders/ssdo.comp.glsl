@@ -6,7 +6,8 @@
 // the samples of shaders/shared/ssdo.h (tabulated in the uniforms). Outputs (all RGBA16F, written for every pixel):
 //   gi:       rgb = direct + bounceStrength * bounce (E / pi, added to the diffuse light buffer),
 //             a = visibility V
-//   direct:   rgb = the ambient term E_d / pi, a = V
+//   direct:   rgb = the gathered term E_d / pi (SH ambient; with SSDO_FLAG_LPV_GATHER also the
+//             LPV's radiance from each unblocked direction), a = V
 //   bounce:   rgb = the one-bounce term E_b / pi (before bounceStrength), a = 1
 //   bentCone: xyz = bent normal (world, unit), w = cos(aperture) = 1 - V
 // Background pixels (depth 1) get zero light, V = 1, bent normal 0, cos(aperture) 0.
@@ -14,6 +15,7 @@
 #include "sh.h"
 #include "ssdo.h"
 #include "include/ssdo_filter.glsl"
+#include "lpv_types.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -26,6 +28,10 @@ layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D giImage;
 layout(set = 0, binding = 6, rgba16f) uniform writeonly image2D directImage;
 layout(set = 0, binding = 7, rgba16f) uniform writeonly image2D bounceImage;
 layout(set = 0, binding = 8, rgba16f) uniform writeonly image2D bentConeImage;
+// The LPV (read with SSDO_FLAG_LPV_GATHER; otherwise bound to placeholders).
+layout(set = 0, binding = 9, std430) readonly buffer LpvResolve { LpvResolveParams lpvParams; };
+layout(set = 0, binding = 10, std430) readonly buffer LpvAccumulated { vec4 sh[]; } lpvAccumulated[LPV_MAX_CASCADES];
+#include "include/lpv_lookup.glsl"
 
 // World position of G-buffer texel `pixel` (at the SSDO resolution) with the given depth and
 // normal.w (the downsample's pixel choice; ignored at full resolution).
@@ -66,6 +72,10 @@ void main() {
     uint pattern = ssdoPattern(pixel.x, pixel.y);
     bool ssdo = params.mode == SSDO_MODE_SSDO;
     SH9Color sh = ambientSh();
+    // The LPV's radiance at this point, once; each unblocked sample evaluates it towards itself.
+    bool gatherLpv = ssdo && (params.flags & SSDO_FLAG_LPV_GATHER) != 0u;
+    vec4 lpvRadiance[3] = vec4[3](vec4(0.0), vec4(0.0), vec4(0.0));
+    if (gatherLpv) lpvRadianceAt(position, normal, lpvRadiance);
 
     uint unblocked = 0u;
     vec3 bentSum = vec3(0.0);
@@ -100,6 +110,10 @@ void main() {
             ++unblocked;
             bentSum += w;
             if (ssdo) direct += max(shEvaluate3(sh, w), vec3(0.0)) * s.z;  // s.z = n.w
+            // Light arriving from w travels towards -w.
+            if (gatherLpv) {
+                for (int c = 0; c < 3; ++c) direct[c] += max(shEvaluate2(lpvRadiance[c], -w), 0.0) * s.z;
+            }
         } else if (ssdo) {
             vec3 toBlocker = blockerPosition - position;
             float distanceToBlocker = length(toBlocker);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -102,7 +103,8 @@ protected:
         auto found = frames_.find(method + " " + extra);
         if (found == frames_.end()) {
             std::vector<std::string> settings = {"shadow.resolution=512", "gi.method=" + method};
-            if (!extra.empty()) settings.push_back(extra);
+            std::istringstream words(extra);  // space-separated key=value settings
+            for (std::string word; words >> word;) settings.push_back(word);
             found = frames_.emplace(method + " " + extra, renderSceneForTest(scene("cornell_box.gltf"), 320, 240, settings))
                         .first;
         }
@@ -165,6 +167,23 @@ TEST_F(CornellGi, SsdoCarriesTheWallColoursOntoTheFloor) {
     EXPECT_GT(byGreen.g, 1.5f * byGreen.r);
     EXPECT_EQ(imageSum(frame("ssao", "ambient.enabled=false").indirect), 0.0);
     EXPECT_GT(imageSum(ssao.indirect), 0.0);
+}
+
+TEST_F(CornellGi, SsdoGathersTheLpvFromItsUnblockedDirections) {
+    // lpv+ssdo with the ambient and the bounce off: the indirect light is the LPV's radiance
+    // gathered by the unblocked samples alone. On open floor (few blockers within r_max) it must
+    // come close to the LPV's own irradiance lookup; in the corner by the back wall, where the
+    // wall blocks about half of the samples, it must lose more of it.
+    const RenderedFrame& gathered = frame("lpv+ssdo", "ssdo.bounce_strength=0 ambient.enabled=false");
+    const RenderedFrame& lookup = frame("lpv");
+    EXPECT_EQ(gathered.validationMessages, 0u);
+    auto luminance = [](glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; };
+    float open = luminance(indirectLight(gathered, openFloor)) / luminance(indirectLight(lookup, openFloor));
+    float corner = luminance(indirectLight(gathered, floorByBackWall)) / luminance(indirectLight(lookup, floorByBackWall));
+    std::printf("lpv gather / lpv lookup: open floor %.3f, corner %.3f\n", open, corner);
+    EXPECT_GT(open, 0.6f);
+    EXPECT_LT(open, 1.15f);  // 16 samples of a smooth field, blurred: a few per cent of noise
+    EXPECT_LT(corner, open - 0.1f);
 }
 
 TEST_F(CornellGi, BentConeChangesTheLookupWithinThePlainLookupsEnergy) {

@@ -40,6 +40,7 @@ using glm::sqrt;
 #define SSDO_MODE_SSDO 1u  // directional occlusion: unblocked samples gather the ambient, blocked ones bounce
 
 // Flags (SsdoUniforms.flags).
+#define SSDO_FLAG_LPV_GATHER 2u  // unblocked samples also gather the LPV's radiance from their direction
 #define SSDO_FLAG_BENT_CONE 1u  // direct term = ambient irradiance through the bent cone (replaces the above)
 
 const float SSDO_PI = 3.14159265358979f;

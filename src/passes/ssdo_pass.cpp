@@ -7,6 +7,7 @@
 #include "core/vk_check.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
+#include "lpv_types.h"
 
 // The std140 layout ssdo.comp.glsl assumes: ViewUniforms (224), 9 vec4, two 16-byte groups.
 static_assert(sizeof(gpu::SsdoUniforms) == 224 + 9 * 16 + 32 + SSDO_PATTERN_COUNT * SSDO_MAX_SAMPLES * 16);
@@ -18,7 +19,16 @@ namespace {
 
 constexpr uint32_t kGroupSize = 8;  // local_size_x/y of ssdo.comp
 
-enum Binding : uint32_t { kParams = 0, kDepth = 1, kNormal = 2, kLight = 3, kAlbedo = 4, kFirstOutput = 5 };
+enum Binding : uint32_t {
+    kParams = 0,
+    kDepth = 1,
+    kNormal = 2,
+    kLight = 3,
+    kAlbedo = 4,
+    kFirstOutput = 5,
+    kLpvParams = 5 + kSsdoOutputCount,
+    kLpvAccumulated = 6 + kSsdoOutputCount,
+};
 
 }  // namespace
 
@@ -31,7 +41,7 @@ gpu::SsdoUniforms ssdoUniformsFor(const gpu::ViewUniforms& view, const SsdoSetti
     u.ambientIntensity = settings.ambientIntensity;
     u.sampleCount = std::clamp(settings.sampleCount, 1u, SSDO_MAX_SAMPLES);
     u.mode = settings.mode;
-    u.flags = settings.bentCone ? SSDO_FLAG_BENT_CONE : 0u;
+    u.flags = (settings.bentCone ? SSDO_FLAG_BENT_CONE : 0u) | (settings.gatherLpv ? SSDO_FLAG_LPV_GATHER : 0u);
     u.factor = factor;
     for (uint32_t p = 0; p < SSDO_PATTERN_COUNT; ++p)
         for (uint32_t k = 0; k < u.sampleCount; ++k) u.samples[p * SSDO_MAX_SAMPLES + k] = gpu::ssdoSample(p, k, u.sampleCount);
@@ -42,7 +52,8 @@ void SsdoPass::create(VulkanContext& ctx, uint32_t maxBindings) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     std::vector<VkDescriptorPoolSize> sizes = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, maxBindings},
                                                {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4 * maxBindings},
-                                               {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kSsdoOutputCount * maxBindings}};
+                                               {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kSsdoOutputCount * maxBindings},
+                                               {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, (1 + LPV_MAX_CASCADES) * maxBindings}};
     VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                         .maxSets = maxBindings,
                                         .poolSizeCount = uint32_t(sizes.size()),
@@ -55,7 +66,10 @@ void SsdoPass::create(VulkanContext& ctx, uint32_t maxBindings) {
                                          {kAlbedo, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, comp}};
     for (uint32_t i = 0; i < kSsdoOutputCount; ++i)
         bindings.push_back({kFirstOutput + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp});
+    bindings.push_back({kLpvParams, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, comp});
+    bindings.push_back({kLpvAccumulated, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, comp, LPV_MAX_CASCADES});
     setLayout = createSetLayout(ctx, bindings);
+    placeholder = createBuffer(ctx, sizeof(gpu::LpvResolveParams), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
     layout = createPipelineLayout(ctx, {setLayout}, 0, comp);
     pipeline = createComputePipeline(ctx, "ssdo.comp", layout);
     sampler = createClampSampler(ctx, false);
@@ -78,7 +92,28 @@ SsdoPass::Bindings SsdoPass::bind(VulkanContext& ctx, const SsdoSources& sources
                              VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
         b.outputs[i] = &outputs[i];
     }
+    bindLpv(ctx, b, VK_NULL_HANDLE, {});
     return b;
+}
+
+void SsdoPass::bindLpv(VulkanContext& ctx, const Bindings& b, VkBuffer resolveParams,
+                       const std::vector<VkBuffer>& accumulated) const {
+    const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writeBufferDescriptor(ctx, b.set, kLpvParams, storage, resolveParams ? resolveParams : placeholder.buffer);
+    VkDescriptorBufferInfo cascades[LPV_MAX_CASCADES];
+    for (int i = 0; i < LPV_MAX_CASCADES; ++i) {
+        // Slots past the last cascade repeat it: every descriptor must be valid, and the shader
+        // never reads past cascadeCount.
+        VkBuffer buffer = accumulated.empty() ? placeholder.buffer : accumulated[std::min<size_t>(i, accumulated.size() - 1)];
+        cascades[i] = {buffer, 0, VK_WHOLE_SIZE};
+    }
+    VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                               .dstSet = b.set,
+                               .dstBinding = kLpvAccumulated,
+                               .descriptorCount = LPV_MAX_CASCADES,
+                               .descriptorType = storage,
+                               .pBufferInfo = cascades};
+    vkUpdateDescriptorSets(ctx.device, 1, &write, 0, nullptr);
 }
 
 void SsdoPass::record(VkCommandBuffer cmd, const Bindings& b, const gpu::SsdoUniforms& uniforms, GpuTimer* timer) const {
@@ -99,6 +134,7 @@ void SsdoPass::destroyBindings(VulkanContext& ctx, Bindings& b) const {
 }
 
 void SsdoPass::destroy(VulkanContext& ctx) {
+    destroyBuffer(ctx, placeholder);
     vkDestroySampler(ctx.device, sampler, nullptr);
     vkDestroyPipeline(ctx.device, pipeline, nullptr);
     vkDestroyPipelineLayout(ctx.device, layout, nullptr);

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "core/vk_resources.h"
 #include "gpu_types.h"
@@ -55,9 +56,15 @@ struct SsdoPass {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkPipeline pipeline = VK_NULL_HANDLE;
     VkSampler sampler = VK_NULL_HANDLE;  // nearest, clamp (texelFetch ignores it)
+    Buffer placeholder;                  // bound in place of absent LPV buffers
 
     void create(VulkanContext& ctx, uint32_t maxBindings = 4);
+    // The LPV's buffers start as placeholders; bindLpv sets them.
     Bindings bind(VulkanContext& ctx, const SsdoSources& sources, const std::array<Image, kSsdoOutputCount>& outputs) const;
+    // The LPV for SSDO_FLAG_LPV_GATHER: the resolve's LpvResolveParams buffer and the cascades'
+    // accumulated buffers, innermost first (empty: placeholders). Call before recording.
+    void bindLpv(VulkanContext& ctx, const Bindings& bindings, VkBuffer resolveParams,
+                 const std::vector<VkBuffer>& accumulated) const;
     // Writes `uniforms` into the bindings' buffer (host memory, read at submit: record one use per
     // Bindings per submission) and records the dispatch inside timer scope "ssao" (mode ao) or
     // "ssdo" (mode ssdo).

@@ -130,7 +130,13 @@ void LpvGi::recordVolumes(VkCommandBuffer cmd, const FrameData& frame) {
 }
 
 void LpvGi::recordResolve(VkCommandBuffer cmd, const FrameData& frame) {
-    resolvePass_.record(cmd, *frame.targets, *frame.timer);
+    if (resolveEnabled_) resolvePass_.record(cmd, *frame.targets, *frame.timer);
+}
+
+std::vector<VkBuffer> LpvGi::accumulatedBuffers() const {
+    std::vector<VkBuffer> buffers;
+    for (const LpvVolume& v : volumes_) buffers.push_back(v.accumulated.buffer);
+    return buffers;
 }
 
 }  // namespace lpv

@@ -65,6 +65,11 @@ public:
     const std::vector<LpvVolume>& volumes() const { return volumes_; }
     const RsmTargets& rsm() const { return rsm_; }
     const Buffer& vplBuffer() const { return vpls_; }
+    // For the SSDO gather: the cascades' lookup parameters and accumulated buffers.
+    const Buffer& resolveParams() const { return resolvePass_.params; }
+    std::vector<VkBuffer> accumulatedBuffers() const;
+    // Off when another pass reads the LPV itself (lpv+ssdo gathers it per sample).
+    void setResolveEnabled(bool enabled) { resolveEnabled_ = enabled; }
 
 private:
     VulkanContext& ctx_;
@@ -85,6 +90,7 @@ private:
     LpvFrameInfo info_;
     float pixelAngle_ = 0.0f;
     double fluxBound_ = 0.0;
+    bool resolveEnabled_ = true;
 };
 
 }  // namespace lpv

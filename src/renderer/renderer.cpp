@@ -79,6 +79,10 @@ Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config,
                                        glm::vec3(cam.worldFromView[3]), -glm::normalize(glm::vec3(cam.worldFromView[2])),
                                        screenSpace_ ? screenSpace_->lpvLight() : targets_.indirectLight,
                                        screenSpace_ ? screenSpace_->lpvBentCone() : VK_NULL_HANDLE);
+        if (screenSpace_) {
+            screenSpace_->bindLpv(*lpv_);
+            lpv_->setResolveEnabled(!screenSpace_->gathersLpv());
+        }
     }
 
     frame_.scene = &scene_;

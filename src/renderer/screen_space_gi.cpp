@@ -7,6 +7,7 @@
 #include "core/input_error.h"
 #include "core/vk_context.h"
 #include "lpv/sh_environment.h"
+#include "renderer/lpv_gi.h"
 
 namespace lpv {
 
@@ -32,11 +33,13 @@ ScreenSpaceGi::ScreenSpaceGi(VulkanContext& ctx, VkDescriptorPool pool, const Co
             throw InputError("ambient.environment: " + e.text);
         }
     }
+    gatherLpv_ = method_.lpv && method_.occlusion == GiOcclusion::Ssdo && !method_.bentCone;
     settings_ = SsdoSettings{.sampleCount = config.ssdoSamples,
                              .radius = config.ssdoRadius,
                              .bounceStrength = config.ssdoBounceStrength,
                              .mode = method_.occlusion == GiOcclusion::Ssao ? SSDO_MODE_AO : SSDO_MODE_SSDO,
                              .bentCone = method_.bentCone,
+                             .gatherLpv = gatherLpv_,
                              .ambient = ambient_,
                              .ambientIntensity = config.ambientIntensity};
 
@@ -78,9 +81,10 @@ ScreenSpaceGi::ScreenSpaceGi(VulkanContext& ctx, VkDescriptorPool pool, const Co
         params.flags |= GI_COMBINE_AMBIENT;
         for (int i = 0; i < 9; ++i) params.ambientSh[i] = glm::vec4(ambient_.c[i] * config.ambientIntensity, 0.0f);
     }
-    if (method_.lpv) params.flags |= GI_COMBINE_LPV;
+    // lpv+ssdo: the SSDO gi image already holds the LPV light its unblocked samples gathered.
+    if (method_.lpv && !gatherLpv_) params.flags |= GI_COMBINE_LPV;
     // Through the bent cone the LPV lookup is already limited to the unoccluded directions.
-    if (method_.lpv && hasOcclusion() && !method_.bentCone) params.flags |= GI_COMBINE_LPV_OCCLUDED;
+    if (method_.lpv && !gatherLpv_ && hasOcclusion() && !method_.bentCone) params.flags |= GI_COMBINE_LPV_OCCLUDED;
     if (hasOcclusion()) params.flags |= GI_COMBINE_SCREEN_SPACE;
     params.width = t.width;
     params.height = t.height;
@@ -93,6 +97,10 @@ ScreenSpaceGi::~ScreenSpaceGi() {
     if (lpvLight_.image) destroyImage(ctx_, lpvLight_);
     if (temporal_) temporal_->destroy(ctx_);
     if (hasOcclusion()) chain_.destroy(ctx_);
+}
+
+void ScreenSpaceGi::bindLpv(const LpvGi& lpv) {
+    if (gatherLpv_) chain_.bindLpv(ctx_, lpv.resolveParams().buffer, lpv.accumulatedBuffers());
 }
 
 VkImageView ScreenSpaceGi::lpvBentCone() const {

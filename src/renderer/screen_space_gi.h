@@ -24,6 +24,8 @@
 
 namespace lpv {
 
+class LpvGi;
+
 class VulkanContext;
 
 // ambient.environment as a file path: absolute paths as given, relative ones below the repository
@@ -57,6 +59,10 @@ public:
 
     // Whether SSAO/SSDO runs (else the results below do not exist).
     bool hasOcclusion() const { return method_.occlusion != GiOcclusion::None; }
+    // lpv+ssdo: the SSDO samples gather the LPV's radiance themselves (the resolve is not needed).
+    bool gathersLpv() const { return gatherLpv_; }
+    // Hands the SSDO pass the LPV to gather (call once, after the LPV exists).
+    void bindLpv(const LpvGi& lpv);
     bool hasTermImages() const { return termImages_; }
     // Full-resolution results (SHADER_READ_ONLY_OPTIMAL after the frame): kSsdoGi (rgb GI light,
     // a visibility), kSsdoDirect, kSsdoBounce (only with termImages), kSsdoBentCone.
@@ -76,6 +82,7 @@ private:
     std::unique_ptr<SsdoTemporalPass> temporal_;
     std::vector<SsdoOutput> temporalOutputs_;
     Image lpvLight_;
+    bool gatherLpv_ = false;
     GiCombinePass combinePass_;
     SsdoDebugPass debugPass_;  // created with the occlusion only
     gpu::ViewUniforms camera_{}, previousCamera_{};

@@ -45,6 +45,10 @@ struct SsdoChain {
     // camera ViewUniforms do.
     void record(VkCommandBuffer cmd, const gpu::ViewUniforms& view, const SsdoSettings& settings,
                 GpuTimer* timer = nullptr) const;
+    // The LPV the SSDO pass gathers with SSDO_FLAG_LPV_GATHER (SsdoPass::bindLpv).
+    void bindLpv(VulkanContext& ctx, VkBuffer resolveParams, const std::vector<VkBuffer>& accumulated) const {
+        ssdo.bindLpv(ctx, ssdoBindings, resolveParams, accumulated);
+    }
     void destroy(VulkanContext& ctx);
 };
 

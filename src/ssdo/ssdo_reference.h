@@ -47,6 +47,9 @@ struct SsdoSettings {
     float bounceStrength = 1.0f;
     uint32_t mode = SSDO_MODE_SSDO;
     bool bentCone = false;
+    // GPU only (SSDO_FLAG_LPV_GATHER): unblocked samples also gather the LPV's radiance. The CPU
+    // reference has no LPV; the frame test checks the gather against the LPV's own lookup.
+    bool gatherLpv = false;
     gpu::SH9Color ambient{};  // SH9 radiance
     float ambientIntensity = 1.0f;
 };

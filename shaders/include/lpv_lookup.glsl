@@ -1,0 +1,59 @@
+// Radiance of the cascaded LPV at a surface point (TECHNIQUES section 4), shared by the LPV
+// resolve and the SSDO gather. The including shader declares, before including this file,
+//   LpvResolveParams lpvParams;                        (the cascades and the blend settings)
+//   buffer { vec4 sh[]; } lpvAccumulated[LPV_MAX_CASCADES];   ([cell][channel] accumulated SH)
+//
+// lpvRadianceAt returns, per colour channel, the 2-band SH of the radiance I(w) / s^2 of the
+// light travelling in direction w, trilinear in each cascade (clamped to the outermost cell
+// centres like the CPU reference's sampleTrilinear), looked up sampleOffsetCells cells along the
+// normal, and blended across cascades: a point takes the innermost cascade that holds it; within
+// blendBand cells of that cascade's border it blends linearly into the next one out, so no seam
+// shows where the cell size doubles. The outermost cascade fades to zero over the same band
+// (unless it holds the whole scene): past it the LPV knows nothing, and a fade shows less than a
+// cut. Irradiance is then E(n) = dot(radiance, clampedCosine(-n)); both uses are linear in the SH,
+// so blending the radiance is blending the irradiance. lpvParams.intensity is applied.
+#ifndef LPV_LOOKUP_GLSL
+#define LPV_LOOKUP_GLSL
+
+#include "lpv_types.h"
+
+void lpvCascadeIntensity(int cascade, vec3 u, out vec4 intensity[3]) {
+    int n = lpvParams.gridSize;
+    vec3 t = clamp(u - 0.5, vec3(0.0), vec3(float(n - 1)));
+    ivec3 i0 = min(ivec3(floor(t)), ivec3(n - 2));
+    vec3 f = t - vec3(i0);
+    intensity = vec4[3](vec4(0.0), vec4(0.0), vec4(0.0));
+    for (int corner = 0; corner < 8; ++corner) {
+        ivec3 offset = ivec3(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
+        vec3 w3 = mix(1.0 - f, f, vec3(offset));
+        float weight = w3.x * w3.y * w3.z;
+        ivec3 cell = i0 + offset;
+        int base = (cell.x + n * (cell.y + n * cell.z)) * 3;
+        for (int c = 0; c < 3; ++c) intensity[c] += weight * lpvAccumulated[cascade].sh[base + c];
+    }
+}
+
+void lpvRadianceAt(vec3 position, vec3 normal, out vec4 radiance[3]) {
+    radiance = vec4[3](vec4(0.0), vec4(0.0), vec4(0.0));
+    float remaining = 1.0;
+    float n = float(lpvParams.gridSize);
+    for (int i = 0; i < lpvParams.cascadeCount && remaining > 0.0; ++i) {
+        LpvCascadeParams cascade = lpvParams.cascades[i];
+        vec3 u = (position + normal * (lpvParams.sampleOffsetCells * cascade.cellSize) - cascade.origin) / cascade.cellSize;
+        // Trilinear filtering is exact between the outermost cell centres, [0.5, n - 0.5].
+        vec3 inside = min(u - 0.5, n - 0.5 - u);
+        float margin = min(inside.x, min(inside.y, inside.z));
+        // An outermost cascade that holds the whole scene serves every point in its box, the
+        // outer half cell included (the lookup clamps to the edge cells there).
+        bool keep = i == lpvParams.cascadeCount - 1 && lpvParams.fadeOutermost == 0u;
+        if (margin < (keep ? -0.5 : 0.0)) continue;
+        float weight = keep || lpvParams.blendBand <= 0.0 ? 1.0 : clamp(margin / lpvParams.blendBand, 0.0, 1.0);
+        vec4 intensity[3];
+        lpvCascadeIntensity(i, u, intensity);
+        float scale = remaining * weight * lpvParams.intensity / (cascade.cellSize * cascade.cellSize);
+        for (int c = 0; c < 3; ++c) radiance[c] += scale * intensity[c];
+        remaining *= 1.0 - weight;
+    }
+}
+
+#endif
