@@ -117,18 +117,34 @@ TEST(LpvCascades, AutoAddsCascadesForALargeSceneSeenFromInside) {
     lpv::LpvPlan plan = lpv::planLpvCascades(config, town, eye, kForward);
     ASSERT_GT(plan.cascades.size(), 1u);
     EXPECT_LE(plan.cascades.size(), size_t(lpv::kMaxLpvCascades));
-    EXPECT_FALSE(plan.sceneCentred);
-    // The innermost holds what is around the camera: twice the distance to the scene centre.
+    EXPECT_TRUE(plan.sceneCentred);
+    // The innermost holds what is around the camera: at least twice the distance to the scene
+    // centre, less than four times.
+    const float e0 = 2.0f * glm::length(eye - town.center());
     const lpv::GridPlacement& inner = plan.cascades.front().placement;
-    EXPECT_GE(inner.cellSize * 32.0f, 2.0f * glm::length(eye - town.center()) - 1e-3f);
-    // The outermost covers every corner of the scene.
+    EXPECT_GE(inner.cellSize * 32.0f, e0 - 1e-3f);
+    EXPECT_LT(inner.cellSize * 32.0f, 2.0f * e0);
+    // Extents double outwards; the outermost is fixed on the scene and covers every corner.
+    for (size_t i = 1; i < plan.cascades.size(); ++i)
+        EXPECT_NEAR(plan.cascades[i].placement.cellSize, 2.0f * plan.cascades[i - 1].placement.cellSize, 1e-4f);
     const lpv::GridPlacement& outer = plan.cascades.back().placement;
     EXPECT_TRUE(glm::all(glm::lessThanEqual(outer.origin, town.min)));
     EXPECT_TRUE(glm::all(glm::greaterThanEqual(outer.origin + outer.cellSize * 32.0f, town.max)));
+    EXPECT_NEAR(glm::length(outer.origin + outer.cellSize * 16.0f - town.center()), 0.0f, 1e-3f);
     for (const lpv::LpvCascade& c : plan.cascades) {
         EXPECT_GE(c.iterations, 1);
         EXPECT_LE(c.iterations, 32);
     }
+}
+
+TEST(LpvCascades, AutoGivesAScenePartlyOutsideTheViewOneCascadeWhenItFits) {
+    // A camera just outside a hall whose largest edge (30 m, cover 32 m) is a little more than twice
+    // its distance to the centre: one scene-fixed cascade (camera cascades would add little).
+    lpv::Aabb hall = box(glm::vec3(-15.0f, 0.0f, -8.0f), glm::vec3(15.0f, 12.0f, 8.0f));
+    lpv::Config config;
+    lpv::LpvPlan plan = lpv::planLpvCascades(config, hall, {0.0f, 6.0f, 14.0f}, kForward);  // E_0 = 28 m < cover
+    EXPECT_EQ(plan.cascades.size(), 1u);
+    EXPECT_TRUE(plan.sceneCentred);
 }
 
 TEST(LpvCascades, AutoIterationsFollowTheCellCount) {

@@ -35,7 +35,7 @@ std::string usageText() {
          "  --device NAME|INDEX   pick a Vulkan device (default: a discrete GPU, else the first one)\n"
          "  --validate            enable the Vulkan validation layer; any message fails the run (exit 2)\n"
          "\n"
-         "config keys (see configs/default.json and docs/CONVENTIONS.md):\n";
+         "config keys (see configs/default.json, docs/CONVENTIONS.md, docs/LPV.md, docs/SSDO.md):\n";
     for (const std::string& key : configKeys()) s << "  " << key << "\n";
     s << "\nexit status: 0 success, 1 bad input (one 'error:' line), 2 validation-layer messages\n";
     return s.str();

@@ -15,12 +15,6 @@ float sceneExtentInCells(const Aabb& bounds, const GridPlacement& p) {
     return std::max({edge.x, edge.y, edge.z}) / p.cellSize;
 }
 
-// Half the edge of the smallest camera-centred cube holding every corner of the bounds.
-float farthestCornerChebyshev(const Aabb& b, const glm::vec3& centre) {
-    glm::vec3 d = glm::max(glm::abs(b.min - centre), glm::abs(b.max - centre));
-    return std::max({d.x, d.y, d.z});
-}
-
 }  // namespace
 
 namespace {
@@ -58,23 +52,19 @@ LpvPlan planLpvCascades(const Config& config, const Aabb& bounds, const glm::vec
     float largestEdge = std::max({size.x, size.y, size.z});
     float cover = largestEdge * float(cells) / float(cells - 2);
     float innermost = 2.0f * glm::length(eye - bounds.center());
-    if (innermost >= cover) {
-        // Fixed to the scene, so no snapping: the camera does not move it.
-        plan.sceneCentred = true;
-        float cell = cover / float(cells);
-        plan.cascades.push_back({GridPlacement{.origin = bounds.center() - 0.5f * cover, .cellSize = cell, .size = cells}, 0});
-    } else {
-        // The outermost cascade is camera-centred and needs half an edge of at least the farthest
-        // corner, plus a cell of margin.
-        float needed = 2.0f * farthestCornerChebyshev(bounds, eye) * float(cells) / float(cells - 2);
-        innermost = std::max(innermost, needed / std::exp2(float(kMaxLpvCascades - 1)));
-        int count = 1;
-        while (count < kMaxLpvCascades && innermost * std::exp2(float(count - 1)) < needed) ++count;
-        for (int i = 0; i < count; ++i) {
-            float extent = innermost * std::exp2(float(i));
-            plan.cascades.push_back({cameraPlacement(config, eye, extent / float(cells), cells), 0});
-        }
+    // The outermost cascade holds the whole scene, fixed on it (no snapping: it does not move
+    // with the camera). Finer, camera-centred cascades halve its extent down to no less than
+    // innermost, so what the camera looks at from where it stands gets the finest cells.
+    plan.sceneCentred = true;
+    int count = 1;
+    if (innermost < cover) count = std::min(kMaxLpvCascades, 1 + int(std::floor(std::log2(cover / innermost))));
+    for (int i = 0; i < count - 1; ++i) {
+        float extent = cover / std::exp2(float(count - 1 - i));
+        glm::vec3 centre = eye + viewDirection * (kAutoViewOffset * extent);
+        plan.cascades.push_back({cameraPlacement(config, centre, extent / float(cells), cells), 0});
     }
+    plan.cascades.push_back(
+        {GridPlacement{.origin = bounds.center() - 0.5f * cover, .cellSize = cover / float(cells), .size = cells}, 0});
     for (LpvCascade& c : plan.cascades)
         c.iterations = std::clamp(int(std::ceil(sceneExtentInCells(bounds, c.placement) - 1e-3f)), 1, 128);
     return plan;

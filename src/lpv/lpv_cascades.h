@@ -8,14 +8,15 @@
 // (lpv.grid_snap=false turns the snapping off, to measure what it buys).
 //
 // Auto rule ("model no more than the scene needs"):
-// - D = the largest edge of the scene bounds; one cascade must cover D plus one cell of margin on
-//   each side: cover = D * N / (N - 2).
+// - D = the largest edge of the scene bounds; a cascade that holds the scene must cover D plus one
+//   cell of margin on each side: cover = D * N / (N - 2).
 // - E_0 = 2 * (distance from the camera to the bounds centre): what the camera looks at from
-//   where it stands fits in the innermost cascade.
-// - If E_0 >= cover, one cascade of extent `cover` centred on the scene is enough (not snapped:
-//   it does not follow the camera).
-// - Else cascades are added (E doubling) until the outermost, camera-centred, covers every corner
-//   of the bounds; at most 6 (then E_0 grows so that 6 cascades cover the scene).
+//   where it stands should sit in the finest cascade.
+// - The outermost cascade has extent `cover`, fixed on the scene centre (not snapped: it does not
+//   follow the camera). If E_0 >= cover it is the only one.
+// - Else finer cascades halve the extent, camera-centred, pushed a quarter of their extent ahead
+//   along the view, snapped: count = 1 + floor(log2(cover / E_0)), at most 6, so the finest
+//   cascade's extent lies in [E_0, 2 E_0).
 // - Iterations of cascade i: the largest edge of (bounds inside cascade i), in cells of cascade i,
 //   rounded up: light can cross the part of the scene that cascade holds, and no more.
 #pragma once
@@ -32,6 +33,7 @@
 namespace lpv {
 
 constexpr int kMaxLpvCascades = 6;
+constexpr float kAutoViewOffset = 0.25f;  // auto mode: camera cascades pushed ahead, in extents
 
 struct LpvCascade {
     GridPlacement placement;
@@ -40,7 +42,7 @@ struct LpvCascade {
 
 struct LpvPlan {
     std::vector<LpvCascade> cascades;  // innermost first
-    bool sceneCentred = false;         // auto chose one cascade fixed on the scene
+    bool sceneCentred = false;         // auto: the outermost cascade is fixed on the scene and holds all of it
 };
 
 // eye, viewDirection (unit): the camera. Throws InputError for an empty scene bounds.
