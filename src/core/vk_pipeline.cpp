@@ -1,5 +1,9 @@
 #include "core/vk_pipeline.h"
 
+#include <cassert>
+
+#include <algorithm>
+
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -145,6 +149,44 @@ VkPipelineLayout createPipelineLayout(VulkanContext& ctx, const std::vector<VkDe
     VkPipelineLayout layout;
     VK_CHECK(vkCreatePipelineLayout(ctx.device, &info, nullptr, &layout));
     return layout;
+}
+
+void writeBufferArrayDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                                const std::vector<VkBuffer>& buffers, uint32_t count) {
+    assert(!buffers.empty());
+    std::vector<VkDescriptorBufferInfo> infos(count);
+    for (uint32_t i = 0; i < count; ++i) infos[i] = {buffers[std::min<size_t>(i, buffers.size() - 1)], 0, VK_WHOLE_SIZE};
+    VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                               .dstSet = set,
+                               .dstBinding = binding,
+                               .descriptorCount = count,
+                               .descriptorType = type,
+                               .pBufferInfo = infos.data()};
+    vkUpdateDescriptorSets(ctx.device, 1, &write, 0, nullptr);
+}
+
+ComputeProgram createComputeProgram(VulkanContext& ctx, const std::string& shader, const std::vector<BindingDesc>& bindings,
+                                    uint32_t pushConstantBytes) {
+    ComputeProgram program;
+    program.setLayout = createSetLayout(ctx, bindings);
+    program.layout = createPipelineLayout(ctx, {program.setLayout}, pushConstantBytes, VK_SHADER_STAGE_COMPUTE_BIT);
+    program.pipeline = createComputePipeline(ctx, shader, program.layout);
+    return program;
+}
+
+void dispatchCompute2D(VkCommandBuffer cmd, const ComputeProgram& program, VkDescriptorSet set, uint32_t width,
+                       uint32_t height, uint32_t groupSize, const void* push, uint32_t pushBytes) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
+    if (pushBytes > 0) vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes, push);
+    vkCmdDispatch(cmd, (width + groupSize - 1) / groupSize, (height + groupSize - 1) / groupSize, 1);
+}
+
+void destroyComputeProgram(VulkanContext& ctx, ComputeProgram& program) {
+    vkDestroyPipeline(ctx.device, program.pipeline, nullptr);
+    vkDestroyPipelineLayout(ctx.device, program.layout, nullptr);
+    vkDestroyDescriptorSetLayout(ctx.device, program.setLayout, nullptr);
+    program = {};
 }
 
 VkDescriptorPool createDescriptorPool(VulkanContext& ctx, uint32_t maxSets) {

@@ -45,6 +45,22 @@ VkDescriptorSetLayout createSetLayout(VulkanContext& ctx, const std::vector<Bind
 VkPipelineLayout createPipelineLayout(VulkanContext& ctx, const std::vector<VkDescriptorSetLayout>& sets,
                                       uint32_t pushConstantBytes, VkShaderStageFlags pushStages);
 
+// A compute shader with one descriptor set layout and optional push constants: what every
+// full-screen compute pass holds (the descriptor set itself is the pass's own).
+struct ComputeProgram {
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+};
+
+ComputeProgram createComputeProgram(VulkanContext& ctx, const std::string& shader, const std::vector<BindingDesc>& bindings,
+                                    uint32_t pushConstantBytes = 0);
+// Binds the program and `set`, pushes `pushBytes` of `push` (if any) and dispatches enough
+// groupSize x groupSize groups to cover width x height.
+void dispatchCompute2D(VkCommandBuffer cmd, const ComputeProgram& program, VkDescriptorSet set, uint32_t width,
+                       uint32_t height, uint32_t groupSize = 8, const void* push = nullptr, uint32_t pushBytes = 0);
+void destroyComputeProgram(VulkanContext& ctx, ComputeProgram& program);
+
 // One pool big enough for the whole renderer; sets are freed with the pool.
 VkDescriptorPool createDescriptorPool(VulkanContext& ctx, uint32_t maxSets);
 VkDescriptorSet allocateSet(VulkanContext& ctx, VkDescriptorPool pool, VkDescriptorSetLayout layout);
@@ -53,5 +69,9 @@ void writeBufferDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t bin
                            VkBuffer buffer, VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE);
 void writeImageDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
                           VkImageView view, VkSampler sampler, VkImageLayout layout);
+// Fills an array binding of `count` buffers (whole ranges) from `buffers`; slots past its end
+// repeat the last buffer, so that every descriptor is valid when a shader reads fewer.
+void writeBufferArrayDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                                const std::vector<VkBuffer>& buffers, uint32_t count);
 
 }  // namespace lpv

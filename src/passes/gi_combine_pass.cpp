@@ -13,13 +13,13 @@ void GiCombinePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Rend
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkImageLayout readOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    setLayout = createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, comp},
+    program = createComputeProgram(ctx, "gi_combine.comp", {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, comp},
                                       {1, sampled, comp},
                                       {2, sampled, comp},
                                       {3, sampled, comp},
                                       {4, sampled, comp},
                                       {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp}});
-    set = allocateSet(ctx, pool, setLayout);
+    set = allocateSet(ctx, pool, program.setLayout);
     params = createBuffer(ctx, sizeof(gpu::GiCombineParams), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
     writeBufferDescriptor(ctx, set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, params.buffer);
     writeImageDescriptor(ctx, set, 1, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
@@ -32,8 +32,6 @@ void GiCombinePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Rend
                          t.pointSampler, readOnly);
     writeImageDescriptor(ctx, set, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, t.indirectLight.view, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
-    layout = createPipelineLayout(ctx, {setLayout}, 0, comp);
-    pipeline = createComputePipeline(ctx, "gi_combine.comp", layout);
 }
 
 void GiCombinePass::update(const gpu::GiCombineParams& combineParams) {
@@ -46,9 +44,7 @@ void GiCombinePass::record(VkCommandBuffer cmd, const RenderTargets& t, GpuTimer
     // SSDO chain have made their outputs visible to compute reads.
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
-    vkCmdDispatch(cmd, (t.width + 7) / 8, (t.height + 7) / 8, 1);
+    dispatchCompute2D(cmd, program, set, t.width, t.height);
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                   VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
@@ -56,9 +52,7 @@ void GiCombinePass::record(VkCommandBuffer cmd, const RenderTargets& t, GpuTimer
 }
 
 void GiCombinePass::destroy(VulkanContext& ctx) {
-    vkDestroyPipeline(ctx.device, pipeline, nullptr);
-    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
-    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    destroyComputeProgram(ctx, program);
     destroyBuffer(ctx, params);
     *this = {};
 }

@@ -5,6 +5,7 @@
 // GENERAL. Timer scope "gi_combine".
 #pragma once
 
+#include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "gpu_types.h"
 #include "renderer/render_targets.h"
@@ -15,10 +16,8 @@ class GpuTimer;
 class VulkanContext;
 
 struct GiCombinePass {
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    ComputeProgram program;
     VkDescriptorSet set = VK_NULL_HANDLE;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline pipeline = VK_NULL_HANDLE;
     Buffer params;  // host-visible GiCombineParams
 
     // lpvLight, screenSpaceGi: VK_NULL_HANDLE when the method has no such part (the slot then

@@ -10,14 +10,14 @@ void LpvDebugPass::create(VulkanContext& ctx, VkDescriptorPool pool, const RsmTa
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    setLayout = createSetLayout(ctx, {{0, sampled, comp},
+    program = createComputeProgram(ctx, "lpv_debug.comp", {{0, sampled, comp},
                                       {1, sampled, comp},
                                       {2, sampled, comp},
                                       {3, storage, comp},
                                       {4, storage, comp},
                                       {5, storage, comp},
-                                      {6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp}});
-    set = allocateSet(ctx, pool, setLayout);
+                                      {6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp}}, sizeof(gpu::LpvDebugParams));
+    set = allocateSet(ctx, pool, program.setLayout);
     const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     writeImageDescriptor(ctx, set, 0, sampled, rsm.positionArea.view, t.pointSampler, read);
     writeImageDescriptor(ctx, set, 1, sampled, rsm.normal.view, t.pointSampler, read);
@@ -26,26 +26,19 @@ void LpvDebugPass::create(VulkanContext& ctx, VkDescriptorPool pool, const RsmTa
     writeBufferDescriptor(ctx, set, 4, storage, volume.geometry.buffer);
     writeBufferDescriptor(ctx, set, 5, storage, volume.reflectance.buffer);
     writeImageDescriptor(ctx, set, 6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, t.display.view, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
-    layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::LpvDebugParams), comp);
-    pipeline = createComputePipeline(ctx, "lpv_debug.comp", layout);
 }
 
 void LpvDebugPass::record(VkCommandBuffer cmd, const gpu::LpvDebugParams& params) const {
     // After the tone map's writes to the display image; before whatever reads it next.
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
-    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-    vkCmdDispatch(cmd, (params.width + 7) / 8, (params.height + 7) / 8, 1);
+    dispatchCompute2D(cmd, program, set, params.width, params.height, 8, &params, sizeof(params));
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT);
 }
 
 void LpvDebugPass::destroy(VulkanContext& ctx) {
-    vkDestroyPipeline(ctx.device, pipeline, nullptr);
-    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
-    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    destroyComputeProgram(ctx, program);
     *this = {};
 }
 

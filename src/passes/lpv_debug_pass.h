@@ -3,6 +3,7 @@
 // RenderTargets::display (GENERAL) after the tone map.
 #pragma once
 
+#include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "lpv/lpv_volume.h"
 #include "lpv_types.h"
@@ -14,10 +15,8 @@ namespace lpv {
 class VulkanContext;
 
 struct LpvDebugPass {
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    ComputeProgram program;
     VkDescriptorSet set = VK_NULL_HANDLE;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline pipeline = VK_NULL_HANDLE;
 
     // volume: the cascade the slice views show.
     void create(VulkanContext& ctx, VkDescriptorPool pool, const RsmTargets& rsm, const LpvVolume& volume,

@@ -16,39 +16,30 @@ void LpvResolvePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Ren
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    setLayout = createSetLayout(ctx, {{0, sampled, comp},
-                                      {1, sampled, comp},
-                                      {2, storage, comp},
-                                      {3, storage, comp},
-                                      {4, storage, comp, LPV_MAX_CASCADES},
-                                      {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp},
-                                      {6, sampled, comp}});
-    set = allocateSet(ctx, pool, setLayout);
+    program = createComputeProgram(ctx, "lpv_resolve.comp",
+                                   {{0, sampled, comp},
+                                    {1, sampled, comp},
+                                    {2, storage, comp},
+                                    {3, storage, comp},
+                                    {4, storage, comp, LPV_MAX_CASCADES},
+                                    {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp},
+                                    {6, sampled, comp}});
+    set = allocateSet(ctx, pool, program.setLayout);
     params = createBuffer(ctx, sizeof(gpu::LpvResolveParams), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
     writeImageDescriptor(ctx, set, 0, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
     writeImageDescriptor(ctx, set, 1, sampled, t.normalSpecPower.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     writeBufferDescriptor(ctx, set, 2, storage, views.buffer);
     writeBufferDescriptor(ctx, set, 3, storage, params.buffer);
-    // Slots of absent cascades repeat the last one: every descriptor must be valid, and the shader
-    // never reads past cascadeCount.
-    VkDescriptorBufferInfo infos[LPV_MAX_CASCADES];
-    for (int i = 0; i < LPV_MAX_CASCADES; ++i)
-        infos[i] = {volumes[std::min<size_t>(i, volumes.size() - 1)].accumulated.buffer, 0, VK_WHOLE_SIZE};
-    VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                               .dstSet = set,
-                               .dstBinding = 4,
-                               .descriptorCount = LPV_MAX_CASCADES,
-                               .descriptorType = storage,
-                               .pBufferInfo = infos};
-    vkUpdateDescriptorSets(ctx.device, 1, &write, 0, nullptr);
+    // Slots of absent cascades repeat the last one; the shader never reads past cascadeCount.
+    std::vector<VkBuffer> accumulated;
+    for (const LpvVolume& v : volumes) accumulated.push_back(v.accumulated.buffer);
+    writeBufferArrayDescriptor(ctx, set, 4, storage, accumulated, LPV_MAX_CASCADES);
     writeImageDescriptor(ctx, set, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, output.view, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
     // Without a bent cone the slot holds the normal image (valid, never read).
     bentCone = bentConeView != VK_NULL_HANDLE;
     writeImageDescriptor(ctx, set, 6, sampled, bentCone ? bentConeView : t.normalSpecPower.view, t.pointSampler,
                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    layout = createPipelineLayout(ctx, {setLayout}, 0, comp);
-    pipeline = createComputePipeline(ctx, "lpv_resolve.comp", layout);
 }
 
 void LpvResolvePass::update(const gpu::LpvResolveParams& resolveParams) {
@@ -62,9 +53,7 @@ void LpvResolvePass::record(VkCommandBuffer cmd, const RenderTargets& t, GpuTime
     // The compose pass of the previous frame may still read the indirect light.
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
-    vkCmdDispatch(cmd, (t.width + 7) / 8, (t.height + 7) / 8, 1);
+    dispatchCompute2D(cmd, program, set, t.width, t.height);
     // Read by compose (fragment) or by the GI combine pass (compute).
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -73,9 +62,7 @@ void LpvResolvePass::record(VkCommandBuffer cmd, const RenderTargets& t, GpuTime
 }
 
 void LpvResolvePass::destroy(VulkanContext& ctx) {
-    vkDestroyPipeline(ctx.device, pipeline, nullptr);
-    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
-    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    destroyComputeProgram(ctx, program);
     destroyBuffer(ctx, params);
     *this = {};
 }

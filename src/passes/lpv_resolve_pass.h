@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "lpv/lpv_volume.h"
 #include "lpv_types.h"
@@ -20,10 +21,8 @@ class VulkanContext;
 class GpuTimer;
 
 struct LpvResolvePass {
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    ComputeProgram program;
     VkDescriptorSet set = VK_NULL_HANDLE;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline pipeline = VK_NULL_HANDLE;
     Buffer params;  // host-visible LpvResolveParams
     bool bentCone = false;
 

@@ -12,16 +12,14 @@ void SsdoDebugPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Rend
                            VkImageView bentCone) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    setLayout = createSetLayout(ctx, {{0, sampled, comp}, {1, sampled, comp}, {2, sampled, comp},
-                                      {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp}});
-    set = allocateSet(ctx, pool, setLayout);
+    program = createComputeProgram(ctx, "ssdo_debug.comp", {{0, sampled, comp}, {1, sampled, comp}, {2, sampled, comp},
+                                      {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp}}, sizeof(glm::uvec4));
+    set = allocateSet(ctx, pool, program.setLayout);
     writeImageDescriptor(ctx, set, 0, sampled, gi, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     writeImageDescriptor(ctx, set, 1, sampled, bentCone, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     writeImageDescriptor(ctx, set, 2, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
     writeImageDescriptor(ctx, set, 3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, t.display.view, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
-    layout = createPipelineLayout(ctx, {setLayout}, sizeof(glm::uvec4), comp);
-    pipeline = createComputePipeline(ctx, "ssdo_debug.comp", layout);
 }
 
 void SsdoDebugPass::record(VkCommandBuffer cmd, const RenderTargets& t, uint32_t view, GpuTimer& timer) const {
@@ -29,20 +27,15 @@ void SsdoDebugPass::record(VkCommandBuffer cmd, const RenderTargets& t, uint32_t
     // After the tone map's writes to the display image; before whatever reads it next.
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
     glm::uvec4 params(view, t.width, t.height, 0u);
-    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-    vkCmdDispatch(cmd, (t.width + 7) / 8, (t.height + 7) / 8, 1);
+    dispatchCompute2D(cmd, program, set, t.width, t.height, 8, &params, sizeof(params));
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT);
     timer.end(cmd);
 }
 
 void SsdoDebugPass::destroy(VulkanContext& ctx) {
-    vkDestroyPipeline(ctx.device, pipeline, nullptr);
-    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
-    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    destroyComputeProgram(ctx, program);
     *this = {};
 }
 

@@ -3,6 +3,7 @@
 // Reads the full-resolution SSDO results in SHADER_READ_ONLY_OPTIMAL. Timer scope "ssdo_debug".
 #pragma once
 
+#include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "renderer/render_targets.h"
 
@@ -12,10 +13,8 @@ class GpuTimer;
 class VulkanContext;
 
 struct SsdoDebugPass {
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    ComputeProgram program;
     VkDescriptorSet set = VK_NULL_HANDLE;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline pipeline = VK_NULL_HANDLE;
 
     void create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& targets, VkImageView gi,
                 VkImageView bentCone);

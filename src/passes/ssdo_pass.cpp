@@ -100,20 +100,9 @@ void SsdoPass::bindLpv(VulkanContext& ctx, const Bindings& b, VkBuffer resolvePa
                        const std::vector<VkBuffer>& accumulated) const {
     const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writeBufferDescriptor(ctx, b.set, kLpvParams, storage, resolveParams ? resolveParams : placeholder.buffer);
-    VkDescriptorBufferInfo cascades[LPV_MAX_CASCADES];
-    for (int i = 0; i < LPV_MAX_CASCADES; ++i) {
-        // Slots past the last cascade repeat it: every descriptor must be valid, and the shader
-        // never reads past cascadeCount.
-        VkBuffer buffer = accumulated.empty() ? placeholder.buffer : accumulated[std::min<size_t>(i, accumulated.size() - 1)];
-        cascades[i] = {buffer, 0, VK_WHOLE_SIZE};
-    }
-    VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                               .dstSet = b.set,
-                               .dstBinding = kLpvAccumulated,
-                               .descriptorCount = LPV_MAX_CASCADES,
-                               .descriptorType = storage,
-                               .pBufferInfo = cascades};
-    vkUpdateDescriptorSets(ctx.device, 1, &write, 0, nullptr);
+    // Slots past the last cascade repeat it; the shader never reads past cascadeCount.
+    const std::vector<VkBuffer> cascades = accumulated.empty() ? std::vector<VkBuffer>{placeholder.buffer} : accumulated;
+    writeBufferArrayDescriptor(ctx, b.set, kLpvAccumulated, storage, cascades, LPV_MAX_CASCADES);
 }
 
 void SsdoPass::record(VkCommandBuffer cmd, const Bindings& b, const gpu::SsdoUniforms& uniforms, GpuTimer* timer) const {
