@@ -40,7 +40,6 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
     }
     resolvePass_.create(ctx, pool, targets, views, volumes_, resolveOutput, bentCone);
     debugPass_.create(ctx, pool, rsm_, volumes_[std::min<size_t>(config.lpvDebugCascade, volumes_.size() - 1)], targets);
-    pixelAngle_ = 0.0f;
 
     // An upper bound of the VPLs' total flux (fixed-point range of the injection sums): all the
     // light the RSM lights send into the scene, reflected with albedo 1.

@@ -76,7 +76,7 @@ Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config,
         // Alone, the LPV resolve writes the indirect light itself; combined, the GI combine pass does.
         const Camera& cam = scene.cameras.at(size_t(config.cameraIndex));
         lpv_ = std::make_unique<LpvGi>(ctx, pool_, scene, config, gpuScene_, targets_, gpuScene_.views, lightsBuffer_,
-                                       glm::vec3(cam.worldFromView[3]), -glm::normalize(glm::vec3(cam.worldFromView[2])),
+                                       cam.eye(), cam.viewDirection(),
                                        screenSpace_ ? screenSpace_->lpvLight() : targets_.indirectLight,
                                        screenSpace_ ? screenSpace_->lpvBentCone() : VK_NULL_HANDLE);
         if (screenSpace_) {
@@ -135,7 +135,7 @@ void Renderer::prepareFrame() {
     LightSetup lights = buildLightSetup(scene_, config_, 1);
     views.insert(views.end(), lights.shadowViews.begin(), lights.shadowViews.end());
     frame_.cameraYfov = camera_.yfov;
-    if (lpv_) lpv_->prepare(eye, -glm::normalize(glm::vec3(cam.worldFromView[2])), views, frame_);
+    if (lpv_) lpv_->prepare(eye, cam.viewDirection(), views, frame_);
     if (screenSpace_) screenSpace_->prepare(views[0]);
     std::memcpy(gpuScene_.views.mapped, views.data(), views.size() * sizeof(gpu::ViewUniforms));
     if (!lights.lights.empty())

@@ -94,6 +94,9 @@ struct Camera {
     float aspectRatio = 0.0f;       // 0 = use the image's aspect
     float znear = 0.05f;
     float zfar = 0.0f;  // 0 = infinite in glTF; the renderer picks a far plane from the bounds
+
+    glm::vec3 eye() const { return glm::vec3(worldFromView[3]); }
+    glm::vec3 viewDirection() const { return -glm::normalize(glm::vec3(worldFromView[2])); }
 };
 
 struct LoadStats {
