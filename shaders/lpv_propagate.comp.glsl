@@ -3,7 +3,8 @@
 // One LPV propagation step (gather form, TECHNIQUES section 4), the CPU reference's propagateStep
 // (src/lpv/lpv_reference.cpp) per receiving cell: from each of the 6 axial neighbours, through
 // each of the 5 faces of the receiving cell that do not touch it,
-//   Phi_f = omega_f * I_src(w_f) * (1 - occlusion_f),  re-emitted as Phi_f / pi * clampedCos(n_f),
+//   Phi_f = omega_f * I_src(w_f) * (1 - occlusion_f),  re-emitted with the kernel's lobe
+// (params.propagation: classic Phi_f / pi * clampedCos(n_f), directional Phi_f * Y(w_f)),
 // I_src not clamped (the kernel is linear). occlusion_f is the geometry volume at the centre of the
 // face shared with the neighbour, evaluated towards w_f, clamped to [0, 1]; off on the first step.
 // The output goes to the next ping-pong buffer and is added to the accumulation.
@@ -38,18 +39,20 @@ bool insideGrid(ivec3 cell) {
 // every propagation direction is an axis (the tables in lpv_constants.h, term by term):
 //   far face:  w = sign e_a,                      n = sign e_a,
 //   side face: w = A sign e_a + L side e_j (j != a, side = +-1),  n = side e_j,
-// so I(w) = Y00 c00 + Y1 (b . w) needs two band-1 components, and the re-emitted lobe
-// Phi / pi * clampedCos(n) adds to band 0 and to one band-1 component. Occlusion stays per face
-// (the blocking SH may have a band 1), so the 5 terms do not collapse into one per neighbour.
-const float REEMIT_BAND0 = SH_ROTATE_L0 * SH_COSINE_Z0 * SH_Y00 / SH_PI;  // clampedCos(n) / pi, c00
-const float REEMIT_BAND1 = SH_ROTATE_L1 * SH_COSINE_Z1 * SH_Y1 / SH_PI;   // its band-1 length
+// so I(w) = Y00 c00 + Y1 (b . w) needs two band-1 components, and the re-emitted lobe adds to
+// band 0, to the axis' band-1 component and to the side's (lpvReemitCoefficients). Occlusion stays
+// per face (the blocking SH may have a band 1), so the 5 terms do not collapse into one per
+// neighbour.
+// The bounce lobe is always clampedCos(n) / pi (the blocker reflects diffusely).
+const float BOUNCE_BAND0 = SH_ROTATE_L0 * SH_COSINE_Z0 * SH_Y00 / SH_PI;
+const float BOUNCE_BAND1 = SH_ROTATE_L1 * SH_COSINE_Z1 * SH_Y1 / SH_PI;
 
 // Band-1 coefficients as an xyz vector (sh.h stores them in the order y, z, x).
 vec3 band1(vec4 sh) { return vec3(sh.w, sh.y, sh.z); }
 
 // Light from the neighbour at cell - sign * e_axis into this cell. intensity: the neighbour's
 // three channels; blocking: the geometry at the shared face (zero without occlusion).
-void gatherFromNeighbour(int axis, float sign, vec4 intensity[3], vec4 blocking, inout float out0[3],
+void gatherFromNeighbour(int axis, float sign, vec4 intensity[3], vec4 blocking, vec4 reemit, inout float out0[3],
                          inout vec3 out1[3]) {
     int sideA = axis == 0 ? 1 : 0;
     int sideB = axis == 2 ? 1 : 2;
@@ -75,10 +78,11 @@ void gatherFromNeighbour(int axis, float sign, vec4 intensity[3], vec4 blocking,
         float farFlux = farWeight * (mean + axial);
         vec4 sideFlux = sideWeight * vec4(sideAxialI + lateralA, sideAxialI - lateralA, sideAxialI + lateralB,
                                           sideAxialI - lateralB);
-        out0[c] += REEMIT_BAND0 * (farFlux + sideFlux.x + sideFlux.y + sideFlux.z + sideFlux.w);
-        out1[c][axis] += REEMIT_BAND1 * sign * farFlux;
-        out1[c][sideA] += REEMIT_BAND1 * (sideFlux.x - sideFlux.y);
-        out1[c][sideB] += REEMIT_BAND1 * (sideFlux.z - sideFlux.w);
+        float sideSum = sideFlux.x + sideFlux.y + sideFlux.z + sideFlux.w;
+        out0[c] += reemit.x * (farFlux + sideSum);
+        out1[c][axis] += sign * (reemit.y * farFlux + reemit.z * sideSum);
+        out1[c][sideA] += reemit.w * (sideFlux.x - sideFlux.y);
+        out1[c][sideB] += reemit.w * (sideFlux.z - sideFlux.w);
     }
 }
 
@@ -111,6 +115,7 @@ void main() {
         cornerReflectance[i] = present && bounces ? reflectance[linearIndex(g)].rgb : vec3(0.0);
     }
 
+    vec4 reemit = lpvReemitCoefficients(int(params.propagation));
     float out0[3] = float[3](0.0, 0.0, 0.0);
     vec3 out1[3] = vec3[3](vec3(0.0), vec3(0.0), vec3(0.0));
     vec4 own[3];
@@ -139,14 +144,14 @@ void main() {
             faceReflectance *= 0.25;
             for (int c = 0; c < 3; ++c) {
                 float reflected = faceReflectance[c] * fluxTowards(axis, -sign, own[c]);
-                out0[c] += REEMIT_BAND0 * reflected;
-                out1[c][axis] += REEMIT_BAND1 * sign * reflected;
+                out0[c] += BOUNCE_BAND0 * reflected;
+                out1[c][axis] += BOUNCE_BAND1 * sign * reflected;
             }
         }
         if (!insideGrid(neighbour)) continue;  // cells outside the grid are empty
         vec4 intensity[3];
         for (int c = 0; c < 3; ++c) intensity[c] = source[linearIndex(neighbour) * 3 + c];
-        gatherFromNeighbour(axis, sign, intensity, blocking, out0, out1);
+        gatherFromNeighbour(axis, sign, intensity, blocking, reemit, out0, out1);
     }
     int base = linearIndex(cell) * 3;
     for (int c = 0; c < 3; ++c) {

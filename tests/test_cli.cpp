@@ -238,10 +238,12 @@ TEST_F(Cli, OutOfRangeScreenSpaceKeysAreRejected) {
 TEST_F(Cli, MissingOrMalformedEnvironmentMap) {
     std::string missing = (dir_ / "no_such_sky.exr").string();
     EXPECT_TRUE(failsWithOneErrorLine(
-        runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=ambient", "--set", "ambient.environment=" + missing})),
+        runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=ambient", "--set", "ambient.enabled=true", "--set",
+                                                "ambient.environment=" + missing})),
         {"ambient.environment", "no_such_sky.exr"}));
     fs::path garbage = writeTextFile(dir_ / "not_an_image.exr", "this is not an EXR file\n");
     EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=ssdo", "--set",
+                                                                             "ambient.enabled=true", "--set",
                                                                              "ambient.environment=" + garbage.string()})),
                                       {"ambient.environment", "not_an_image.exr"}));
     // A valid EXR that is not a 2:1 lat-long map.
@@ -249,7 +251,8 @@ TEST_F(Cli, MissingOrMalformedEnvironmentMap) {
     std::string squarePath = (dir_ / "square.exr").string();
     writeExr(squarePath, 8, 8, square.data(), 3);
     EXPECT_TRUE(failsWithOneErrorLine(
-        runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=ssao", "--set", "ambient.environment=" + squarePath})),
+        runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=ssao", "--set", "ambient.enabled=true", "--set",
+                                                "ambient.environment=" + squarePath})),
         {"ambient.environment", "square.exr"}));
     // Methods without the ambient light never read the file.
     EXPECT_EQ(runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=lpv", "--set", "ambient.environment=" + missing}))
@@ -260,7 +263,8 @@ TEST_F(Cli, MissingOrMalformedEnvironmentMap) {
 TEST_F(Cli, DefaultEnvironmentResolvesFromAnyWorkingDirectory) {
     // The shipped sky is found relative to the repository root, whatever the working directory
     // (the test runs from the build tree).
-    ProcessResult r = runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=ambient", "--validate"}));
+    ProcessResult r =
+        runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=ambient", "--set", "ambient.enabled=true", "--validate"}));
     EXPECT_EQ(r.exitCode, 0) << r.err;
 }
 
@@ -269,7 +273,9 @@ TEST_F(Cli, EveryGiMethodRendersAndOnlyNoneHasNoIndirectLight) {
         fs::path out = dir_ / std::string(method);
         std::vector<std::string> aovs = {"--aov", "indirect"};
         if (std::string(method).find("ss") != std::string::npos) aovs[1] += ",ao,bent_normal,ssdo_direct,ssdo_bounce";
-        std::vector<std::string> extra = {"--set", std::string("gi.method=") + method, "--validate"};
+        // The sky is named (off by default: a scene has no environment unless a config gives one).
+        std::vector<std::string> extra = {"--set", std::string("gi.method=") + method, "--set", "ambient.enabled=true",
+                                          "--validate"};
         extra.insert(extra.end(), aovs.begin(), aovs.end());
         ProcessResult r = runLpv(renderArgs(cornellBox(), out, extra));
         ASSERT_EQ(r.exitCode, 0) << method << ": " << r.err;

@@ -16,6 +16,7 @@
 #include "core/gpu_timer.h"
 #include "core/input_error.h"
 #include "core/vk_context.h"
+#include "lpv_constants.h"
 #include "lpv/lpv_reference.h"
 #include "lpv/lpv_volume.h"
 #include "lpv_types.h"
@@ -138,12 +139,12 @@ protected:
 
     // Seeds the volume with an injected grid (step 0) and geometry, runs `steps` steps on the GPU.
     static void seedAndPropagate(Volume& v, const lpv::ShGrid& injected, const lpv::GeometryGrid& geometry, int steps,
-                                 int occlusionFromStep) {
+                                 int occlusionFromStep, int kernel = lpv::kDefaultPropagation) {
         lpv::uploadShGrid(*ctx_, v.volume.propagation[0], injected);
         lpv::uploadShGrid(*ctx_, v.volume.accumulated, injected);
         lpv::uploadGeometryGrid(*ctx_, v.volume, geometry);
         ctx_->submitAndWait([&](VkCommandBuffer cmd) {
-            propagate_.record(cmd, v.volume, v.propagation, steps, occlusionFromStep);
+            propagate_.record(cmd, v.volume, v.propagation, steps, occlusionFromStep, nullptr, false, false, kernel);
         });
     }
     static lpv::ShGrid latest(const Volume& v, const lpv::GridPlacement& p, int steps) {
@@ -235,23 +236,26 @@ TEST_F(LpvGpu, OneStepMatchesReference) {
 }
 
 TEST_F(LpvGpu, EightStepsMatchReference) {
+  for (int kernel : {gpu::LPV_PROPAGATION_CLASSIC, gpu::LPV_PROPAGATION_DIRECTIONAL}) {
+    SCOPED_TRACE("kernel " + std::to_string(kernel));
     for (int size : {8, 16}) {
         lpv::GridPlacement p = placement(size, 0.5f, {-2.0f, 0.0f, 1.0f});
         lpv::ShGrid injected = randomShGrid(p, 17 + size);
         lpv::GeometryGrid geometry = randomGeometry(p, 19 + size);
         const int steps = 8;
         Volume v = makeVolume(size);
-        seedAndPropagate(v, injected, geometry, steps, 2);
-        lpv::ShGrid expected = lpv::propagate(injected, &geometry, steps, 2);
+        seedAndPropagate(v, injected, geometry, steps, 2, kernel);
+        lpv::ShGrid expected = lpv::propagate(injected, &geometry, steps, 2, false, kernel);
         EXPECT_LE(relativeMaxError(lpv::readbackShGrid(*ctx_, v.volume.accumulated, p), expected), kRelativeTolerance)
             << size << "^3";
         // The last step's output on its own: replay the reference step by step.
         lpv::ShGrid current = injected;
         for (int step = 1; step <= steps; ++step)
-            current = lpv::propagateStep(current, step >= 2 ? &geometry : nullptr).output;
+            current = lpv::propagateStep(current, step >= 2 ? &geometry : nullptr, false, kernel).output;
         EXPECT_LE(relativeMaxError(latest(v, p, steps), current), kRelativeTolerance) << size << "^3";
         lpv::destroyLpvVolume(*ctx_, v.volume);
     }
+  }
 }
 
 TEST_F(LpvGpu, MultipleBouncesMatchReference) {
@@ -281,8 +285,12 @@ TEST_F(LpvGpu, MultipleBouncesMatchReference) {
 // ---- the reference's oracles, on the GPU
 
 TEST_F(LpvGpu, UniformFieldGainsMatchOracle) {
-    const double band1Gain = band1GainOracle();
-    EXPECT_NEAR(band1Gain, 0.36864318, 1e-8);  // TECHNIQUES' figure
+  // Classic: band-1 gain 0.36864318 per step (Kaplanyan's kernel); directional: 1, a uniform field
+  // is a fixed point (docs/LPV_CALIBRATION.md).
+  for (int kernel : {gpu::LPV_PROPAGATION_CLASSIC, gpu::LPV_PROPAGATION_DIRECTIONAL}) {
+    SCOPED_TRACE("kernel " + std::to_string(kernel));
+    const double band1Gain = kernel == gpu::LPV_PROPAGATION_CLASSIC ? band1GainOracle() : 1.0;
+    if (kernel == gpu::LPV_PROPAGATION_CLASSIC) EXPECT_NEAR(band1Gain, 0.36864318, 1e-8);
     const int size = 20;
     lpv::GridPlacement p = placement(size);
     const glm::vec4 field(1.0f, 0.5f, -0.25f, 0.75f);
@@ -291,7 +299,7 @@ TEST_F(LpvGpu, UniformFieldGainsMatchOracle) {
         for (glm::vec4& cell : grid.channels[c]) cell = field * float(c + 1);
     for (int steps = 1; steps <= 8; ++steps) {
         Volume v = makeVolume(size);
-        seedAndPropagate(v, grid, lpv::GeometryGrid(p), steps, 2);
+        seedAndPropagate(v, grid, lpv::GeometryGrid(p), steps, 2, kernel);
         lpv::ShGrid out = latest(v, p, steps);
         double expected1 = std::pow(band1Gain, steps);
         // Cells at least `steps` away from the border have not seen it yet.
@@ -307,6 +315,7 @@ TEST_F(LpvGpu, UniformFieldGainsMatchOracle) {
                     }
         lpv::destroyLpvVolume(*ctx_, v.volume);
     }
+  }
 }
 
 TEST_F(LpvGpu, EnergyIsConservedUntilLightReachesTheBorder) {

@@ -126,7 +126,7 @@ TEST(LpvConstants, FaceSolidAnglesMatchIntegration) {
 
 // ---- the uniform-field oracle
 
-TEST(LpvReference, UniformFieldGainsMatchOracle) {
+TEST(LpvReference, ClassicUniformFieldGainsMatchOracle) {
     // Derivation: on a uniform field I(w) = a + b.w, band 0 receives sum over the 30 faces of
     // omega_f a = 4 pi a: gain 1. Band 1 receives (1/2)(1/pi) sum omega_f (n_f . w_f) / 3 per
     // component (the 1/2 is Y1 * sqrt(pi/3)); n.w = 1 on far faces and 1/sqrt(5) on side faces.
@@ -139,7 +139,7 @@ TEST(LpvReference, UniformFieldGainsMatchOracle) {
     for (glm::vec4 field : {glm::vec4(1.0f, 0.3f, -0.2f, 0.1f), glm::vec4(0.2f, -0.9f, 0.5f, 0.7f)}) {
         lpv::ShGrid grid(placement(6));
         fillUniform(grid, field);
-        lpv::ShGrid out = lpv::propagateStep(grid, nullptr).output;
+        lpv::ShGrid out = lpv::propagateStep(grid, nullptr, false, gpu::LPV_PROPAGATION_CLASSIC).output;
         for (int z = 1; z < 5; ++z)
             for (int y = 1; y < 5; ++y)
                 for (int x = 1; x < 5; ++x)
@@ -152,13 +152,13 @@ TEST(LpvReference, UniformFieldGainsMatchOracle) {
     }
 }
 
-TEST(LpvReference, UniformFieldGainsCompoundOverEightSteps) {
+TEST(LpvReference, ClassicUniformFieldGainsCompoundOverEightSteps) {
     // After k steps the centre of a 20^3 grid has not yet seen the border (9 or more cells away).
     const glm::vec4 field(1.0f, 0.5f, -0.25f, 0.75f);
     lpv::ShGrid grid(placement(20));
     fillUniform(grid, field);
     for (int step = 1; step <= 8; ++step) {
-        grid = lpv::propagateStep(grid, nullptr).output;
+        grid = lpv::propagateStep(grid, nullptr, false, gpu::LPV_PROPAGATION_CLASSIC).output;
         glm::vec4 centre = grid.at(0, {10, 10, 10});
         EXPECT_NEAR(centre.x / field.x, 1.0, 1e-5) << "step " << step;
         double expected = std::pow(kBand1Gain, step);
@@ -170,13 +170,15 @@ TEST(LpvReference, UniformFieldGainsCompoundOverEightSteps) {
 // ---- energy
 
 TEST(LpvReference, EnergyBalancesWithoutOcclusion) {
+  for (int kernel : {gpu::LPV_PROPAGATION_CLASSIC, gpu::LPV_PROPAGATION_DIRECTIONAL}) {
+    SCOPED_TRACE("kernel " + std::to_string(kernel));
     lpv::GridPlacement p = placement(8, 0.25f, {-1.0f, 0.5f, 2.0f});
     lpv::ShGrid grid(p);
     const glm::vec3 flux(1.0f, 2.0f, 0.5f);
     ASSERT_TRUE(lpv::injectVpl(grid, vplInCell(p, {2, 5, 3}, {0.3f, -0.6f, 0.7f}, flux)));
     glm::dvec3 left(0.0);
     for (int step = 1; step <= 12; ++step) {
-        lpv::StepResult result = lpv::propagateStep(grid, nullptr);
+        lpv::StepResult result = lpv::propagateStep(grid, nullptr, false, kernel);
         EXPECT_EQ(result.fluxAbsorbed, glm::dvec3(0.0));
         left += result.fluxLeft;
         grid = std::move(result.output);
@@ -186,9 +188,12 @@ TEST(LpvReference, EnergyBalancesWithoutOcclusion) {
         }
     }
     EXPECT_GT(left.x, 0.2 * flux.x);  // a good part has left an 8^3 grid after 12 steps
+  }
 }
 
 TEST(LpvReference, EnergyBalancesWithOcclusion) {
+  for (int kernel : {gpu::LPV_PROPAGATION_CLASSIC, gpu::LPV_PROPAGATION_DIRECTIONAL}) {
+    SCOPED_TRACE("kernel " + std::to_string(kernel));
     lpv::GridPlacement p = placement(8);
     std::mt19937 rng(23);
     std::uniform_real_distribution<float> position(0.0f, 8.0f), area(0.0f, 1.5f), axis(-1.0f, 1.0f);
@@ -203,7 +208,7 @@ TEST(LpvReference, EnergyBalancesWithOcclusion) {
     ASSERT_TRUE(lpv::injectVpl(grid, vplInCell(p, {4, 3, 4}, {0, 1, 0}, flux)));
     glm::dvec3 left(0.0), absorbed(0.0);
     for (int step = 1; step <= 10; ++step) {
-        lpv::StepResult result = lpv::propagateStep(grid, &geometry);
+        lpv::StepResult result = lpv::propagateStep(grid, &geometry, false, kernel);
         left += result.fluxLeft;
         absorbed += result.fluxAbsorbed;
         grid = std::move(result.output);
@@ -213,6 +218,7 @@ TEST(LpvReference, EnergyBalancesWithOcclusion) {
         }
     }
     EXPECT_GT(absorbed.x, 0.05 * flux.x);
+  }
 }
 
 // ---- occlusion

@@ -101,14 +101,16 @@ TEST(RenderImages, CornellBoxWithoutGiMatchesGolden) {
 }
 
 // Every gi.method on both scenes, small (160x120): gi_<scene>_<method> with '+' written as '_'.
-// The shipped sky carries its own sun disc and is as bright as the scenes' lights (the Cornell box
-// is closed, so it is a pure fill light there): at a quarter of its radiance the direct light's
-// shadows, the contact shadows and the bounce stay readable.
+// The shipped sky (turned on here: the default has no environment) carries its own sun disc and is
+// as bright as the scenes' lights (the Cornell box is closed, so it is a pure fill light there): at
+// a quarter of its radiance the direct light's shadows, the contact shadows and the bounce stay
+// readable.
 class GiMethodGolden : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
 
 TEST_P(GiMethodGolden, MatchesGolden) {
     const auto& [sceneName, method] = GetParam();
     std::vector<std::string> settings = goldenSettings({"gi.method=" + method});
+    settings.push_back("ambient.enabled=true");
     settings.push_back("ambient.intensity=0.25");
     RenderedFrame frame = renderSceneForTest(scene(sceneName + ".gltf"), 160, 120, settings);
     EXPECT_EQ(frame.validationMessages, 0u);

@@ -58,7 +58,8 @@ protected:
         std::filesystem::path file = writeTestScene(dir, "floor", TestScene{.quads = {floor}, .lights = {dark}, .cameras = {camera}});
         std::filesystem::path sky = writeConstantEnvironment(dir, kRadiance);
         return renderSceneForTest(file.string(), 160, 120,
-                                  {"shadow.resolution=256", "gi.method=" + method, "ambient.environment=" + sky.string()});
+                                  {"shadow.resolution=256", "gi.method=" + method, "ambient.enabled=true",
+                                   "ambient.environment=" + sky.string()});
     }
     // The indirect radiance over the inner image (away from the border, where screen-space
     // samples leave the image).
@@ -102,7 +103,8 @@ protected:
     static const RenderedFrame& frame(const std::string& method, const std::string& extra = "") {
         auto found = frames_.find(method + " " + extra);
         if (found == frames_.end()) {
-            std::vector<std::string> settings = {"shadow.resolution=512", "gi.method=" + method};
+            // The sky (scenes/environments/sky.exr) lights these frames unless a test turns it off.
+            std::vector<std::string> settings = {"shadow.resolution=512", "gi.method=" + method, "ambient.enabled=true"};
             std::istringstream words(extra);  // space-separated key=value settings
             for (std::string word; words >> word;) settings.push_back(word);
             found = frames_.emplace(method + " " + extra, renderSceneForTest(scene("cornell_box.gltf"), 320, 240, settings))

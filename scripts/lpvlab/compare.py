@@ -11,7 +11,7 @@ import numpy as np
 
 from . import exr
 from .errors import ToolkitError
-from .metrics import flip_exposure_range, flip_hdr, flip_ldr, relmse, rmse, ssim
+from .metrics import energy_ratio, flip_exposure_range, flip_hdr, flip_ldr, nrmse, relmse, rmse, ssim
 from .tonemap import auto_exposure_scale, luminance
 
 
@@ -46,6 +46,8 @@ def score(test, reference, scales):
         "relmse": relmse(test, reference),
         "ssim": ssim(test, reference, scales["ssim_data_range"]),
         "rmse": rmse(test, reference),
+        "nrmse": nrmse(test, reference),
+        "energy_ratio": energy_ratio(test, reference),
     }
     return result, hdr_map
 
@@ -104,8 +106,9 @@ def write_error_map(path, error_map):
 
 def format_table(report):
     parts = [p for p in ("full", "indirect") if p in report]
-    metrics = ["hdr_flip", "ldr_flip", "relmse", "ssim", "rmse"]
-    lines = [f"{'metric':<10}" + "".join(f"{p:>14}" for p in parts)]
+    metrics = ["hdr_flip", "ldr_flip", "relmse", "ssim", "rmse", "nrmse", "energy_ratio"]
+    lines = [f"{'metric':<14}" + "".join(f"{p:>14}" for p in parts)]
     for m in metrics:
-        lines.append(f"{m:<10}" + "".join(f"{report[p][m]:>14.6g}" for p in parts))
+        values = [report[p][m] for p in parts]
+        lines.append(f"{m:<14}" + "".join(f"{'-':>14}" if v is None else f"{v:>14.6g}" for v in values))
     return "\n".join(lines)

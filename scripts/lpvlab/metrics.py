@@ -52,6 +52,26 @@ def rmse(test, reference):
     return float(np.sqrt(np.mean((x - y) ** 2)))
 
 
+def nrmse(test, reference):
+    """RMSE over the reference's mean (all channels): an error on the scale of the light itself,
+    so that it reads the same in a bright and a dark scene. None for an all-black reference."""
+    x, y = _check_pair(test, reference, "NRMSE")
+    mean = float(np.mean(y))
+    if not mean > 0.0:
+        return None
+    return float(np.sqrt(np.mean((x - y) ** 2)) / mean)
+
+
+def energy_ratio(test, reference):
+    """mean(test) / mean(reference): 1 when the image carries the reference's energy. None for an
+    all-black reference."""
+    x, y = _check_pair(test, reference, "energy ratio")
+    mean = float(np.mean(y))
+    if not mean > 0.0:
+        return None
+    return float(np.mean(x) / mean)
+
+
 def _gaussian_kernel(sigma=SSIM_SIGMA, radius=SSIM_RADIUS):
     offsets = np.arange(-radius, radius + 1, dtype=np.float64)
     weights = np.exp(-0.5 * (offsets / sigma) ** 2)

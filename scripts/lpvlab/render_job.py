@@ -21,7 +21,7 @@ from .tonemap import luminance
 
 REPO_ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 LAVAPIPE_ICD = "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
-METRICS = ("hdr_flip", "ldr_flip", "relmse", "ssim", "rmse")
+METRICS = ("hdr_flip", "ldr_flip", "relmse", "ssim", "rmse", "nrmse", "energy_ratio")
 
 
 def repo_relative(path):

@@ -18,6 +18,7 @@
 #define LPV_CONSTANTS_H
 
 #include "gpu_types.h"
+#include "sh.h"
 
 #ifdef __cplusplus
 namespace gpu {
@@ -87,6 +88,42 @@ const vec3 LPV_FACE_NORMALS[30] = {
 
 LPV_INLINE float lpvFaceSolidAngle(int face) {
     return face == 0 ? LPV_FAR_FACE_SOLID_ANGLE : LPV_SIDE_FACE_SOLID_ANGLE;
+}
+
+// Propagation kernels (lpv.propagation, docs/LPV_CALIBRATION.md): how the flux Phi_f that crosses a
+// face of the receiving cell is re-emitted from the receiving cell's centre.
+//   CLASSIC (Kaplanyan 2009): Phi_f / pi * clampedCos(n_f) about the face normal n_f, as if the
+//     face were a diffuse emitter. Uniform-field gains: band 0 exactly 1, band 1 0.36864318 per
+//     step, so direction decays like a random walk: a lit plane lights itself (the field above it
+//     turns isotropic and half of it comes back down) and light reaches only ~sqrt(steps) cells.
+//   DIRECTIONAL: Phi_f * Y(w_f), the 2-band projection of a ray that keeps the direction w_f it
+//     crossed the face with. Uniform-field gains: 1 for band 0 and band 1 (sum over the 30 faces of
+//     omega_f (e.w_f)^2 is 4 pi / 3 exactly), so a uniform 2-band field is a fixed point, as it is
+//     of free-space transport; the step stays flux-conserving and stable (spectral radius 1).
+const int LPV_PROPAGATION_CLASSIC = 0;
+const int LPV_PROPAGATION_DIRECTIONAL = 1;
+
+// Re-emission coefficients in the form both kernels share: a face flux Phi adds
+//   band 0:                 REEMIT_BAND0 * Phi
+//   band 1, along the axis: (far face) REEMIT_FAR_AXIAL * Phi, (side face) REEMIT_SIDE_AXIAL * Phi
+//   band 1, along the side: (side face) REEMIT_SIDE_LATERAL * Phi.
+// Classic: the coefficients of clampedCos(n) / pi (sh.h's rotation of the zonal cosine).
+// Directional: Y(w_f), with w_f = A e_axis + L e_side for a side face.
+LPV_INLINE vec4 lpvReemitCoefficients(int kernel) {
+    if (kernel == LPV_PROPAGATION_DIRECTIONAL) {
+        return vec4(SH_Y00, SH_Y1, SH_Y1 * LPV_SIDE_AXIAL, SH_Y1 * LPV_SIDE_LATERAL);
+    }
+    float band0 = SH_ROTATE_L0 * SH_COSINE_Z0 * SH_Y00 / SH_PI;
+    float band1 = SH_ROTATE_L1 * SH_COSINE_Z1 * SH_Y1 / SH_PI;
+    return vec4(band0, band1, 0.0f, band1);
+}
+
+// The lobe a face flux of 1 is re-emitted with (table index face = d * 5 + f).
+LPV_INLINE vec4 lpvReemitLobe(int kernel, int face) {
+    if (kernel == LPV_PROPAGATION_DIRECTIONAL) {
+        return shBasis2(LPV_FACE_EVAL_DIRECTIONS[face]);
+    }
+    return shClampedCosine2(LPV_FACE_NORMALS[face]) / SH_PI;
 }
 
 #ifdef __cplusplus

@@ -70,7 +70,7 @@ struct LpvPropagateParams {
     int gridSize;
     uint applyOcclusion;  // 0 on the first step: the injected light still sits on its surface
     uint applyBounces;    // blocked light re-emitted with the geometry's albedo (needs applyOcclusion)
-    uint pad1;
+    uint propagation;     // LPV_PROPAGATION_CLASSIC or LPV_PROPAGATION_DIRECTIONAL (lpv_constants.h)
 };
 
 // One RSM layer (one light) of the RSM pass, indexed by DrawPushConstants.passIndex.

@@ -95,6 +95,7 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "lpv.gbuffer_occlusion", .member = &Config::lpvGbufferOcclusion},
         {.name = "lpv.gbuffer_stride", .member = &Config::lpvGbufferStride, .minValue = 1, .maxValue = 16},
         {.name = "lpv.multiple_bounces", .member = &Config::lpvMultipleBounces},
+        {.name = "lpv.propagation", .member = &Config::lpvPropagation, .allowed = {"classic", "directional"}},
         {.name = "lpv.injection_offset", .member = &Config::lpvInjectionOffset, .minValue = 0, .maxValue = 2},
         {.name = "lpv.sample_offset", .member = &Config::lpvSampleOffset, .minValue = 0, .maxValue = 2},
         {.name = "lpv.blend", .member = &Config::lpvBlend, .minValue = 0, .maxValue = 0.5},

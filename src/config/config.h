@@ -60,7 +60,7 @@ struct Config {
     std::string giMethod = "lpv";
 
     // ambient.* (SH ambient light, docs/SSDO.md): used by every method but none and lpv.
-    bool ambientEnabled = true;      // ambient.enabled
+    bool ambientEnabled = false;     // ambient.enabled: off unless a config turns it on (a glTF scene names no environment)
     // ambient.environment: lat-long EXR; a relative path is relative to the repository root
     // (LPV_DATA_DIR overrides it), an absolute path is used as given.
     std::string ambientEnvironment = "scenes/environments/sky.exr";
@@ -90,6 +90,7 @@ struct Config {
     bool lpvGbufferOcclusion = false;    // lpv.gbuffer_occlusion camera G-buffer surfels join the geometry volume (view-dependent)
     uint32_t lpvGbufferStride = 4;       // lpv.gbuffer_stride  [1, 16] one surfel per stride x stride pixels
     bool lpvMultipleBounces = false;     // lpv.multiple_bounces blocked light is re-emitted with the blocker's albedo
+    std::string lpvPropagation = "classic";  // lpv.propagation: classic, directional (docs/LPV_CALIBRATION.md)
     float lpvInjectionOffset = 0.5f;     // lpv.injection_offset [0, 2] VPLs move this many cells along their normal
     float lpvSampleOffset = 0.5f;        // lpv.sample_offset   [0, 2] lookup this many cells along the surface normal
     float lpvBlend = 0.25f;              // lpv.blend           [0, 0.5] cascade blend band, in inner-cascade extents

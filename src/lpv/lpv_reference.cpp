@@ -155,13 +155,15 @@ void setReflectanceFromAlbedo(GeometryGrid& geometry, const std::vector<glm::vec
 
 // Gather: every receiving cell, also the ring of cells just outside the grid (whose gathered flux
 // is the flux that leaves), sums over its 6 neighbours and their 5 faces
-//   Phi_f = omega_f * I_src(w_f) * (1 - occlusion_f),   re-emitted as Phi_f / pi * clampedCos(n_f).
+//   Phi_f = omega_f * I_src(w_f) * (1 - occlusion_f),   re-emitted as Phi_f * lpvReemitLobe(kernel, f)
+// (classic: Phi_f / pi * clampedCos(n_f); directional: Phi_f * Y(w_f), lpv_constants.h).
 // I_src(w_f) is not clamped at zero. The 2-band intensity of a VPL is negative behind it (-1/4 of
 // Phi / pi at w = -n), and clamping would turn that into extra light: band 0 would gain energy and
 // the kernel would stop being linear. Unclamped, each neighbour's flux splits exactly among its 6
 // receivers (the band-1 terms cancel over the 30 faces), which gives the uniform-field band-0 gain
-// of exactly 1 and band-1 gain 0.36864318, and makes injected = remaining + left + absorbed.
-StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool bounces) {
+// of exactly 1 (band-1 gain 0.36864318 classic, 1 directional), and makes
+// injected = remaining + left + absorbed.
+StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool bounces, int kernel) {
     const GridPlacement& placement = input.placement;
     assert(geometry == nullptr || geometry->placement.size == placement.size);
     StepResult result{ShGrid(placement)};
@@ -193,7 +195,7 @@ StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool
                         float solidAngle = gpu::lpvFaceSolidAngle(f);
                         float occlusion =
                             geometry ? occlusionAt(*geometry, sharedFaceCentre, evalDirection) : 0.0f;
-                        glm::vec4 reemitLobe = gpu::shClampedCosine2(gpu::LPV_FACE_NORMALS[face]) / gpu::SH_PI;
+                        glm::vec4 reemitLobe = gpu::lpvReemitLobe(kernel, face);
                         for (int c = 0; c < 3; ++c) {
                             float incoming = solidAngle * gpu::shEvaluate2(input.at(c, source), evalDirection);
                             float transmitted = incoming * (1.0f - occlusion);
@@ -228,12 +230,13 @@ void accumulate(ShGrid& sum, const ShGrid& add) {
     }
 }
 
-ShGrid propagate(const ShGrid& injected, const GeometryGrid* geometry, int steps, int occlusionFromStep, bool bounces) {
+ShGrid propagate(const ShGrid& injected, const GeometryGrid* geometry, int steps, int occlusionFromStep, bool bounces,
+                 int kernel) {
     ShGrid accumulated = injected;  // step 0
     ShGrid current = injected;
     for (int step = 1; step <= steps; ++step) {
         const GeometryGrid* stepGeometry = step >= occlusionFromStep ? geometry : nullptr;
-        StepResult result = propagateStep(current, stepGeometry, bounces);
+        StepResult result = propagateStep(current, stepGeometry, bounces, kernel);
         accumulate(accumulated, result.output);
         current = std::move(result.output);
     }

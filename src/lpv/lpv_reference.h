@@ -26,6 +26,10 @@
 
 namespace lpv {
 
+// The propagation kernel the renderer uses by default (lpv.propagation = classic; the directional
+// kernel is opt-in until its lookup stops cancelling incoming light, docs/LPV_CALIBRATION.md).
+inline constexpr int kDefaultPropagation = 0;  // gpu::LPV_PROPAGATION_CLASSIC
+
 // Where a light grid sits in the world. Its geometry grid uses the same placement.
 struct GridPlacement {
     glm::vec3 origin{0.0f};  // world position of the light grid's min corner
@@ -134,7 +138,9 @@ struct StepResult {
 // bounces: the blocked flux times the face's reflectance goes back into the source cell as a
 // clamped-cosine lobe facing against the propagation direction (the blocker faces the light); only
 // (occlusion - reflectance) of it is absorbed.
-StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool bounces = false);
+// kernel: gpu::LPV_PROPAGATION_CLASSIC or gpu::LPV_PROPAGATION_DIRECTIONAL (lpv_constants.h).
+StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool bounces = false,
+                         int kernel = kDefaultPropagation);
 
 // sum += add, cell by cell.
 void accumulate(ShGrid& sum, const ShGrid& add);
@@ -143,7 +149,7 @@ void accumulate(ShGrid& sum, const ShGrid& add);
 // (1-based) uses the geometry only when k >= occlusionFromStep (2 skips the first step, where the
 // injected light still sits on its own surface).
 ShGrid propagate(const ShGrid& injected, const GeometryGrid* geometry, int steps, int occlusionFromStep = 2,
-                 bool bounces = false);
+                 bool bounces = false, int kernel = kDefaultPropagation);
 
 // ---- measurement and lookup
 

@@ -61,7 +61,8 @@ LpvPropagatePass::Bindings LpvPropagatePass::bind(VulkanContext& ctx, const LpvV
 }
 
 void LpvPropagatePass::record(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings, int steps,
-                              int occlusionFromStep, GpuTimer* timer, bool timeEachStep, bool bounces) const {
+                              int occlusionFromStep, GpuTimer* timer, bool timeEachStep, bool bounces,
+                              int propagation) const {
     assert(steps >= 0);
     const uint32_t n = uint32_t(volume.size);
     // Each step reads what the previous one (or the injection) wrote, and overwrites what the
@@ -82,6 +83,7 @@ void LpvPropagatePass::record(VkCommandBuffer cmd, const LpvVolume& volume, cons
         params.gridSize = volume.size;
         params.applyOcclusion = step >= occlusionFromStep ? 1u : 0u;
         params.applyBounces = bounces ? 1u : 0u;
+        params.propagation = uint32_t(propagation);
         vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
         vkCmdDispatch(cmd, (n + kGroupX - 1) / kGroupX, (n + kGroupY - 1) / kGroupY, (n + kGroupZ - 1) / kGroupZ);
         if (timer && timeEachStep) timer->end(cmd);

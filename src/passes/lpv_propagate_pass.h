@@ -9,6 +9,7 @@
 #include <array>
 
 #include "core/vk_resources.h"
+#include "lpv/lpv_reference.h"
 #include "lpv/lpv_volume.h"
 
 namespace lpv {
@@ -32,10 +33,11 @@ struct LpvPropagatePass {
     Bindings bind(VulkanContext& ctx, const LpvVolume& volume) const;
     // Records `steps` steps. Timer scope "lpv_propagate": one around all steps, or one per step
     // when timeEachStep (the timer's median is then the per-step time). bounces: re-emit blocked
-    // light with the volume's reflectance (on the steps that apply occlusion).
+    // light with the volume's reflectance (on the steps that apply occlusion). propagation: the
+    // kernel (gpu::LPV_PROPAGATION_*).
     void record(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings, int steps,
                 int occlusionFromStep = 2, GpuTimer* timer = nullptr, bool timeEachStep = false,
-                bool bounces = false) const;
+                bool bounces = false, int propagation = kDefaultPropagation) const;
     void destroy(VulkanContext& ctx);
 };
 

@@ -6,9 +6,18 @@
 
 #include "core/gpu_timer.h"
 #include "core/vk_context.h"
+#include "lpv_constants.h"
 #include "renderer/light_setup.h"
 
 namespace lpv {
+
+namespace {
+
+int propagationKernel(const Config& config) {
+    return config.lpvPropagation == "directional" ? gpu::LPV_PROPAGATION_DIRECTIONAL : gpu::LPV_PROPAGATION_CLASSIC;
+}
+
+}  // namespace
 
 uint32_t LpvGi::viewCount(const Scene& scene) { return countRsmLayers(scene); }
 
@@ -123,7 +132,7 @@ void LpvGi::recordVolumes(VkCommandBuffer cmd, const FrameData& frame) {
     for (size_t i = 0; i < volumes_.size(); ++i) {
         timer.begin(cmd, "lpv_propagate_c" + std::to_string(i));
         propagatePass_.record(cmd, volumes_[i], propagateBindings_[i], info_.plan.cascades[i].iterations, occlusionFromStep,
-                              nullptr, false, config_.lpvMultipleBounces);
+                              nullptr, false, config_.lpvMultipleBounces, propagationKernel(config_));
         timer.end(cmd);
     }
 }

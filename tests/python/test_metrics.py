@@ -108,3 +108,17 @@ def test_filmic_curve_and_auto_exposure():
     assert tonemap.log_average_luminance(grey) == pytest.approx(0.5 + tonemap.LOG_AVERAGE_DELTA, rel=1e-12)
     assert tonemap.auto_exposure_scale(grey) == pytest.approx(0.18 / (0.5 + 1e-4), rel=1e-12)
     assert math.isclose(float(tonemap.luminance(np.array([1.0, 1.0, 1.0]))), 1.0)
+
+
+def test_nrmse_and_energy_ratio_by_hand():
+    reference = np.full((4, 4, 3), 2.0)
+    test = reference.copy()
+    test[0, 0, :] = 6.0  # one pixel 4 too bright: RMSE sqrt(16 / 16) = 1, mean 2.25
+    assert metrics.nrmse(test, reference) == pytest.approx(0.5)
+    assert metrics.energy_ratio(test, reference) == pytest.approx(2.25 / 2.0)
+    assert metrics.energy_ratio(0.5 * reference, reference) == pytest.approx(0.5)
+    # An all-black reference has no scale: no number rather than a division by zero.
+    assert metrics.nrmse(test, np.zeros_like(reference)) is None
+    assert metrics.energy_ratio(test, np.zeros_like(reference)) is None
+    with pytest.raises(MetricError):
+        metrics.nrmse(test[:2], reference)
