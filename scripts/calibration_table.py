@@ -29,7 +29,13 @@ def setting(row):
 
 
 def main(path):
-    rows = [r for r in csv.DictReader(open(path)) if r.get("status", "ok") == "ok"]
+    try:
+        with open(path, newline="") as handle:
+            rows = [r for r in csv.DictReader(handle) if r.get("status", "ok") == "ok"]
+    except OSError as error:
+        sys.exit(f"error: {path}: {error.strerror}")
+    if not rows or "scene" not in rows[0] or "method" not in rows[0]:
+        sys.exit(f"error: {path}: not a sweep results.csv (no rows with scene and method)")
     floors = {r["scene"]: r for r in rows if r["method"] == "none"}
     print("| scene | setting | indirect energy | indirect NRMSE | full NRMSE (none) | full HDR-FLIP (none) | beats none by NRMSE / FLIP |")
     print("| --- | --- | --- | --- | --- | --- | --- |")

@@ -4,7 +4,7 @@
 // screen bounds, adding this light's contribution to two HDR buffers:
 //   diffuse  += E / pi               (times albedo in compose = Lambertian radiance)
 //   specular += E * (n + 8)/(8 pi) * (N.H)^n   (normalised Blinn-Phong, times specular colour in compose)
-// E is the radiometric irradiance of TECHNIQUES/CONVENTIONS: I cos / d^2 for spot and point
+// E is the radiometric irradiance of docs/CONVENTIONS.md: I cos / d^2 for spot and point
 // lights (cd read as W/sr), lux * cos for directional lights (read as W/m^2), times the shadow term.
 #include "gpu_types.h"
 #include "include/light_falloff.glsl"

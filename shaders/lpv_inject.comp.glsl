@@ -2,7 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_shader_atomic_int64 : require
 #extension GL_EXT_shader_explicit_arithmetic_types_int64 : require
-// LPV injection (TECHNIQUES section 4), exactly as the CPU reference (src/lpv/lpv_reference.cpp)
+// LPV injection (Kaplanyan and Dachsbacher 2010; docs/LPV.md), exactly as the CPU reference (src/lpv/lpv_reference.cpp)
 // does it, in four dispatches chosen by params.mode:
 //   LPV_INJECT_VPLS:      one invocation per VPL. The VPL moves normalOffsetCells cells along its
 //                         normal; its intensity lobe flux / pi * clampedCosine(normal) is added to

@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// One LPV propagation step (gather form, TECHNIQUES section 4), the CPU reference's propagateStep
+// One LPV propagation step (gather form, Kaplanyan and Dachsbacher 2010; docs/LPV.md), the CPU reference's propagateStep
 // (src/lpv/lpv_reference.cpp) per receiving cell: from each of the 6 axial neighbours, through
 // each of the 5 faces of the receiving cell that do not touch it,
 //   Phi_f = omega_f * I_src(w_f) * (1 - occlusion_f),  re-emitted with the kernel's lobe
@@ -43,9 +43,8 @@ bool insideGrid(ivec3 cell) {
 // band 0, to the axis' band-1 component and to the side's (lpvReemitCoefficients). Occlusion stays
 // per face (the blocking SH may have a band 1), so the 5 terms do not collapse into one per
 // neighbour.
-// The bounce lobe is always clampedCos(n) / pi (the blocker reflects diffusely).
-const float BOUNCE_BAND0 = SH_ROTATE_L0 * SH_COSINE_Z0 * SH_Y00 / SH_PI;
-const float BOUNCE_BAND1 = SH_ROTATE_L1 * SH_COSINE_Z1 * SH_Y1 / SH_PI;
+// The bounce lobe is always clampedCos(n) / pi (the blocker reflects diffusely): the classic
+// kernel's far-face coefficients.
 
 // Band-1 coefficients as an xyz vector (sh.h stores them in the order y, z, x).
 vec3 band1(vec4 sh) { return vec3(sh.w, sh.y, sh.z); }
@@ -116,6 +115,7 @@ void main() {
     }
 
     vec4 reemit = lpvReemitCoefficients(int(params.propagation));
+    vec4 bounceLobe = lpvReemitCoefficients(LPV_PROPAGATION_CLASSIC);
     float out0[3] = float[3](0.0, 0.0, 0.0);
     vec3 out1[3] = vec3[3](vec3(0.0), vec3(0.0), vec3(0.0));
     vec4 own[3];
@@ -144,8 +144,8 @@ void main() {
             faceReflectance *= 0.25;
             for (int c = 0; c < 3; ++c) {
                 float reflected = faceReflectance[c] * fluxTowards(axis, -sign, own[c]);
-                out0[c] += BOUNCE_BAND0 * reflected;
-                out1[c][axis] += BOUNCE_BAND1 * sign * reflected;
+                out0[c] += bounceLobe.x * reflected;
+                out1[c][axis] += bounceLobe.y * sign * reflected;
             }
         }
         if (!insideGrid(neighbour)) continue;  // cells outside the grid are empty

@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// LPV resolve (TECHNIQUES section 4): per pixel, the irradiance of the cascaded LPV at the
+// LPV resolve (Kaplanyan and Dachsbacher 2010; docs/LPV.md): per pixel, the irradiance of the cascaded LPV at the
 // surface point (include/lpv_lookup.glsl: trilinear, moved along the normal, blended across
 // cascades),
 //   E(n) = (1 / s^2) integral I(w) max(0, -n.w),
@@ -8,7 +8,7 @@
 // light buffer, which the compose pass multiplies by the albedo (Lambertian radiance
 // albedo / pi * E). With lpvParams.bentCone the irradiance is looked up through the SSDO bent cone
 // instead of the normal's hemisphere (shConeIrradianceFromIntensity2 with a unit cell, the
-// radiance being already divided by s^2; TECHNIQUES section 5); the lookup point still moves
+// radiance being already divided by s^2; docs/SSDO.md); the lookup point still moves
 // along the normal.
 #include "gpu_types.h"
 #include "lpv_types.h"

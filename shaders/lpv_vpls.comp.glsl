@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Turns the frame's surfaces into the LPV's injection records (TECHNIQUES sections 3 and 4):
+// Turns the frame's surfaces into the LPV's injection records (Dachsbacher and Stamminger 2005; Kaplanyan and Dachsbacher 2010):
 //   LPV_EXTRACT_RSM:     one invocation per texel of one RSM layer: a VPL (position, normal,
 //                        reflected flux) and an RSM surfel (position, area, albedo). Empty texels
 //                        give a zero-flux VPL and a zero-area surfel, which injection skips.

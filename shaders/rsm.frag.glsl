@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #define FRAGMENT_SHADER
-// Reflective shadow map (TECHNIQUES section 3): per texel of a spot or directional light's view,
+// Reflective shadow map (Dachsbacher and Stamminger 2005; docs/LPV.md): per texel of a spot or directional light's view,
 // the lit surface's world position (w: the world area the texel covers, 0 = empty texel), normal,
 // reflected flux and diffuse albedo. The flux is what the texel reflects, without a second N.L
 // (the projected footprint already holds it):

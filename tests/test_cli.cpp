@@ -208,6 +208,8 @@ TEST_F(Cli, OutOfRangeLpvKeysAreRejected) {
         EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", bad})), {key})) << bad;
     }
     EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "lpv.mode=fast"})), {"lpv.mode"}));
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "lpv.propagation=sideways"})),
+                                      {"lpv.propagation", "classic, directional"}));
     EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=magic"})), {"gi.method"}));
     EXPECT_TRUE(failsWithOneErrorLine(
         runLpv(renderArgs(cornellBox(), dir_, {"--set", "lpv.mode=manual", "--set", "lpv.cascades=2", "--set",

@@ -152,7 +152,7 @@ namespace {
 // upper one a receiver d cells above it, no occlusion. Returns the LPV's mean irradiance over the
 // receiver (looked up half a cell below it, facing down) over the exact VPL-to-point transport
 // sum Phi / pi cos cos / r^2 of the same VPLs at the same points.
-double parallelSquaresRatio(float side, float distance, int steps, int kernel, double* exact = nullptr) {
+double parallelSquaresRatio(float side, float distance, int steps, int kernel) {
     const int size = 24;
     lpv::GridPlacement p = placement(size);
     lpv::ShGrid injected(p);
@@ -177,7 +177,6 @@ double parallelSquaresRatio(float side, float distance, int steps, int kernel, d
                 exactSum += vpl.flux.x / kPi * cosine * cosine / d2;
             }
         }
-    if (exact) *exact = exactSum;
     return lpvSum / exactSum;
 }
 

@@ -290,7 +290,9 @@ TEST_F(LpvGpu, UniformFieldGainsMatchOracle) {
   for (int kernel : {gpu::LPV_PROPAGATION_CLASSIC, gpu::LPV_PROPAGATION_DIRECTIONAL}) {
     SCOPED_TRACE("kernel " + std::to_string(kernel));
     const double band1Gain = kernel == gpu::LPV_PROPAGATION_CLASSIC ? band1GainOracle() : 1.0;
-    if (kernel == gpu::LPV_PROPAGATION_CLASSIC) EXPECT_NEAR(band1Gain, 0.36864318, 1e-8);
+    if (kernel == gpu::LPV_PROPAGATION_CLASSIC) {
+        EXPECT_NEAR(band1Gain, 0.36864318, 1e-8);
+    }
     const int size = 20;
     lpv::GridPlacement p = placement(size);
     const glm::vec4 field(1.0f, 0.5f, -0.25f, 0.75f);

@@ -18,7 +18,7 @@ namespace {
 using lpv::test::integrateSphere;
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kBand1Gain = 0.36864318;  // TECHNIQUES 4, derived again in UniformField tests
+constexpr double kBand1Gain = 0.36864318;  // Kaplanyan's kernel, derived in the UniformField tests
 
 
 // Solid angle of a unit square centred at `centre` with unit normal `normal` (an axis), seen from

@@ -1,5 +1,5 @@
 // Spherical harmonics (shaders/shared/sh.h) and environment projection (src/lpv/sh_environment.h),
-// checked against numerical integration and the closed forms of TECHNIQUES section 2.
+// checked against numerical integration and the closed forms of Ramamoorthi and Hanrahan 2001.
 #include <gtest/gtest.h>
 
 #include <cmath>

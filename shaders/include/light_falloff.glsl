@@ -1,4 +1,4 @@
-// Distance and cone falloff of punctual lights (TECHNIQUES section 1), shared by the light
+// Distance and cone falloff of punctual lights (KHR_lights_punctual; docs/CONVENTIONS.md), shared by the light
 // pre-pass (direct light) and the RSM (the light the VPLs reflect), so both see the same light.
 #ifndef LIGHT_FALLOFF_GLSL
 #define LIGHT_FALLOFF_GLSL

@@ -1,4 +1,4 @@
-// Radiance of the cascaded LPV at a surface point (TECHNIQUES section 4), shared by the LPV
+// Radiance of the cascaded LPV at a surface point (Kaplanyan and Dachsbacher 2010; docs/LPV.md), shared by the LPV
 // resolve and the SSDO gather. The including shader declares, before including this file,
 //   LpvResolveParams lpvParams;                        (the cascades and the blend settings)
 //   buffer { vec4 sh[]; } lpvAccumulated[LPV_MAX_CASCADES];   ([cell][channel] accumulated SH)

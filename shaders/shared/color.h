@@ -30,7 +30,7 @@ namespace gpu {
 #endif
 
 // Added to luminance before taking its logarithm, so that black pixels do not send the
-// log-average to zero (TECHNIQUES: Y_avg = exp(mean(log(delta + Y)))).
+// log-average to zero (Reinhard et al. 2002: Y_avg = exp(mean(log(delta + Y)))).
 const float LOG_AVERAGE_DELTA = 1e-4f;
 
 // Reinhard's photographic middle grey, the base of his automatic key estimate.

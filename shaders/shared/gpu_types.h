@@ -75,7 +75,7 @@ struct ViewUniforms {
     vec4 viewport;        // width, height, 1/width, 1/height
 };
 
-// One punctual light in world space, radiometric units (TECHNIQUES section 1).
+// One punctual light in world space, radiometric units (docs/CONVENTIONS.md).
 struct LightParams {
     mat4 shadowClipFromWorld;  // spot/directional: shadow map projection; point: unused
     vec4 positionRange;        // xyz position, w range (0 = unbounded)

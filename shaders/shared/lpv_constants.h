@@ -103,10 +103,10 @@ LPV_INLINE float lpvFaceSolidAngle(int face) {
 const int LPV_PROPAGATION_CLASSIC = 0;
 const int LPV_PROPAGATION_DIRECTIONAL = 1;
 
-// Re-emission coefficients in the form both kernels share: a face flux Phi adds
-//   band 0:                 REEMIT_BAND0 * Phi
-//   band 1, along the axis: (far face) REEMIT_FAR_AXIAL * Phi, (side face) REEMIT_SIDE_AXIAL * Phi
-//   band 1, along the side: (side face) REEMIT_SIDE_LATERAL * Phi.
+// Re-emission coefficients in the form both kernels share, returned as a vec4 r: a face flux Phi adds
+//   band 0:                 r.x * Phi
+//   band 1, along the axis: r.y * Phi (far face), r.z * Phi (side face)
+//   band 1, along the side: r.w * Phi (side face).
 // Classic: the coefficients of clampedCos(n) / pi (sh.h's rotation of the zonal cosine).
 // Directional: Y(w_f), with w_f = A e_axis + L e_side for a side face.
 LPV_INLINE vec4 lpvReemitCoefficients(int kernel) {

@@ -31,7 +31,7 @@ struct SH9Color {
 
 const float SH_PI = 3.14159265358979f;
 
-// Basis normalisation constants (full precision; TECHNIQUES rounds them to 6 digits).
+// Basis normalisation constants (full precision; papers usually round them to 6 digits).
 const float SH_Y00 = 0.282094791774f;    // 1 / (2 sqrt(pi))
 const float SH_Y1 = 0.488602511903f;     // sqrt(3 / (4 pi))
 const float SH_Y2_CROSS = 1.09254843059f; // sqrt(15 / (4 pi)), for xy, yz, xz
@@ -162,7 +162,7 @@ LPV_INLINE float shIrradiance2(vec4 radiance, vec3 n) {
     return dot(radiance, shClampedCosine2(n));
 }
 
-// LPV irradiance from radiant intensity I(w), w the direction the light travels (TECHNIQUES 4):
+// LPV irradiance from radiant intensity I(w), w the direction the light travels (Kaplanyan and Dachsbacher 2010; docs/LPV.md):
 // E(n) = (1 / s^2) integral I(w) max(0, -n.w). Light reaching a surface with normal n travels
 // towards -n, hence the clamped cosine faces -n.
 LPV_INLINE float shIrradianceFromIntensity2(vec4 intensity, vec3 n, float cellSize) {
@@ -214,7 +214,7 @@ LPV_INLINE vec3 shIrradiance3ClosedForm(SH9Color L, vec3 n) {
            2.0f * SH_RH_C2 * (x * L.c[3] + y * L.c[1] + z * L.c[2]);
 }
 
-// ---- irradiance through a cone (bent cones; TECHNIQUES section 5)
+// ---- irradiance through a cone (bent cones; Klehm et al. 2011; docs/SSDO.md)
 // E = integral over the cone cos(angle to axis) >= cosAperture of L(w) (axis . w): the plain
 // irradiance at cosAperture <= 0, less as the cone narrows. Looking the light up through the bent
 // cone (axis = bent normal, cosAperture = 1 - visibility) replaces the plain normal's lookup.

@@ -1,4 +1,4 @@
-// Where the LPV cascades sit and how many propagation steps each gets (TECHNIQUES section 4,
+// Where the LPV cascades sit and how many propagation steps each gets (Kaplanyan and Dachsbacher 2010,
 // docs/LPV.md). Pure CPU: the renderer plans once per frame from the config, the scene bounds and
 // the camera; tests check nesting, snapping and the auto rule without a GPU.
 //

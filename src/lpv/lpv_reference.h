@@ -1,4 +1,5 @@
-// CPU reference of light propagation volumes (TECHNIQUES sections 2 and 4): the ground truth the
+// CPU reference of light propagation volumes (Kaplanyan and Dachsbacher 2010, "Cascaded light propagation volumes
+// for real-time indirect illumination"; docs/LPV.md and docs/LPV_CALIBRATION.md): the ground truth the
 // GPU shaders are tested against. Plain loops, float32 storage like the GPU, double only for the
 // energy bookkeeping. It uses the SH code and the propagation table the shaders use
 // (shaders/shared/sh.h, shaders/shared/lpv_constants.h).
@@ -24,11 +25,13 @@
 
 #include <glm/glm.hpp>
 
+#include "lpv_constants.h"
+
 namespace lpv {
 
 // The propagation kernel the renderer uses by default (lpv.propagation = classic; the directional
 // kernel is opt-in until its lookup stops cancelling incoming light, docs/LPV_CALIBRATION.md).
-inline constexpr int kDefaultPropagation = 0;  // gpu::LPV_PROPAGATION_CLASSIC
+inline constexpr int kDefaultPropagation = gpu::LPV_PROPAGATION_CLASSIC;
 
 // Where a light grid sits in the world. Its geometry grid uses the same placement.
 struct GridPlacement {
@@ -91,7 +94,7 @@ struct Surfel {
 // ---- injection
 
 // The light cell a VPL is injected into: its position moved normalOffsetCells cells along its
-// normal (0.5 by default, TECHNIQUES 4). May lie outside the grid.
+// normal (0.5 by default, as Kaplanyan 2009 suggests). May lie outside the grid.
 glm::ivec3 vplInjectionCell(const GridPlacement& placement, const Vpl& vpl, float normalOffsetCells = 0.5f);
 
 // Adds the VPL's intensity lobe flux / pi * clampedCosine(normal) to its injection cell.

@@ -1,4 +1,4 @@
-// GPU storage of one light propagation volume cascade of N^3 cells (TECHNIQUES section 4), laid
+// GPU storage of one light propagation volume cascade of N^3 cells (Kaplanyan and Dachsbacher 2010; docs/LPV.md), laid
 // out like the CPU reference (src/lpv/lpv_reference.h), in storage buffers of float32 vec4s:
 // - SH grids (propagation ping-pong pair, accumulation): [cell][channel] -> vec4 of 2-band SH of
 //   radiant intensity in sh.h order; cell = the reference's linear index x + N (y + N z).

@@ -1,5 +1,5 @@
 // 9-coefficient SH of a lat-long (equirectangular) environment map, and its irradiance
-// (Ramamoorthi and Hanrahan 2001; TECHNIQUES section 2).
+// (Ramamoorthi and Hanrahan 2001, "An efficient representation for irradiance environment maps").
 //
 // Mapping (world frame, +Y up): texel (x, y) of a W x H map, row 0 at the top, has its centre at
 // u = (x + 0.5) / W, v = (y + 0.5) / H, polar angle theta = pi v from +Y and azimuth phi = 2 pi u
@@ -34,7 +34,7 @@ glm::vec3 directionFromLatLong(glm::vec2 uv);
 glm::vec2 latLongFromDirection(glm::vec3 direction);
 
 // Solid angle of one texel of row y: the exact area of the row's band on the unit sphere split
-// over W texels, (2 pi / W) (cos theta_top - cos theta_bottom). This is TECHNIQUES' midpoint form
+// over W texels, (2 pi / W) (cos theta_top - cos theta_bottom). This is the midpoint form
 // (2 pi / W)(pi / H) sin(theta) up to O(1 / H^2), and makes the texels sum to exactly 4 pi.
 double latLongTexelSolidAngle(uint32_t y, uint32_t width, uint32_t height);
 

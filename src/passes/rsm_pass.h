@@ -1,4 +1,4 @@
-// Reflective shadow maps (shaders/rsm.frag.glsl, TECHNIQUES section 3): every spot and
+// Reflective shadow maps (shaders/rsm.frag.glsl, Dachsbacher and Stamminger 2005, "Reflective shadow maps"): every spot and
 // directional light's view into one layer of four colour arrays (position + surfel area, normal,
 // reflected flux, albedo) with its own depth. Inputs: scene, FrameData::rsmViews, the lights
 // buffer and the per-layer RsmLayerParams. Outputs: RsmTargets in SHADER_READ_ONLY_OPTIMAL.

@@ -88,7 +88,7 @@ RsmSetup buildRsmSetup(const Scene& scene, uint32_t resolution, uint32_t firstVi
         } else {
             // The RSM eye is snapped to a light-aligned grid whose step is about one RSM texel's
             // footprint in the scene: moving the light within a grid cell leaves the VPL set
-            // unchanged (TECHNIQUES 3). The direct light keeps the exact position; rsm.frag
+            // unchanged (docs/LPV.md, "RSM stability"). The direct light keeps the exact position; rsm.frag
             // computes the VPLs' flux from the snapped one.
             SpotView exact = spotView(light, scene.bounds, light.position);
             float tanHalf = std::tan(0.5f * exact.fov);

@@ -1,4 +1,4 @@
-// The light propagation volume GI (TECHNIQUES sections 3 and 4, docs/LPV.md): owns the RSMs, the
+// The light propagation volume GI (Dachsbacher and Stamminger 2005; Kaplanyan and Dachsbacher 2010; docs/LPV.md): owns the RSMs, the
 // VPL and surfel buffers, one LpvVolume per cascade and the passes that fill and read them. The
 // renderer calls the three record functions at their places in the frame:
 //   recordRsm (after the shadow maps): rsm

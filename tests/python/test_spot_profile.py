@@ -1,4 +1,4 @@
-"""The Mitsuba spot built from a glTF spot must emit the glTF falloff t^2 (TECHNIQUES: units, spot cone)."""
+"""The Mitsuba spot built from a glTF spot must emit the glTF falloff t^2 (KHR_lights_punctual spot cone; docs/CONVENTIONS.md)."""
 
 import math
 
