@@ -4,12 +4,16 @@
 Usage: scripts/lpvlab.sh sweep configs/sweeps/calibration.json --jobs 2 --out out/sweeps/calibration
        .venv/bin/python scripts/calibration_table.py out/sweeps/calibration/results.csv
 
-Per scene and setting: indirect energy ratio (mean against the reference's full minus direct),
-indirect NRMSE, full-image NRMSE and HDR-FLIP, and whether the full image is closer to the
-reference than gi.method=none by each of the two.
+Per scene and setting: indirect energy ratio and NRMSE against the reference's full minus direct
+and against its first bounce alone (one_bounce minus direct), the indirect light as a fraction of
+the direct light (with the reference's in the scene's `none` row: the measure that stays defined
+on a lit plane alone), full-image NRMSE and HDR-FLIP, and whether the full image is closer to the
+reference than gi.method=none by each of the two (to three decimals; "tie" when equal).
 """
 import csv
 import sys
+
+from lpvlab.accuracy import closer_than  # scripts/ is on the path when run as scripts/calibration_table.py
 
 
 def number(row, key):
@@ -24,8 +28,16 @@ def fmt(value):
 
 
 def setting(row):
-    parts = [f"{key[4:]}={row[key]}" for key in sorted(row) if key.startswith("set:") and row[key] not in ("", None)]
-    return row["method"] + (" " + " ".join(parts) if parts else "")
+    """A short label: "lpv directional + self-exclusion + bounces"; other keys as key=value."""
+    values = {key[4:]: row[key] for key in sorted(row) if key.startswith("set:") and row[key] not in ("", None)}
+    parts = []
+    if "lpv.propagation" in values:
+        parts.append(values.pop("lpv.propagation"))
+    for key, name in (("lpv.self_exclusion", "self-exclusion"), ("lpv.multiple_bounces", "bounces")):
+        if key in values and values.pop(key) == "true":
+            parts.append("+ " + name)
+    parts += [f"{key.split('.', 1)[-1]}={value}" for key, value in values.items()]
+    return " ".join([row["method"]] + parts)
 
 
 def main(path):
@@ -37,20 +49,20 @@ def main(path):
     if not rows or "scene" not in rows[0] or "method" not in rows[0]:
         sys.exit(f"error: {path}: not a sweep results.csv (no rows with scene and method)")
     floors = {r["scene"]: r for r in rows if r["method"] == "none"}
-    print("| scene | setting | indirect energy | indirect NRMSE | full NRMSE (none) | full HDR-FLIP (none) | beats none by NRMSE / FLIP |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
+    print("| scene | setting | indirect energy (1st bounce) | indirect NRMSE (1st bounce) | indirect / direct "
+          "| full NRMSE | full HDR-FLIP | beats none by NRMSE / FLIP |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
         if r["method"] == "none":
+            print(f"| {r['scene']} | none (reference indirect / direct {fmt(number(r, 'reference_indirect_of_direct'))}) "
+                  f"| | | | {fmt(number(r, 'full_nrmse'))} | {fmt(number(r, 'full_hdr_flip'))} | |")
             continue
         floor = floors.get(r["scene"], {})
-        full_nrmse, full_flip = number(r, "full_nrmse"), number(r, "full_hdr_flip")
-        none_nrmse, none_flip = number(floor, "full_nrmse"), number(floor, "full_hdr_flip")
-        beats = [
-            "-" if a is None or b is None else ("yes" if a < b else "no")
-            for a, b in ((full_nrmse, none_nrmse), (full_flip, none_flip))
-        ]
-        print(f"| {r['scene']} | {setting(r)} | {fmt(number(r, 'indirect_energy_ratio'))} | {fmt(number(r, 'indirect_nrmse'))} "
-              f"| {fmt(full_nrmse)} ({fmt(none_nrmse)}) | {fmt(full_flip)} ({fmt(none_flip)}) | {beats[0]} / {beats[1]} |")
+        beats = [closer_than(number(r, key), number(floor, key)) for key in ("full_nrmse", "full_hdr_flip")]
+        print(f"| {r['scene']} | {setting(r)} | {fmt(number(r, 'indirect_energy_ratio'))} "
+              f"({fmt(number(r, 'one_bounce_energy_ratio'))}) | {fmt(number(r, 'indirect_nrmse'))} "
+              f"({fmt(number(r, 'one_bounce_nrmse'))}) | {fmt(number(r, 'indirect_of_direct'))} "
+              f"| {fmt(number(r, 'full_nrmse'))} | {fmt(number(r, 'full_hdr_flip'))} | {beats[0]} / {beats[1]} |")
 
 
 if __name__ == "__main__":

@@ -10,6 +10,12 @@
                                 every nested LPV cascade
   far_light.gltf/.bin           a closed 24 m hall lit down its far half only: the indirect light
                                 near the camera has to travel 5 to 20 m through the volume
+  open_plane.gltf/.bin          a sunlit 40 m grey ground plane alone: its true indirect light is
+                                zero, so any indirect light is LPV self-illumination
+  plane_wall.gltf/.bin          the same ground plane with one sunlit red wall: red bleeding on the
+                                ground has to stay near the wall and fade within a few metres
+  street_canyon.gltf/.bin       a 36 m street between two rows of 10 to 15 m high buildings, one
+                                facade and a strip of the street sunlit, seen at eye height
 
 Each scene is small, has one camera (aspect 4:3, the size the references are rendered at) and
 KHR_lights_punctual lights. Python 3 standard library only; the output is deterministic
@@ -162,8 +168,71 @@ def far_light(out_dir):
     b.write(os.path.join(out_dir, "far_light.gltf"), "far_light.bin")
 
 
+def _ground(builder, material, x0=-20.0, x1=20.0, z0=-20.0, z1=20.0):
+    """Ground quad at y = 0 over [x0, x1] x [z0, z1], facing up (default 40 x 40 m about the origin)."""
+    quad = ((x0, 0.0, z0), (x1, 0.0, z0), (x1, 0.0, z1), (x0, 0.0, z1))
+    return builder.add_node({"name": "ground", "mesh": quad_mesh(builder, "ground", [(quad, (0.0, 1.0, 0.0))],
+                                                                 material, +1)})
+
+
+def open_plane(out_dir):
+    """Tests LPV self-illumination: a lone sunlit plane has no true indirect light at all."""
+    # A 40 x 40 m plane of albedo 0.6; the camera 2.5 m up, pitched about 40 degrees down at the
+    # plane's centre, so the plane fills the whole view (its far edge is 23 m away, off screen).
+    b = GltfBuilder(GENERATOR)
+    grey = b.add_material("ground", (0.6, 0.6, 0.6, 1.0))
+    nodes = [_ground(b, grey)]
+    nodes.append(_sun(b, 50.0, 135.0, 3.0))
+    nodes.append(_camera(b, (0.0, 2.5, 3.0), (0.0, 0.0, 0.0), 50.0, 0.05, 60.0))
+    b.set_scene(nodes)
+    b.write(os.path.join(out_dir, "open_plane.gltf"), "open_plane.bin")
+
+
+def plane_wall(out_dir):
+    """Tests colour bleeding range: red bounce from one sunlit wall onto open ground, fading within metres."""
+    # The open_plane ground with a red wall 6 m long, 3 m high, 20 cm thick, its front face at
+    # z = 0 facing +Z. The sun is high in front of it (south-south-east), so the front face and
+    # the ground before it are lit and the wall's shadow falls behind it; the raised camera, off to
+    # one side, sees the front face and the ground in front of and beside the wall.
+    b = GltfBuilder(GENERATOR)
+    grey = b.add_material("ground", (0.6, 0.6, 0.6, 1.0))
+    red = b.add_material("red_wall", (0.8, 0.1, 0.08, 1.0))
+    nodes = [_ground(b, grey)]
+    red_cube = unit_cube_mesh(b, "red_cube", red)
+    nodes.append(box_node(b, "wall", red_cube, (-3.0, 0.0, -0.2), (3.0, 3.0, 0.0)))
+    nodes.append(_sun(b, 45.0, 20.0, 3.0))
+    nodes.append(_camera(b, (3.5, 3.2, 8.5), (0.0, 0.6, 0.5), 50.0, 0.05, 60.0))
+    b.set_scene(nodes)
+    b.write(os.path.join(out_dir, "plane_wall.gltf"), "plane_wall.bin")
+
+
+def street_canyon(out_dir):
+    """Tests multi-bounce light in a deep street canyon: one sunlit facade lights the shaded side and floor."""
+    # A street 8 m wide (x in [-4, 4]) and 36 m long (z in [-32, 4]) between two rows of three
+    # 12 m long, 8 m deep buildings: light grey ones on the west, 10 to 11 m high, beige ones on
+    # the east, 12.5 to 15 m high. The sun, 62 degrees up in the west-north-west (azimuth 250: -X
+    # and a little -Z, ahead of the camera on its left), lights the east row's street facade and a
+    # strip about 3 m wide along the east side of the street; the west row casts the rest of the
+    # street into shadow. The camera stands in the street at 1.7 m, looking north along it.
+    b = GltfBuilder(GENERATOR)
+    ground = b.add_material("ground", (0.5, 0.5, 0.48, 1.0))
+    grey = b.add_material("west_facade", (0.72, 0.72, 0.7, 1.0))
+    beige = b.add_material("east_facade", (0.78, 0.66, 0.5, 1.0))
+    nodes = [_ground(b, ground, -24.0, 24.0, -40.0, 12.0)]  # street and 8 m past each end
+    grey_cube, beige_cube = unit_cube_mesh(b, "grey_cube", grey), unit_cube_mesh(b, "beige_cube", beige)
+    for i, (west_height, east_height) in enumerate(((10.0, 14.0), (11.0, 12.5), (10.5, 15.0))):
+        z1 = 4.0 - 12.0 * i
+        nodes.append(box_node(b, "west_%d" % i, grey_cube, (-12.0, 0.0, z1 - 12.0), (-4.0, west_height, z1)))
+        nodes.append(box_node(b, "east_%d" % i, beige_cube, (4.0, 0.0, z1 - 12.0), (12.0, east_height, z1)))
+    nodes.append(_sun(b, 62.0, 250.0, 3.0))
+    nodes.append(_camera(b, (-1.0, 1.7, 2.0), (0.5, 3.0, -30.0), 55.0, 0.1, 100.0))
+    b.set_scene(nodes)
+    b.write(os.path.join(out_dir, "street_canyon.gltf"), "street_canyon.bin")
+
+
 SCENES = {"leak_wall": leak_wall, "offscreen_occluder": offscreen_occluder, "cascade_span": cascade_span,
-          "far_light": far_light}
+          "far_light": far_light, "open_plane": open_plane, "plane_wall": plane_wall,
+          "street_canyon": street_canyon}
 
 
 def main(argv=None):

@@ -10,7 +10,7 @@ cd "$repo_root"
 spp="${SPP:-1024}"
 scenes=("$@")
 if [[ ${#scenes[@]} -eq 0 ]]; then
-    scenes=(cornell_box courtyard leak_wall offscreen_occluder cascade_span far_light)
+    scenes=(cornell_box courtyard leak_wall offscreen_occluder cascade_span far_light open_plane plane_wall street_canyon)
 fi
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT

@@ -12,6 +12,9 @@
 //                         half-cell offset grid), in the sums of the surfel's source.
 //   LPV_RESOLVE_LIGHT:    one invocation per cell: the light sums go to propagation[0] (the first
 //                         step's input) and to the accumulation (step 0).
+// With self-exclusion (params.bins = LPV_NORMAL_BINS) each VPL goes to the light sums of its
+// normal's bin (lpvNormalBin); the resolve writes every bin to propagation[0] and to its own
+// accumulation slot 1 + bin, and their sum to slot 0.
 //   LPV_RESOLVE_GEOMETRY: one invocation per cell: of the two sources' sums the one that blocks
 //                         more, clamped to [0, 1] in every direction, goes to the geometry buffer;
 //                         its mean albedo times its mean blocking (the fraction of arriving light
@@ -23,18 +26,19 @@
 // point grid (params.lightFixedScale, LPV_GEOMETRY_FIXED_SCALE), far below float32 precision of
 // the cell's total. A gather (binning VPLs by cell) would avoid atomics but needs a sort.
 #include "sh.h"
+#include "lpv_constants.h"
 #include "lpv_types.h"
 
 layout(local_size_x = 64) in;
 
 layout(set = 0, binding = 0, std430) readonly buffer Vpls { LpvVpl vpls[]; };
 layout(set = 0, binding = 1, std430) readonly buffer Surfels { LpvSurfel surfels[]; };
-layout(set = 0, binding = 2, std430) buffer LightSum { int64_t lightSum[]; };        // [cell][channel][4]
+layout(set = 0, binding = 2, std430) buffer LightSum { int64_t lightSum[]; };        // [bin][cell][channel][4]
 layout(set = 0, binding = 3, std430) buffer GeometrySum { int64_t geometrySum[]; };  // [source][cell][8]
 layout(set = 0, binding = 4, std430) writeonly buffer Geometry { vec4 geometry[]; };        // [cell]
 layout(set = 0, binding = 5, std430) writeonly buffer Reflectance { vec4 reflectance[]; };  // [cell]
-layout(set = 0, binding = 6, std430) writeonly buffer Injected { vec4 injected[]; };        // propagation[0]: [cell][channel]
-layout(set = 0, binding = 7, std430) writeonly buffer Accumulated { vec4 accumulated[]; };  // [cell][channel]
+layout(set = 0, binding = 6, std430) writeonly buffer Injected { vec4 injected[]; };        // propagation[0]: [bin][cell][channel]
+layout(set = 0, binding = 7, std430) writeonly buffer Accumulated { vec4 accumulated[]; };  // [slot][cell][channel]
 
 int64_t toFixed(float value, float scale) { return int64_t(round(value * scale)); }
 float fromFixed(int64_t value, float scale) { return float(value) / scale; }
@@ -56,8 +60,10 @@ void injectVpl(LpvVpl vpl) {
     ivec3 cell = ivec3(floor(cellCoords));
     if (!insideGrid(cell) || all(equal(vpl.flux, vec3(0.0)))) return;
     vec4 lobe = shClampedCosine2(vpl.normal) / SH_PI;
+    int cellCount = params.gridSize * params.gridSize * params.gridSize;
+    int bin = params.bins > 1u ? lpvNormalBin(vpl.normal) : 0;
     for (int c = 0; c < 3; ++c) {
-        int base = (linearIndex(cell) * 3 + c) * 4;
+        int base = ((bin * cellCount + linearIndex(cell)) * 3 + c) * 4;
         vec4 add = lobe * vpl.flux[c];
         for (int i = 0; i < 4; ++i) atomicAdd(lightSum[base + i], toFixed(add[i], params.lightFixedScale));
     }
@@ -104,12 +110,18 @@ void main() {
         if (index < int(params.itemCount)) injectSurfel(surfels[index]);
     } else if (params.mode == LPV_RESOLVE_LIGHT) {
         if (index >= cellCount) return;
+        int bins = int(params.bins);
         for (int c = 0; c < 3; ++c) {
-            int base = (index * 3 + c) * 4;
-            vec4 sh;
-            for (int i = 0; i < 4; ++i) sh[i] = fromFixed(lightSum[base + i], params.lightFixedScale);
-            injected[index * 3 + c] = sh;
-            accumulated[index * 3 + c] = sh;
+            vec4 total = vec4(0.0);
+            for (int bin = 0; bin < bins; ++bin) {
+                int at = (bin * cellCount + index) * 3 + c;
+                vec4 sh;
+                for (int i = 0; i < 4; ++i) sh[i] = fromFixed(lightSum[at * 4 + i], params.lightFixedScale);
+                injected[at] = sh;
+                if (bins > 1) accumulated[((1 + bin) * cellCount + index) * 3 + c] = sh;
+                total += sh;
+            }
+            accumulated[index * 3 + c] = total;
         }
     } else if (params.mode == LPV_RESOLVE_GEOMETRY) {
         if (index >= cellCount) return;

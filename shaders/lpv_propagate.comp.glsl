@@ -8,6 +8,9 @@
 // I_src not clamped (the kernel is linear). occlusion_f is the geometry volume at the centre of the
 // face shared with the neighbour, evaluated towards w_f, clamped to [0, 1]; off on the first step.
 // The output goes to the next ping-pong buffer and is added to the accumulation.
+// With self-exclusion (params.bins = LPV_NORMAL_BINS, lpv_constants.h) each bin propagates on its
+// own through the same geometry, is accumulated into its own slot and into the total (slot 0);
+// bounced light goes to the bin of the direction it is re-emitted facing.
 // With multiple bounces (params.applyBounces), the light this cell sends towards each neighbour
 // that the shared face blocks comes back, times the face's reflectance (albedo * blocking), as a
 // clamped-cosine lobe facing against the propagation direction: the reference's bounce term, seen
@@ -21,6 +24,7 @@
 layout(local_size_x = 8, local_size_y = 4, local_size_z = 2) in;
 
 // Volumes are buffers of vec4, [cell][channel] for SH (lpv_volume.h).
+// [bin][cell][channel]; the accumulation [slot][cell][channel], slot 0 the sum of the bins.
 layout(set = 0, binding = 0, std430) readonly buffer Source { vec4 source[]; };  // this step's input
 layout(set = 0, binding = 1, std430) writeonly buffer Destination { vec4 destination[]; };
 layout(set = 0, binding = 2, std430) buffer Accumulated { vec4 accumulated[]; };
@@ -114,49 +118,65 @@ void main() {
         cornerReflectance[i] = present && bounces ? reflectance[linearIndex(g)].rgb : vec3(0.0);
     }
 
-    vec4 reemit = lpvReemitCoefficients(int(params.propagation));
-    vec4 bounceLobe = lpvReemitCoefficients(LPV_PROPAGATION_CLASSIC);
-    float out0[3] = float[3](0.0, 0.0, 0.0);
-    vec3 out1[3] = vec3[3](vec3(0.0), vec3(0.0), vec3(0.0));
-    vec4 own[3];
-    if (bounces) {
-        for (int c = 0; c < 3; ++c) own[c] = source[linearIndex(cell) * 3 + c];
-    }
+    // The geometry at the face shared with each neighbour, the same for every bin.
+    vec4 faceBlocking[LPV_DIRECTION_COUNT];
+    vec3 faceReflectance[LPV_DIRECTION_COUNT];
     for (int d = 0; d < LPV_DIRECTION_COUNT; ++d) {
-        ivec3 direction = LPV_DIRECTIONS[d];
-        ivec3 neighbour = cell - direction;
         int axis = d / 2;
-        float sign = (d & 1) == 0 ? 1.0 : -1.0;  // LPV_DIRECTIONS alternates +axis, -axis
         // The face towards the neighbour: corners on the neighbour's side of this cell's min corner.
         int sideBit = (d & 1) << axis;  // 0 for a +direction (geometry index cell - 1), else 1
-        vec4 blocking = vec4(0.0);
-        vec3 faceReflectance = vec3(0.0);
+        faceBlocking[d] = vec4(0.0);
+        faceReflectance[d] = vec3(0.0);
         for (int i = 0; i < 8; ++i) {
             if ((i & (1 << axis)) == sideBit) {
-                blocking += corner[i];
-                faceReflectance += cornerReflectance[i];
+                faceBlocking[d] += corner[i];
+                faceReflectance[d] += cornerReflectance[i];
             }
         }
-        blocking *= 0.25;
-        if (bounces) {
+        faceBlocking[d] *= 0.25;
+        faceReflectance[d] *= 0.25;
+    }
+
+    vec4 reemit = lpvReemitCoefficients(int(params.propagation));
+    vec4 bounceLobe = lpvReemitCoefficients(LPV_PROPAGATION_CLASSIC);
+    const int bins = int(params.bins);
+    const int cellCount = params.gridSize * params.gridSize * params.gridSize;
+    const int here = linearIndex(cell);
+    // What this cell holds, all bins together: the bounce term is linear in it.
+    vec4 own[3] = vec4[3](vec4(0.0), vec4(0.0), vec4(0.0));
+    if (bounces) {
+        for (int bin = 0; bin < bins; ++bin)
+            for (int c = 0; c < 3; ++c) own[c] += source[(bin * cellCount + here) * 3 + c];
+    }
+    vec4 total[3] = vec4[3](vec4(0.0), vec4(0.0), vec4(0.0));
+    for (int bin = 0; bin < bins; ++bin) {
+        float out0[3] = float[3](0.0, 0.0, 0.0);
+        vec3 out1[3] = vec3[3](vec3(0.0), vec3(0.0), vec3(0.0));
+        for (int d = 0; d < LPV_DIRECTION_COUNT; ++d) {
+            ivec3 neighbour = cell - LPV_DIRECTIONS[d];
+            int axis = d / 2;
+            float sign = (d & 1) == 0 ? 1.0 : -1.0;  // LPV_DIRECTIONS alternates +axis, -axis
             // Light this cell sends towards that neighbour (direction -sign e_axis) and the face
-            // reflects comes back facing +sign e_axis. The neighbour may lie outside the grid.
-            faceReflectance *= 0.25;
-            for (int c = 0; c < 3; ++c) {
-                float reflected = faceReflectance[c] * fluxTowards(axis, -sign, own[c]);
-                out0[c] += bounceLobe.x * reflected;
-                out1[c][axis] += bounceLobe.y * sign * reflected;
+            // reflects comes back facing +sign e_axis = LPV_DIRECTIONS[d]: with bins, into bin d.
+            // The neighbour may lie outside the grid.
+            if (bounces && (bins == 1 || bin == d)) {
+                for (int c = 0; c < 3; ++c) {
+                    float reflected = faceReflectance[d][c] * fluxTowards(axis, -sign, own[c]);
+                    out0[c] += bounceLobe.x * reflected;
+                    out1[c][axis] += bounceLobe.y * sign * reflected;
+                }
             }
+            if (!insideGrid(neighbour)) continue;  // cells outside the grid are empty
+            vec4 intensity[3];
+            for (int c = 0; c < 3; ++c) intensity[c] = source[(bin * cellCount + linearIndex(neighbour)) * 3 + c];
+            gatherFromNeighbour(axis, sign, intensity, faceBlocking[d], reemit, out0, out1);
         }
-        if (!insideGrid(neighbour)) continue;  // cells outside the grid are empty
-        vec4 intensity[3];
-        for (int c = 0; c < 3; ++c) intensity[c] = source[linearIndex(neighbour) * 3 + c];
-        gatherFromNeighbour(axis, sign, intensity, blocking, reemit, out0, out1);
+        for (int c = 0; c < 3; ++c) {
+            vec4 gathered = vec4(out0[c], out1[c].y, out1[c].z, out1[c].x);
+            destination[(bin * cellCount + here) * 3 + c] = gathered;
+            if (bins > 1) accumulated[((1 + bin) * cellCount + here) * 3 + c] += gathered;
+            total[c] += gathered;
+        }
     }
-    int base = linearIndex(cell) * 3;
-    for (int c = 0; c < 3; ++c) {
-        vec4 gathered = vec4(out0[c], out1[c].y, out1[c].z, out1[c].x);
-        destination[base + c] = gathered;
-        accumulated[base + c] += gathered;
-    }
+    for (int c = 0; c < 3; ++c) accumulated[here * 3 + c] += total[c];
 }

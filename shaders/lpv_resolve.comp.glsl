@@ -27,6 +27,7 @@ layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D indirectLight;
 layout(set = 0, binding = 6) uniform sampler2D bentConeTexture;
 
 #include "include/lpv_lookup.glsl"
+#include "include/screen_position.glsl"
 
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -37,9 +38,7 @@ void main() {
         return;
     }
     ViewUniforms view = views[0];
-    vec2 ndc = (vec2(pixel) + 0.5) * view.viewport.zw * 2.0 - 1.0;
-    vec4 world = view.worldFromClip * vec4(ndc, depth, 1.0);
-    vec3 position = world.xyz / world.w;
+    vec3 position = worldPositionAt(view.worldFromClip, vec2(pixel) + 0.5, view.viewport.xy, depth);
     vec3 normal = normalize(texelFetch(gbufferNormalSpecPower, pixel, 0).xyz);
     vec4 cone = lpvParams.bentCone != 0u ? texelFetch(bentConeTexture, pixel, 0) : vec4(normal, 0.0);
 

@@ -10,6 +10,7 @@
 // RSM: the stability tests compare it bit for bit.
 #include "gpu_types.h"
 #include "lpv_types.h"
+#include "include/screen_position.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -49,9 +50,7 @@ void extractGbufferBlock(ivec2 block, uint index) {
         surfels[index] = LpvSurfel(vec3(0.0), 0.0, vec3(0.0), LPV_SURFEL_FROM_GBUFFER, vec3(0.0), 0.0);
         return;
     }
-    vec2 ndc = (vec2(pixel) + 0.5) * view.viewport.zw * 2.0 - 1.0;
-    vec4 world = view.worldFromClip * vec4(ndc, depth, 1.0);
-    vec3 position = world.xyz / world.w;
+    vec3 position = worldPositionAt(view.worldFromClip, vec2(pixel) + 0.5, view.viewport.xy, depth);
     vec3 normal = normalize(texelFetch(gbufferNormalSpecPower, pixel, 0).xyz);
     vec3 toEye = view.cameraPosition.xyz - position;
     float distanceToEye = length(toEye);

@@ -37,7 +37,7 @@ layout(set = 0, binding = 10, std430) readonly buffer LpvAccumulated { vec4 sh[]
 // normal.w (the downsample's pixel choice; ignored at full resolution).
 vec3 worldPosition(ivec2 pixel, vec2 fullSize, float depth, float encodedOffset) {
     vec2 centre = ssdoPixelCentre(pixel, params.factor, encodedOffset);
-    return filterWorldPosition(params.view.worldFromClip, centre, fullSize, depth);
+    return worldPositionAt(params.view.worldFromClip, centre, fullSize, depth);
 }
 
 SH9Color ambientSh() {

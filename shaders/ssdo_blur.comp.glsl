@@ -33,7 +33,7 @@ void main() {
     uint factor = filterParams.factor;
     vec2 fullSize = factor > 1u ? vec2(filterParams.fullWidth, filterParams.fullHeight) : vec2(size);
     vec4 normalTexel = texelFetch(normalTexture, pixel, 0);
-    vec3 position = filterWorldPosition(filterParams.worldFromClip, ssdoPixelCentre(pixel, factor, normalTexel.w),
+    vec3 position = worldPositionAt(filterParams.worldFromClip, ssdoPixelCentre(pixel, factor, normalTexel.w),
                                         fullSize, depth);
     vec3 normal = normalize(normalTexel.xyz);
     const float axisWeights[5] = float[5](0.5, 1.0, 1.0, 1.0, 0.5);
@@ -46,7 +46,7 @@ void main() {
         float qDepth = texelFetch(depthTexture, q, 0).r;
         if (qDepth >= 1.0) continue;
         vec4 qNormalTexel = texelFetch(normalTexture, q, 0);
-        vec3 qPosition = filterWorldPosition(filterParams.worldFromClip, ssdoPixelCentre(q, factor, qNormalTexel.w),
+        vec3 qPosition = worldPositionAt(filterParams.worldFromClip, ssdoPixelCentre(q, factor, qNormalTexel.w),
                                              fullSize, qDepth);
         vec3 qNormal = normalize(qNormalTexel.xyz);
         float w = axisWeights[t + 2] * geometryWeight(filterParams, position, normal, qPosition, qNormal, qDepth);

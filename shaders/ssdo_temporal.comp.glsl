@@ -33,7 +33,7 @@ void main() {
     bool valid = params.historyValid != 0u && depth < 1.0;
     ivec2 q = pixel;
     if (valid) {
-        vec3 position = filterWorldPosition(params.worldFromClip, vec2(pixel) + 0.5, sizeF, depth);
+        vec3 position = worldPositionAt(params.worldFromClip, vec2(pixel) + 0.5, sizeF, depth);
         vec4 previousClip = params.previousClipFromWorld * vec4(position, 1.0);
         valid = previousClip.w > 1e-6;
         if (valid) {
@@ -43,7 +43,7 @@ void main() {
         if (valid) {
             float previousDepth = texelFetch(historyDepthTexture, q, 0).r;
             vec3 normal = normalize(texelFetch(normalTexture, pixel, 0).xyz);
-            vec3 previousPosition = filterWorldPosition(params.previousWorldFromClip, vec2(q) + 0.5, sizeF, previousDepth);
+            vec3 previousPosition = worldPositionAt(params.previousWorldFromClip, vec2(q) + 0.5, sizeF, previousDepth);
             float tolerance = params.planeTolerance * distance(position, params.cameraPosition.xyz);
             valid = previousDepth < 1.0 && abs(dot(previousPosition - position, normal)) < tolerance;
         }

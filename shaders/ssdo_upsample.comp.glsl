@@ -36,7 +36,7 @@ void main() {
     // Positions in full-resolution pixel units, so both grids reconstruct in the same frame: a low
     // texel's position is that of the full-resolution pixel the downsample chose for it.
     vec2 sizeF = vec2(size);
-    vec3 position = filterWorldPosition(filterParams.worldFromClip, vec2(pixel) + 0.5, sizeF, depth);
+    vec3 position = worldPositionAt(filterParams.worldFromClip, vec2(pixel) + 0.5, sizeF, depth);
     vec3 normal = normalize(texelFetch(normalTexture, pixel, 0).xyz);
     vec2 lowCoord = (vec2(pixel) + 0.5) / factor - 0.5;
     ivec2 base = ivec2(floor(lowCoord));
@@ -54,7 +54,7 @@ void main() {
         float qDepth = texelFetch(lowDepthTexture, q, 0).r;
         if (qDepth >= 1.0) continue;
         vec4 qNormalTexel = texelFetch(lowNormalTexture, q, 0);
-        vec3 qPosition = filterWorldPosition(filterParams.worldFromClip,
+        vec3 qPosition = worldPositionAt(filterParams.worldFromClip,
                                              ssdoPixelCentre(q, filterParams.factor, qNormalTexel.w), sizeF, qDepth);
         vec3 qNormal = normalize(qNormalTexel.xyz);
         float bilinear = (offset.x == 1 ? t.x : 1.0 - t.x) * (offset.y == 1 ? t.y : 1.0 - t.y);

@@ -244,6 +244,19 @@ fs::path goldenPath(const std::string& name) {
                                          << "; difference x16: " << diffPath << rebless;
 }
 
+std::unique_ptr<VulkanContext> LavapipeSuite::ctx_;
+
+void LavapipeSuite::SetUpTestSuite() {
+    ContextOptions options;
+    options.validation = true;
+    options.device = "llvmpipe";
+    ctx_ = std::make_unique<VulkanContext>(options);
+}
+
+void LavapipeSuite::TearDownTestSuite() { ctx_.reset(); }
+
+void LavapipeSuite::TearDown() { EXPECT_EQ(ctx_->validationMessageCount(), 0u); }
+
 fs::path scratchDirectory(const std::string& name) {
     fs::path dir = testOutputDirectory() / "scratch" / name;
     fs::remove_all(dir);

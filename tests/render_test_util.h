@@ -9,12 +9,14 @@
 
 #include <array>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "core/vk_context.h"
 #include "io/image_io.h"
 #include "renderer/renderer.h"
 #include "scene/scene.h"
@@ -75,6 +77,16 @@ struct GoldenTolerance {
 std::filesystem::path goldenPath(const std::string& name);
 ::testing::AssertionResult matchesGolden(const Rgba8Image& actual, const std::string& name,
                                          const GoldenTolerance& tolerance = {});
+
+// A suite that shares one Vulkan context on lavapipe with the validation layer on, created for
+// the suite and destroyed after it; every test must leave the layer silent.
+class LavapipeSuite : public ::testing::Test {
+protected:
+    static void SetUpTestSuite();
+    static void TearDownTestSuite();
+    void TearDown() override;
+    static std::unique_ptr<VulkanContext> ctx_;
+};
 
 // A fresh, empty folder ${LPV_BINARY_DIR}/test_output/scratch/<name> for generated files.
 std::filesystem::path scratchDirectory(const std::string& name);

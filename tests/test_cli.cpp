@@ -203,7 +203,8 @@ TEST_F(Cli, OutOfRangeValuesNameTheKey) {
 TEST_F(Cli, OutOfRangeLpvKeysAreRejected) {
     for (const char* bad : {"lpv.cells=65", "lpv.cells=4", "lpv.cascades=0", "lpv.cascades=7", "lpv.iterations=0",
                             "lpv.rsm_resolution=32", "lpv.rsm_resolution=4096", "lpv.injection_offset=-1",
-                            "lpv.blend=0.9", "lpv.intensity=-2"}) {
+                            "lpv.blend=0.9", "lpv.intensity=-2", "lpv.self_exclusion=maybe",
+                            "vpl_gather.rsm_resolution=8", "vpl_gather.rsm_resolution=1024"}) {
         std::string key = std::string(bad).substr(0, std::string(bad).find('='));
         EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", bad})), {key})) << bad;
     }

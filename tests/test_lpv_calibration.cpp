@@ -1,12 +1,14 @@
 // Calibration oracles of the LPV transport on the CPU reference (docs/LPV_CALIBRATION.md): the
-// directional kernel's uniform-field gains, a lit plane alone lighting itself, two parallel squares
-// against their exact VPL-to-point transport. Every test prints what it measured.
+// directional kernel's uniform-field gains, a lit plane or patch alone lighting itself, a closed
+// box and two parallel squares against their exact VPL-to-point transport, with and without
+// self-exclusion. Every test prints what it measured.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "lpv/lpv_reference.h"
 #include "lpv_constants.h"
@@ -31,37 +33,87 @@ struct PlaneCase {
     glm::vec3 normal;
 };
 
-// A lit diffuse plane (albedo 1, direct irradiance 1, so its exitance is 1) alone in an N^3 grid:
-// VPLs and surfels 4 per cell edge over the whole grid. Returns the mean indirect irradiance the LPV
-// gives back to the plane's central 4 x 4 cells, looked up half a cell along the normal and clamped
-// at zero like the resolve: the fraction of its own direct light the plane receives from itself.
-double planeSelfIllumination(const PlaneCase& plane, int steps, int kernel, bool bounces, int size = 16) {
-    lpv::GridPlacement p = placement(size);
-    lpv::ShGrid injected(p);
+// How the LPV is run in an oracle: kernel, multiple bounces, self-exclusion (six normal bins).
+struct LpvVariant {
+    int kernel = kDirectional;
+    bool bounces = false;
+    bool selfExclusion = false;
+};
+
+std::string describe(const LpvVariant& v) {
+    return std::string(v.kernel == kDirectional ? "directional" : "classic") + (v.bounces ? " + bounces" : "") +
+           (v.selfExclusion ? " + self-exclusion" : "");
+}
+
+// Lit surfels of exitance `exitance` per unit area (VPLs of flux exitance * area), every surfel
+// blocking; propagates with the variant and returns a lookup: irradiance at a point for a normal,
+// signed (not clamped at zero, so that light cancelled by a negative lobe shows).
+struct LpvRun {
+    std::vector<lpv::ShGrid> bins;  // self-exclusion: per normal bin; else one grid
+    bool selfExclusion = false;
+    glm::vec3 irradiance(glm::vec3 world, glm::vec3 normal) const {
+        return selfExclusion ? lpv::irradianceExcludingOwnBin(bins, world, normal) : lpv::irradianceAt(bins[0], world, normal);
+    }
+};
+
+struct LitSurfel {
+    glm::vec3 position, normal;
+    float area;
+    glm::vec3 exitance;  // W/m^2 per channel (0: it only blocks)
+};
+
+LpvRun runLpv(const lpv::GridPlacement& p, const std::vector<LitSurfel>& surfels, int steps, const LpvVariant& variant,
+              bool occlusion = true) {
+    std::vector<lpv::ShGrid> injected = variant.selfExclusion ? lpv::makeNormalBins(p) : std::vector<lpv::ShGrid>{lpv::ShGrid(p)};
     lpv::GeometryGrid geometry(p);
+    for (const LitSurfel& s : surfels) {
+        lpv::injectSurfel(geometry, {s.position, s.normal, s.area});
+        if (s.exitance == glm::vec3(0.0f)) continue;
+        lpv::Vpl vpl{s.position, s.normal, s.exitance * s.area};
+        if (variant.selfExclusion) lpv::injectVplBinned(injected, vpl);
+        else lpv::injectVpl(injected[0], vpl);
+    }
+    lpv::clampBlocking(geometry);
+    lpv::setReflectanceFromAlbedo(geometry, std::vector<glm::vec3>(size_t(p.cellCount()), glm::vec3(1.0f)));
+    const lpv::GeometryGrid* blockers = occlusion ? &geometry : nullptr;
+    LpvRun run;
+    run.selfExclusion = variant.selfExclusion;
+    if (variant.selfExclusion) run.bins = lpv::propagateBins(injected, blockers, steps, 2, variant.bounces, variant.kernel);
+    else run.bins = {lpv::propagate(injected[0], blockers, steps, 2, variant.bounces, variant.kernel)};
+    return run;
+}
+
+// A lit diffuse plane (albedo 1, direct irradiance 1, so its exitance is 1) alone in an N^3 grid:
+// surfels 4 per cell edge over the whole grid, lit where `lit` says. Returns the mean signed
+// indirect irradiance the LPV gives back to the plane's points within `halfWidth` cells of
+// `centre`, looked up half a cell along the normal like the resolve: the fraction of its own
+// direct light the plane receives from itself (0 in the path tracer: a plane does not see itself).
+// Signed, because a negative value cancels light arriving from elsewhere (the resolve clamps only
+// the sum).
+double planeSelfIllumination(const PlaneCase& plane, int steps, const LpvVariant& variant, float litHalfWidth = 1e9f,
+                             float halfWidth = 2.0f, int size = 16) {
+    lpv::GridPlacement p = placement(size);
     glm::vec3 n = glm::normalize(plane.normal), t, b;
     tangents(n, t, b);
     const float spacing = 0.25f;
     const int half = int(2.0f * size / spacing);
+    std::vector<LitSurfel> surfels;
     for (int i = -half; i < half; ++i) {
         for (int j = -half; j < half; ++j) {
-            glm::vec3 x = plane.centre + t * ((i + 0.5f) * spacing) + b * ((j + 0.5f) * spacing);
+            float u = (i + 0.5f) * spacing, v = (j + 0.5f) * spacing;
+            glm::vec3 x = plane.centre + t * u + b * v;
             if (glm::any(glm::lessThan(x, glm::vec3(0.0f))) || glm::any(glm::greaterThanEqual(x, glm::vec3(float(size)))))
                 continue;
-            float area = spacing * spacing;
-            lpv::injectVpl(injected, {x, n, glm::vec3(area)});
-            lpv::injectSurfel(geometry, {x, n, area});
+            bool lit = std::abs(u) < litHalfWidth && std::abs(v) < litHalfWidth;
+            surfels.push_back({x, n, spacing * spacing, glm::vec3(lit ? 1.0f : 0.0f)});
         }
     }
-    lpv::clampBlocking(geometry);
-    lpv::setReflectanceFromAlbedo(geometry, std::vector<glm::vec3>(size_t(p.cellCount()), glm::vec3(1.0f)));
-    lpv::ShGrid accumulated = lpv::propagate(injected, &geometry, steps, 2, bounces, kernel);
+    LpvRun run = runLpv(p, surfels, steps, variant);
     double sum = 0.0;
     int count = 0;
-    for (float u = -2.0f; u < 2.0f; u += 0.25f) {
-        for (float v = -2.0f; v < 2.0f; v += 0.25f) {
-            glm::vec3 x = plane.centre + t * u + b * v;
-            sum += std::max(0.0f, lpv::irradianceAt(accumulated, x + 0.5f * n, n).x);
+    for (float u = -halfWidth; u < halfWidth; u += 0.25f) {
+        for (float v = -halfWidth; v < halfWidth; v += 0.25f) {
+            sum += run.irradiance(plane.centre + t * (u + 0.125f) + b * (v + 0.125f) + 0.5f * n, n).x;
             ++count;
         }
     }
@@ -107,43 +159,144 @@ TEST(LpvCalibration, DirectionalKernelKeepsUniformFields) {
     }
 }
 
-// A lit plane alone must not light itself: the path tracer gives 0 (a plane does not see itself).
-// Measured (docs/LPV_CALIBRATION.md): classic 7-56 %, growing with the steps; directional 0 except
-// a plane exactly on a cell boundary (1.3 % after 4 steps, 0.4 % after 8, 0 after 16).
+// A lit plane alone must not light itself: the path tracer gives 0. Measured, signed
+// (docs/LPV_CALIBRATION.md): classic +7 to +56 %, growing with the steps (the kernel turns the
+// plane's outgoing light isotropic and half of it comes back down); directional -13 to +1 %: the
+// 2-band lookup of the plane's own outgoing light is negative (it cancels light from elsewhere);
+// with self-exclusion exactly 0, the plane's light lying in its own normal's bin.
 TEST(LpvCalibration, LitPlaneDoesNotLightItself) {
-    double worstDirectional = 0.0, leastClassic = 1.0;
+    double directionalLow = 1.0, directionalHigh = -1.0, leastClassic = 1.0, worstExcluded = 0.0;
     for (const PlaneCase& plane : kPlanes) {
-        for (int steps : {4, 8, 16}) {
-            double directional = planeSelfIllumination(plane, steps, kDirectional, false);
-            double classic = planeSelfIllumination(plane, steps, kClassic, false);
-            worstDirectional = std::max(worstDirectional, directional);
-            if (steps == 8) leastClassic = std::min(leastClassic, classic);
-            EXPECT_LT(directional, 0.015) << describe(plane) << ", " << steps << " steps: " << directional;
-            if (steps >= 8) {
-                EXPECT_LT(directional, 0.005) << describe(plane) << ", " << steps << " steps: " << directional;
-            }
+        for (int steps : {4, 16}) {
+            double directional = planeSelfIllumination(plane, steps, {.kernel = kDirectional});
+            double classic = planeSelfIllumination(plane, steps, {.kernel = kClassic});
+            double excluded = planeSelfIllumination(plane, steps, {.kernel = kDirectional, .selfExclusion = true});
+            directionalLow = std::min(directionalLow, directional);
+            directionalHigh = std::max(directionalHigh, directional);
+            if (steps == 16) leastClassic = std::min(leastClassic, classic);
+            worstExcluded = std::max(worstExcluded, std::abs(excluded));
+            EXPECT_LT(std::abs(excluded), 0.01) << describe(plane) << ", " << steps << " steps: " << excluded;
+            EXPECT_LT(std::abs(directional), 0.15) << describe(plane) << ", " << steps << " steps: " << directional;
         }
     }
-    std::printf("lit plane, own light returned: directional at most %.4f; classic at 8 steps at least %.4f\n",
-                worstDirectional, leastClassic);
-    // The oracle sees the classic kernel's self-illumination: it is not a test that cannot fail.
+    std::printf("lit plane, own light returned: directional %+.4f to %+.4f; classic at 16 steps at least %+.4f; "
+                "directional with self-exclusion at most %.4f\n",
+                directionalLow, directionalHigh, leastClassic, worstExcluded);
+    // The oracle sees both kernels' errors: it is not a test that cannot fail.
     EXPECT_GT(leastClassic, 0.10);
+    EXPECT_LT(directionalLow, -0.05);
+}
+
+// A lit square of 1 to 8 cells on an unlit plane (a spot's footprint on a wall): at its centre the
+// directional kernel's lookup of the square's own light is strongly negative, -10 % (1 cell) to
+// -47 % (4 cells) of its exitance, which is what turns a lit red wall cyan; the classic kernel
+// gives +2 to +51 %. Self-exclusion removes it.
+TEST(LpvCalibration, LitPatchDoesNotLightItself) {
+    const PlaneCase planes[] = {{{8.0f, 6.25f, 8.0f}, {0, 1, 0}}, {{8.0f, 6.5f, 8.0f}, {0, 1, 0}}};
+    double worstDirectional = 0.0, worstClassic = 0.0;
+    for (const PlaneCase& plane : planes) {
+        for (float side : {1.0f, 2.0f, 4.0f, 8.0f}) {
+            double directional = planeSelfIllumination(plane, 16, {.kernel = kDirectional}, 0.5f * side, 0.25f);
+            double classic = planeSelfIllumination(plane, 16, {.kernel = kClassic}, 0.5f * side, 0.25f);
+            double excluded = planeSelfIllumination(plane, 16, {.kernel = kDirectional, .selfExclusion = true}, 0.5f * side, 0.25f);
+            std::printf("lit %.0f x %.0f-cell square, %s: own light at its centre, directional %+.3f, classic %+.3f, "
+                        "self-exclusion %+.3f\n", side, side, describe(plane).c_str(), directional, classic, excluded);
+            worstDirectional = std::min(worstDirectional, directional);
+            worstClassic = std::max(worstClassic, classic);
+            EXPECT_EQ(excluded, 0.0) << side;
+        }
+    }
+    EXPECT_LT(worstDirectional, -0.3);
+    EXPECT_GT(worstClassic, 0.3);
 }
 
 // With multiple bounces the plane's own light that the fuzzy (isotropic, 2-band) geometry volume
-// blocks beside it is re-emitted and partly comes back. Measured: classic 60-150 % after 8-30
-// steps (issue report: 77 % in a frame), directional at most 11 % (plane on a cell boundary, 8
-// steps) and 0-6 % at the other offsets. The 1 % target is not met: docs/LPV_CALIBRATION.md says why.
+// blocks beside it is re-emitted and partly comes back, facing the other way, so into other bins:
+// self-exclusion does not remove it. Measured: classic 60-150 % after 8-30 steps, directional -10
+// to +11 %, with self-exclusion 5-11 %. The 1 % target is not met: docs/LPV_CALIBRATION.md.
 TEST(LpvCalibration, LitPlaneWithBouncesMeasured) {
-    double worst = 0.0;
+    double worst = 0.0, worstExcluded = 0.0;
     for (const PlaneCase& plane : kPlanes) {
-        for (int steps : {4, 8, 16}) {
-            double value = planeSelfIllumination(plane, steps, kDirectional, true);
-            worst = std::max(worst, value);
-            EXPECT_LT(value, 0.12) << describe(plane) << ", " << steps << " steps: " << value;
+        for (int steps : {4, 16}) {
+            double value = planeSelfIllumination(plane, steps, {.kernel = kDirectional, .bounces = true});
+            double excluded = planeSelfIllumination(plane, steps, {.kernel = kDirectional, .bounces = true, .selfExclusion = true});
+            worst = std::max(worst, std::abs(value));
+            worstExcluded = std::max(worstExcluded, std::abs(excluded));
+            EXPECT_LT(std::abs(value), 0.15) << describe(plane) << ", " << steps << " steps: " << value;
+            EXPECT_LT(std::abs(excluded), 0.12) << describe(plane) << ", " << steps << " steps: " << excluded;
         }
     }
-    std::printf("lit plane with bounces, own light returned: at most %.4f\n", worst);
+    std::printf("lit plane with bounces (%s), own light returned: directional at most %.4f, with self-exclusion %.4f\n",
+                describe(LpvVariant{.kernel = kDirectional, .bounces = true}).c_str(), worst, worstExcluded);
+}
+
+// A closed box of 14 cells (16^3 grid, every wall blocking), lit in a disk on the floor (white,
+// exitance 1) and a disk on the red wall (red only): the LPV's irradiance at points on every wall
+// against the exact transport of the same VPLs (the box is convex: no visibility needed).
+// Measured (32 steps, twice the box: with fewer the far walls have not received all the light
+// yet, 0.28x of exact at the ceiling after 16): directional gives -0.41 at the floor's centre where
+// the exact value is +0.04, and -0.40 of red on the red wall; with self-exclusion every point is
+// positive and within 1.1-1.9x of exact (2-band lobes are wide: too much light reaches the walls).
+TEST(LpvCalibration, ClosedBoxAgainstExactTransport) {
+    const int size = 16;
+    lpv::GridPlacement p = placement(size);
+    std::vector<LitSurfel> surfels;
+    const float spacing = 0.25f, lo = 1.0f, hi = 15.0f;
+    auto wall = [&](int axis, float at, float sign) {
+        for (float u = lo + 0.5f * spacing; u < hi; u += spacing)
+            for (float v = lo + 0.5f * spacing; v < hi; v += spacing) {
+                glm::vec3 x(0.0f), n(0.0f);
+                x[axis] = at;
+                x[(axis + 1) % 3] = u;
+                x[(axis + 2) % 3] = v;
+                n[axis] = sign;
+                glm::vec3 exitance(0.0f);
+                if (axis == 1 && sign > 0 && glm::length(glm::vec2(x.x - 8.0f, x.z - 8.0f)) < 4.0f) exitance = glm::vec3(1.0f);
+                if (axis == 0 && sign > 0 && glm::length(glm::vec2(x.y - 8.0f, x.z - 8.0f)) < 3.0f) exitance = {1.0f, 0.0f, 0.0f};
+                surfels.push_back({x, n, spacing * spacing, exitance});
+            }
+    };
+    for (int axis = 0; axis < 3; ++axis) {
+        wall(axis, lo, 1.0f);
+        wall(axis, hi, -1.0f);
+    }
+    struct Receiver {
+        const char* name;
+        glm::vec3 position, normal;
+    };
+    const Receiver receivers[] = {{"floor centre", {8, 1, 8}, {0, 1, 0}},   {"floor near red", {2, 1, 8}, {0, 1, 0}},
+                                  {"red wall centre", {1, 8, 8}, {1, 0, 0}}, {"red wall low", {1, 3, 8}, {1, 0, 0}},
+                                  {"green wall", {15, 8, 8}, {-1, 0, 0}},    {"ceiling", {8, 15, 8}, {0, -1, 0}},
+                                  {"back wall", {8, 8, 1}, {0, 0, 1}},       {"back wall low", {8, 3, 1}, {0, 0, 1}}};
+    auto exact = [&](const Receiver& r) {
+        glm::dvec3 e(0.0);
+        for (const LitSurfel& s : surfels) {
+            glm::dvec3 d = glm::dvec3(r.position - s.position);
+            double d2 = glm::dot(d, d);
+            if (s.exitance == glm::vec3(0.0f) || d2 < 1e-9) continue;
+            double cosines = std::max(glm::dot(glm::dvec3(s.normal), d), 0.0) * std::max(-glm::dot(glm::dvec3(r.normal), d), 0.0);
+            e += glm::dvec3(s.exitance * s.area) * cosines / (kPi * d2 * d2);
+        }
+        return e;
+    };
+    const int steps = 32;
+    const LpvRun excluded = runLpv(p, surfels, steps, {.kernel = kDirectional, .selfExclusion = true});
+    const LpvRun directional = runLpv(p, surfels, steps, {.kernel = kDirectional});
+    double mostNegative = 0.0;
+    for (const Receiver& r : receivers) {
+        glm::dvec3 e = exact(r);
+        glm::vec3 lookup = r.position + 0.5f * r.normal;
+        glm::vec3 withExclusion = excluded.irradiance(lookup, r.normal), without = directional.irradiance(lookup, r.normal);
+        std::printf("closed box, %-15s exact R %.4f G %.4f | directional %+.4f %+.4f | + self-exclusion %+.4f %+.4f\n", r.name,
+                    e.r, e.g, without.r, without.g, withExclusion.r, withExclusion.g);
+        mostNegative = std::min({mostNegative, double(without.r), double(without.g)});
+        for (int c = 0; c < 2; ++c) {
+            if (e[c] < 0.01) continue;  // no green light reaches the floor: nothing to compare
+            EXPECT_GT(withExclusion[c], 1.0 * e[c]) << r.name << " channel " << c;
+            EXPECT_LT(withExclusion[c], 2.0 * e[c]) << r.name << " channel " << c;
+        }
+    }
+    EXPECT_LT(mostNegative, -0.2);  // without self-exclusion the oracle sees the cancellation
 }
 
 namespace {

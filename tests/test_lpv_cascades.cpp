@@ -97,15 +97,16 @@ TEST(LpvCascades, ViewOffsetPushesCascadesAhead) {
 TEST(LpvCascades, AutoGivesASmallSceneSeenFromOutsideOneCascadeThatCrossesIt) {
     // A Cornell-box-sized room (0.55 m) seen from 1 m away.
     lpv::Aabb room = box(glm::vec3(-0.28f, 0.0f, -0.56f), glm::vec3(0.28f, 0.55f, 0.0f));
-    lpv::Config config;  // auto, 32 cells
+    lpv::Config config;  // auto, the default cells
+    const float n = float(config.lpvCells);
     lpv::LpvPlan plan = lpv::planLpvCascades(config, room, {0.0f, 0.27f, 1.0f}, kForward);
     ASSERT_EQ(plan.cascades.size(), 1u);
     EXPECT_TRUE(plan.sceneCentred);
     const lpv::GridPlacement& p = plan.cascades[0].placement;
     // Covers the room, with the room's largest edge (0.56 m) in about N - 2 cells.
     EXPECT_TRUE(glm::all(glm::lessThanEqual(p.origin, room.min)));
-    EXPECT_TRUE(glm::all(glm::greaterThanEqual(p.origin + p.cellSize * 32.0f, room.max)));
-    EXPECT_NEAR(p.cellSize, 0.56f / 30.0f, 1e-4f);
+    EXPECT_TRUE(glm::all(glm::greaterThanEqual(p.origin + p.cellSize * n, room.max)));
+    EXPECT_NEAR(p.cellSize, 0.56f / (n - 2.0f), 1e-4f);
     // Iterations: the room's largest edge in cells, so light crosses it once.
     EXPECT_EQ(plan.cascades[0].iterations, int(std::ceil(0.56f / p.cellSize - 1e-3f)));
 }
@@ -114,6 +115,7 @@ TEST(LpvCascades, AutoAddsCascadesForALargeSceneSeenFromInside) {
     lpv::Aabb town = box(glm::vec3(-200.0f, 0.0f, -200.0f), glm::vec3(200.0f, 30.0f, 200.0f));
     glm::vec3 eye(10.0f, 2.0f, 5.0f);
     lpv::Config config;
+    const float n = float(config.lpvCells);
     lpv::LpvPlan plan = lpv::planLpvCascades(config, town, eye, kForward);
     ASSERT_GT(plan.cascades.size(), 1u);
     EXPECT_LE(plan.cascades.size(), size_t(lpv::kMaxLpvCascades));
@@ -122,18 +124,18 @@ TEST(LpvCascades, AutoAddsCascadesForALargeSceneSeenFromInside) {
     // centre, less than four times.
     const float e0 = 2.0f * glm::length(eye - town.center());
     const lpv::GridPlacement& inner = plan.cascades.front().placement;
-    EXPECT_GE(inner.cellSize * 32.0f, e0 - 1e-3f);
-    EXPECT_LT(inner.cellSize * 32.0f, 2.0f * e0);
+    EXPECT_GE(inner.cellSize * n, e0 - 1e-3f);
+    EXPECT_LT(inner.cellSize * n, 2.0f * e0);
     // Extents double outwards; the outermost is fixed on the scene and covers every corner.
     for (size_t i = 1; i < plan.cascades.size(); ++i)
         EXPECT_NEAR(plan.cascades[i].placement.cellSize, 2.0f * plan.cascades[i - 1].placement.cellSize, 1e-4f);
     const lpv::GridPlacement& outer = plan.cascades.back().placement;
     EXPECT_TRUE(glm::all(glm::lessThanEqual(outer.origin, town.min)));
-    EXPECT_TRUE(glm::all(glm::greaterThanEqual(outer.origin + outer.cellSize * 32.0f, town.max)));
-    EXPECT_NEAR(glm::length(outer.origin + outer.cellSize * 16.0f - town.center()), 0.0f, 1e-3f);
+    EXPECT_TRUE(glm::all(glm::greaterThanEqual(outer.origin + outer.cellSize * n, town.max)));
+    EXPECT_NEAR(glm::length(outer.origin + outer.cellSize * 0.5f * n - town.center()), 0.0f, 1e-3f);
     for (const lpv::LpvCascade& c : plan.cascades) {
         EXPECT_GE(c.iterations, 1);
-        EXPECT_LE(c.iterations, 32);
+        EXPECT_LE(c.iterations, int(n));
     }
 }
 

@@ -51,19 +51,13 @@ struct LpvSnapshot {
     HostImage depth;
     CameraState camera;
     std::vector<ShGrid> grids;  // per cascade, the accumulated SH as the CPU reference's grid
+    // With self-exclusion, per cascade the LPV_NORMAL_BINS bins' accumulations (else empty).
+    std::vector<std::vector<ShGrid>> bins;
     LpvPlan plan;
 };
 
-class LpvFrame : public ::testing::Test {
+class LpvFrame : public LavapipeSuite {
 protected:
-    static void SetUpTestSuite() {
-        ContextOptions options;
-        options.validation = true;
-        options.device = "llvmpipe";
-        ctx_ = std::make_unique<VulkanContext>(options);
-    }
-    static void TearDownTestSuite() { ctx_.reset(); }
-    void TearDown() override { EXPECT_EQ(ctx_->validationMessageCount(), 0u); }
 
     static LpvSnapshot render(const Scene& scene, const Config& config) {
         Renderer renderer(*ctx_, scene, config);
@@ -79,15 +73,17 @@ protected:
         snapshot.depth = renderer.readback("depth");
         snapshot.camera = renderer.camera();
         snapshot.plan = renderer.lpv()->info().plan;
-        for (size_t i = 0; i < snapshot.plan.cascades.size(); ++i)
-            snapshot.grids.push_back(
-                readbackShGrid(*ctx_, renderer.lpv()->volumes()[i].accumulated, snapshot.plan.cascades[i].placement));
+        for (size_t i = 0; i < snapshot.plan.cascades.size(); ++i) {
+            const LpvVolume& volume = renderer.lpv()->volumes()[i];
+            const GridPlacement& placement = snapshot.plan.cascades[i].placement;
+            snapshot.grids.push_back(readbackShGrid(*ctx_, volume.accumulated, placement));
+            snapshot.bins.emplace_back();
+            for (int b = 0; volume.bins > 1 && b < volume.bins; ++b)
+                snapshot.bins.back().push_back(readbackShGrid(*ctx_, volume.accumulated, placement, 1 + b));
+        }
         return snapshot;
     }
-
-    static std::unique_ptr<VulkanContext> ctx_;
 };
-std::unique_ptr<VulkanContext> LpvFrame::ctx_;
 
 glm::vec3 sumRgb(const HostImage& image) {
     glm::dvec3 sum(0.0);
@@ -148,14 +144,18 @@ TEST_F(LpvFrame, MultipleBouncesAddLightButLessThanTheFirstBounce) {
 // ---- the resolve against the CPU reference's lookup
 
 TEST_F(LpvFrame, ResolveMatchesTheReferenceLookup) {
-    // One scene-fixed cascade (auto): per pixel, the indirect radiance must be
-    // albedo / pi * E(n) of the CPU reference's trilinear lookup at the point moved half a cell
-    // along the normal (clamped at zero), from the very grid the GPU propagated.
-    Config config = configWith({});
+  // One scene-fixed cascade (auto): per pixel, the indirect radiance must be
+  // albedo / pi * E(n) of the CPU reference's trilinear lookup at the point moved half a cell
+  // along the normal (clamped at zero), from the very grid the GPU propagated; with
+  // self-exclusion, of all bins but the one of the pixel's normal.
+  for (bool selfExclusion : {true, false}) {
+    SCOPED_TRACE(selfExclusion ? "self-exclusion" : "one volume");
+    Config config = configWith({std::string("lpv.self_exclusion=") + (selfExclusion ? "true" : "false")});
     Scene scene = loadScene("cornell_box.gltf", config);
     LpvSnapshot frame = render(scene, config);
     ASSERT_EQ(frame.grids.size(), 1u);
     ASSERT_TRUE(frame.plan.sceneCentred);
+    ASSERT_EQ(frame.bins[0].size(), selfExclusion ? size_t(LPV_NORMAL_BINS) : 0u);
     const ShGrid& grid = frame.grids[0];
     const float offset = config.lpvSampleOffset * grid.placement.cellSize;
     const CameraState& cam = frame.camera;
@@ -173,7 +173,10 @@ TEST_F(LpvFrame, ResolveMatchesTheReferenceLookup) {
             glm::vec3 world = glm::vec3(cam.worldFromView * glm::vec4(inView * (distance / -inView.z), 1.0f));
             glm::vec3 n = glm::normalize(glm::vec3(frame.normal.pixels[i * 3], frame.normal.pixels[i * 3 + 1],
                                                    frame.normal.pixels[i * 3 + 2]));
-            glm::vec3 e = glm::max(irradianceAt(grid, world + n * offset, n), glm::vec3(0.0f));
+            glm::vec3 lookup = world + n * offset;
+            glm::vec3 e = glm::max(selfExclusion ? irradianceExcludingOwnBin(frame.bins[0], lookup, n)
+                                                 : irradianceAt(grid, lookup, n),
+                                   glm::vec3(0.0f));
             for (int c = 0; c < 3; ++c) {
                 double expected = frame.albedo.pixels[i * 3 + c] / 3.14159265358979 * e[c];
                 double got = frame.indirect.pixels[i * 3 + c];
@@ -187,7 +190,7 @@ TEST_F(LpvFrame, ResolveMatchesTheReferenceLookup) {
     ASSERT_GT(largest, 0.0);
     // RGBA16F light buffers, 8-bit albedo: 1 % of the brightest value (measured 0.14 %).
     EXPECT_LT(worst, 0.01 * largest) << "worst " << worst << " of " << largest;
-    RecordProperty("worst_relative_to_largest", std::to_string(worst / largest));
+  }
 }
 
 // ---- stability
@@ -199,7 +202,7 @@ TEST_F(LpvFrame, SubCellCameraMoveLeavesEveryCascadeBitIdentical) {
     Config config = configWith({"lpv.mode=manual", "lpv.cascades=3", "lpv.extent=1.28", "lpv.view_offset=0.5",
                                 "lpv.iterations=6"});
     Scene a = loadScene("cornell_box.gltf", config);
-    const float cell = 1.28f / 32.0f;
+    const float cell = 1.28f / float(config.lpvCells);
     glm::vec3 eye(a.cameras[0].worldFromView[3]);
     ASSERT_EQ(glm::vec3(a.cameras[0].worldFromView[2]), glm::vec3(0, 0, 1));  // looks down -Z
     // Each cascade's centre is the eye moved a whole number of its cells along -Z. Stay inside the
@@ -248,14 +251,26 @@ TEST_F(LpvFrame, CascadeBordersBlendWithoutSeams) {
     // Three manual cascades pushed ahead of the courtyard camera so that both inner borders cross
     // the visible ground. Along the ground, the indirect light changes smoothly when blended;
     // with the blend band off, the borders show as jumps.
-    auto maxJump = [&](float blend) {
+    auto maxJump = [&](float blend, int cells) {
         Config config = configWith({"lpv.mode=manual", "lpv.cascades=3", "lpv.extent=10", "lpv.view_offset=0.3",
-                                    "lpv.blend=" + std::to_string(blend)});
+                                    "lpv.blend=" + std::to_string(blend), "lpv.cells=" + std::to_string(cells)});
         Scene scene = loadScene("courtyard.gltf", config);
         LpvSnapshot frame = render(scene, config);
         const HostImage& indirect = frame.indirect;
         auto onGround = [&](size_t pixel) { return frame.normal.pixels[pixel * 3 + 1] > 0.999f; };
-        // Largest relative step between horizontal neighbours that both see the (flat) ground.
+        // Largest step between horizontal neighbours that both see the (flat) ground, relative to
+        // the ground's mean indirect light (relative to the pixels themselves, the dark ground far
+        // from any wall, correctly near zero, would show noise as jumps).
+        double sum = 0.0;
+        int count = 0;
+        for (uint32_t y = kHeight / 2; y < kHeight; y += 2)
+            for (uint32_t x = 0; x < kWidth; ++x) {
+                size_t pixel = size_t(y) * kWidth + x;
+                if (!onGround(pixel)) continue;
+                sum += indirect.pixels[pixel * 3] + indirect.pixels[pixel * 3 + 1] + indirect.pixels[pixel * 3 + 2];
+                ++count;
+            }
+        const float mean = count > 0 ? float(sum / count) : 0.0f;
         float worst = 0.0f;
         for (uint32_t y = kHeight / 2; y < kHeight; y += 2) {
             for (uint32_t x = 1; x < kWidth; ++x) {
@@ -264,15 +279,16 @@ TEST_F(LpvFrame, CascadeBordersBlendWithoutSeams) {
                 const float* p = &indirect.pixels[pixel * 3];
                 const float* q = p - 3;
                 float a = p[0] + p[1] + p[2], b = q[0] + q[1] + q[2];
-                if (a > 0.0f && b > 0.0f) worst = std::max(worst, std::abs(a - b) / std::max(a, b));
+                if (mean > 0.0f) worst = std::max(worst, std::abs(a - b) / mean);
             }
         }
         return worst;
     };
-    float blended = maxJump(0.25f), cut = maxJump(0.0f);
-    RecordProperty("max_jump_blended", std::to_string(blended));
-    RecordProperty("max_jump_cut", std::to_string(cut));
-    EXPECT_LT(blended, 0.5f * cut) << "blended " << blended << ", cut " << cut;
+    for (int cells : {16, 32}) {
+        float blended = maxJump(0.25f, cells), cut = maxJump(0.0f, cells);
+        std::printf("cascade borders, %d cells: largest jump blended %.3f, cut %.3f\n", cells, blended, cut);
+        EXPECT_LT(blended, 0.5f * cut) << cells << " cells: blended " << blended << ", cut " << cut;
+    }
 }
 
 }  // namespace lpv::test

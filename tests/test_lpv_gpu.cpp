@@ -62,6 +62,15 @@ lpv::GeometryGrid randomGeometry(const lpv::GridPlacement& p, unsigned seed) {
     return geometry;
 }
 
+// Random albedos (per channel in [0, 1]) for the multiple-bounce reflectance.
+void setRandomReflectance(lpv::GeometryGrid& geometry, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> albedo(0.0f, 1.0f);
+    std::vector<glm::vec3> albedos(geometry.blocking.size());
+    for (glm::vec3& a : albedos) a = glm::vec3(albedo(rng), albedo(rng), albedo(rng));
+    lpv::setReflectanceFromAlbedo(geometry, albedos);
+}
+
 float maxAbs(const lpv::ShGrid& grid) {
     float m = 0.0f;
     for (const auto& channel : grid.channels)
@@ -130,9 +139,9 @@ protected:
         lpv::LpvVolume volume;
         lpv::LpvPropagatePass::Bindings propagation;
     };
-    static Volume makeVolume(int size) {
+    static Volume makeVolume(int size, int bins = 1) {
         Volume v;
-        v.volume = lpv::createLpvVolume(*ctx_, size);
+        v.volume = lpv::createLpvVolume(*ctx_, size, bins);
         v.propagation = propagate_.bind(*ctx_, v.volume);
         return v;
     }
@@ -160,8 +169,8 @@ protected:
 
     // GPU injection of VPLs and surfels into a fresh volume.
     static Volume injectOnGpu(const lpv::GridPlacement& p, const std::vector<lpv::Vpl>& vpls,
-                              const std::vector<lpv::Surfel>& surfels) {
-        Volume v = makeVolume(p.size);
+                              const std::vector<lpv::Surfel>& surfels, int bins = 1) {
+        Volume v = makeVolume(p.size, bins);
         // One spare element each: a buffer cannot be empty.
         std::vector<gpu::LpvVpl> gpuVpls = toGpu(vpls);
         gpuVpls.push_back({});
@@ -262,11 +271,7 @@ TEST_F(LpvGpu, MultipleBouncesMatchReference) {
     lpv::GridPlacement p = placement(8);
     lpv::ShGrid injected = randomShGrid(p, 41);
     lpv::GeometryGrid geometry = randomGeometry(p, 43);
-    std::mt19937 rng(47);
-    std::uniform_real_distribution<float> albedo(0.0f, 1.0f);
-    std::vector<glm::vec3> albedos(geometry.blocking.size());
-    for (glm::vec3& a : albedos) a = glm::vec3(albedo(rng), albedo(rng), albedo(rng));
-    lpv::setReflectanceFromAlbedo(geometry, albedos);
+    setRandomReflectance(geometry, 47);
     const int steps = 4;
     Volume v = makeVolume(8);
     lpv::uploadShGrid(*ctx_, v.volume.propagation[0], injected);
@@ -280,6 +285,43 @@ TEST_F(LpvGpu, MultipleBouncesMatchReference) {
     EXPECT_LE(relativeMaxError(lpv::readbackShGrid(*ctx_, v.volume.accumulated, p), expected), kRelativeTolerance);
     EXPECT_GT(relativeMaxError(withoutBounces, expected), 1e-3);  // the bounce term is really there
     lpv::destroyLpvVolume(*ctx_, v.volume);
+}
+
+// Self-exclusion: six bins through the same geometry, with bounces moving light between bins.
+TEST_F(LpvGpu, BinnedPropagationWithBouncesMatchesReference) {
+    lpv::GridPlacement p = placement(8);
+    std::vector<lpv::ShGrid> injected;
+    for (unsigned b = 0; b < LPV_NORMAL_BINS; ++b) injected.push_back(randomShGrid(p, 61 + b));
+    lpv::GeometryGrid geometry = randomGeometry(p, 67);
+    setRandomReflectance(geometry, 71);
+    const int steps = 5;
+    for (bool bounces : {false, true}) {
+        SCOPED_TRACE(bounces ? "bounces" : "no bounces");
+        Volume v = makeVolume(8, LPV_NORMAL_BINS);
+        lpv::uploadShGrids(*ctx_, v.volume.propagation[0], injected);
+        std::vector<lpv::ShGrid> slots = {lpv::sumBins(injected)};
+        slots.insert(slots.end(), injected.begin(), injected.end());
+        lpv::uploadShGrids(*ctx_, v.volume.accumulated, slots);
+        lpv::uploadGeometryGrid(*ctx_, v.volume, geometry);
+        ctx_->submitAndWait([&](VkCommandBuffer cmd) {
+            propagate_.record(cmd, v.volume, v.propagation, steps, 2, nullptr, false, bounces,
+                              gpu::LPV_PROPAGATION_DIRECTIONAL);
+        });
+        std::vector<lpv::ShGrid> expected =
+            lpv::propagateBins(injected, &geometry, steps, 2, bounces, gpu::LPV_PROPAGATION_DIRECTIONAL);
+        EXPECT_LE(relativeMaxError(lpv::readbackShGrid(*ctx_, v.volume.accumulated, p, 0), lpv::sumBins(expected)),
+                  kRelativeTolerance);
+        for (int b = 0; b < LPV_NORMAL_BINS; ++b)
+            EXPECT_LE(relativeMaxError(lpv::readbackShGrid(*ctx_, v.volume.accumulated, p, 1 + b), expected[size_t(b)]),
+                      kRelativeTolerance) << "bin " << b;
+        // Without bounces the bins do not mix: together they are the one-grid propagation.
+        if (!bounces) {
+            lpv::ShGrid oneGrid = lpv::propagate(lpv::sumBins(injected), &geometry, steps, 2, false,
+                                                 gpu::LPV_PROPAGATION_DIRECTIONAL);
+            EXPECT_LE(relativeMaxError(lpv::sumBins(expected), oneGrid), 1e-5);
+        }
+        lpv::destroyLpvVolume(*ctx_, v.volume);
+    }
 }
 
 // ---- the reference's oracles, on the GPU
@@ -409,6 +451,39 @@ TEST_F(LpvGpu, VplInjectionMatchesReference) {
     for (int i = 0; i < 100; ++i) lpv::injectVpl(first100, vpls[i]);
     EXPECT_LE(relativeMaxError(lpv::readbackShGrid(*ctx_, v.volume.propagation[0], p), first100), kRelativeTolerance);
     lpv::destroyBuffer(*ctx_, buffer);
+    lpv::destroyLpvVolume(*ctx_, v.volume);
+}
+
+// Self-exclusion: each VPL lands in its normal's bin (propagation[0] holds the bins one after the
+// other); the accumulation holds their sum in slot 0 and each bin in slot 1 + b.
+TEST_F(LpvGpu, BinnedVplInjectionMatchesReference) {
+    lpv::GridPlacement p = placement(8, 0.5f, {0.5f, -1.0f, 2.0f});
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f), f(0.0f, 2.0f);
+    std::normal_distribution<float> gauss;
+    std::vector<lpv::Vpl> vpls;
+    for (int i = 0; i < 2000; ++i) {
+        glm::vec3 n = glm::normalize(glm::vec3(gauss(rng), gauss(rng), gauss(rng)));
+        vpls.push_back({p.worldFromCell(glm::vec3(u(rng), u(rng), u(rng)) * 8.0f), n, {f(rng), f(rng), f(rng)}});
+    }
+    // Normals exactly between two axes go to the lower axis, on both sides.
+    vpls.push_back(vplInCell(p, {2, 3, 4}, {1.0f, 1.0f, 0.0f}, {1.0f, 1.0f, 1.0f}));
+    vpls.push_back(vplInCell(p, {4, 3, 2}, {0.0f, -1.0f, 1.0f}, {1.0f, 1.0f, 1.0f}));
+    std::vector<lpv::ShGrid> expected = lpv::makeNormalBins(p);
+    for (const lpv::Vpl& vpl : vpls) lpv::injectVplBinned(expected, vpl);
+    EXPECT_EQ(gpu::lpvNormalBin({1.0f, 1.0f, 0.0f}), 0);
+    EXPECT_EQ(gpu::lpvNormalBin({0.0f, -1.0f, 1.0f}), 3);
+
+    Volume v = injectOnGpu(p, vpls, {}, LPV_NORMAL_BINS);
+    for (int b = 0; b < LPV_NORMAL_BINS; ++b) {
+        EXPECT_GT(lpv::totalFlux(expected[size_t(b)]).x, 0.0) << "bin " << b;
+        EXPECT_LE(relativeMaxError(lpv::readbackShGrid(*ctx_, v.volume.propagation[0], p, b), expected[size_t(b)]),
+                  kRelativeTolerance) << "bin " << b;
+        EXPECT_LE(relativeMaxError(lpv::readbackShGrid(*ctx_, v.volume.accumulated, p, 1 + b), expected[size_t(b)]),
+                  kRelativeTolerance) << "accumulation slot " << 1 + b;
+    }
+    EXPECT_LE(relativeMaxError(lpv::readbackShGrid(*ctx_, v.volume.accumulated, p, 0), lpv::sumBins(expected)),
+              kRelativeTolerance);
     lpv::destroyLpvVolume(*ctx_, v.volume);
 }
 

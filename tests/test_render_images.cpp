@@ -202,8 +202,9 @@ TEST_F(CornellBox, LeftWallIsRedAndRightWallIsGreen) {
 }
 
 TEST_F(CornellBox, FloorUnderTheSpotIsBrighterThanTheCeiling) {
-    // The spot points straight down: the ceiling gets no direct light at all.
-    glm::vec3 floor = meanRgb(frame_->hdr, pixelOf(openFloor)), top = meanRgb(frame_->hdr, pixelOf(ceiling));
+    // The spot points straight down: the ceiling gets no direct light at all (its indirect light
+    // is the GI's business).
+    glm::vec3 floor = meanRgb(frame_->direct, pixelOf(openFloor)), top = meanRgb(frame_->direct, pixelOf(ceiling));
     EXPECT_GT(floor.g, 0.1f);
     EXPECT_LT(top.g, 0.01f * floor.g);
 }
@@ -212,7 +213,8 @@ TEST_F(CornellBox, ShadowBesideTheShortBlockIsDarkerThanOpenFloor) {
     glm::vec3 openAlbedo = meanRgb(frame_->albedo, pixelOf(openFloor));
     glm::vec3 shadowAlbedo = meanRgb(frame_->albedo, pixelOf(shadowedFloor));
     EXPECT_NEAR(openAlbedo.g, shadowAlbedo.g, 0.01f);  // same white floor: the difference is light
-    float open = meanRgb(frame_->hdr, pixelOf(openFloor)).g, shadow = meanRgb(frame_->hdr, pixelOf(shadowedFloor)).g;
+    // Direct light: the shadow holds indirect light from the walls, as it should.
+    float open = meanRgb(frame_->direct, pixelOf(openFloor)).g, shadow = meanRgb(frame_->direct, pixelOf(shadowedFloor)).g;
     EXPECT_LT(shadow, 0.1f * open);
 }
 

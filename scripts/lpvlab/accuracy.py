@@ -14,7 +14,7 @@ import os
 import time
 
 from .errors import ToolkitError
-from .pick import pick_scene, point_error, point_time
+from .pick import is_auto, pick_scene, point_error, point_time
 from .sweep import GI_METHODS, load_results
 
 FAILURE_SCENES = {
@@ -22,6 +22,9 @@ FAILURE_SCENES = {
     "offscreen_occluder": "sunlit red block just off screen: screen-space blind spot",
     "cascade_span": "48 m street: crosses every cascade border (seams)",
     "far_light": "24 m hall lit down its far half: range limit of the propagation",
+    "open_plane": "sunlit plane alone: any indirect light is self-illumination (the reference has none)",
+    "plane_wall": "red wall on sunlit ground: bleeding near the wall only",
+    "street_canyon": "street between tall facades, one sunlit: inter-reflection over 8-15 m",
 }
 
 
@@ -90,6 +93,52 @@ def method_table(by_scene, metric):
                          f"{_fmt(point_error(fastest, metric))}"])
     return _md(["scene", "method", "points ok", "best full HDR-FLIP (setting, GPU ms)", "its full relMSE",
                 "best indirect HDR-FLIP", "fastest GPU ms", f"fastest's {metric}"], rows)
+
+
+def _default_point(points):
+    """The point that runs the method as shipped: its 'default' label, else lpv.mode=auto (the default
+    mode), else None."""
+    for p in points:
+        if p["status"] == "ok" and p.get("label") == "default":
+            return p
+    return next((p for p in points if p["status"] == "ok" and is_auto(p)), None)
+
+
+def closer_than(value, floor):
+    """'yes' when an error is lower than the floor's (to three decimals), 'tie' when equal, else 'no'."""
+    if value is None or floor is None:
+        return "-"
+    value, floor = round(value, 3), round(floor, 3)
+    return "yes" if value < floor else "tie" if value == floor else "no"
+
+
+def calibration_table(by_scene):
+    """Per scene and method, at the shipped settings: the indirect light's energy and NRMSE against
+    all bounces and the first alone, the indirect light over the direct, and whether the full image
+    is closer to the reference than gi.method=none by NRMSE and by HDR-FLIP."""
+    rows = []
+    for scene, points in by_scene.items():
+        floor = _default_point([p for p in points if p["method"] == "none"])
+        for method in _methods(points):
+            if method == "none":
+                continue
+            point = _default_point([p for p in points if p["method"] == method])
+            if point is None:
+                rows.append([scene, method, "-", "-", "-", "-", "-", "-"])
+                continue
+            ind, one, full = point.get("indirect") or {}, point.get("one_bounce") or {}, point.get("full") or {}
+            floor_full = (floor or {}).get("full") or {}
+            rows.append([scene, method,
+                         f"{_fmt(ind.get('energy_ratio'))} ({_fmt(one.get('energy_ratio'))})",
+                         f"{_fmt(ind.get('nrmse'))} ({_fmt(one.get('nrmse'))})",
+                         f"{_fmt(ind.get('of_direct'))} ({_fmt(ind.get('reference_of_direct'))})",
+                         f"{_fmt(full.get('nrmse'))} ({_fmt(floor_full.get('nrmse'))})",
+                         f"{_fmt(full.get('hdr_flip'))} ({_fmt(floor_full.get('hdr_flip'))})",
+                         f"{closer_than(full.get('nrmse'), floor_full.get('nrmse'))} / "
+                         f"{closer_than(full.get('hdr_flip'), floor_full.get('hdr_flip'))}"])
+    return _md(["scene", "method (shipped settings)", "indirect energy (1st bounce)", "indirect NRMSE (1st bounce)",
+                "indirect / direct (reference)", "full NRMSE (none)", "full HDR-FLIP (none)",
+                "closer than none by NRMSE / FLIP"], rows)
 
 
 def auto_summary(chose):
@@ -234,6 +283,18 @@ def run_accuracy(args):
         "320x240, see docs/REFERENCE.md); times are median GPU frame times on lavapipe, one point at a time.",
         "HDR-FLIP: 0 = identical, 1 = maximal; relMSE as in docs/REFERENCE.md. 'Indirect' scores the renderer's",
         "indirect AOV against reference full - direct; where the renderer has no such AOV yet it is marked.",
+        "",
+        "## Calibration: energy and error of the indirect light",
+        "",
+        "Each method at its shipped settings (the LPV in auto mode). Energy = mean of the indirect AOV over",
+        "the reference's full - direct, in brackets over its first bounce alone (one_bounce - direct: all a",
+        "one-bounce method can have); NRMSE = RMSE over the reference's mean; indirect / direct = mean",
+        "indirect AOV over the reference's mean direct light (in brackets the reference's own), defined also",
+        "where the reference has no indirect light at all (open_plane). A method is closer than `none` when",
+        "its full image's error is lower (to three decimals; 'tie' when equal). docs/LPV_CALIBRATION.md",
+        "explains the LPV's numbers.",
+        "",
+        calibration_table(by_scene),
         "",
         "## Methods",
         "",

@@ -48,10 +48,21 @@ class Reference:
                                f"render at the reference's size or make a reference of this size")
         self.width, self.height = w, h
         self.scales = scales_from_reference(self.full)
+        # One bounce (path depth 3) is what a single-bounce method such as vpl_gather or the LPV
+        # without multiple bounces can reach at best; older reference folders may lack it.
+        one_bounce_path = os.path.join(self.folder, "one_bounce.exr")
+        self.one_bounce = exr.read_rgb(one_bounce_path) if os.path.isfile(one_bounce_path) else None
+        if self.one_bounce is not None and self.one_bounce.shape != self.full.shape:
+            raise ToolkitError(f"{self.folder}: one_bounce.exr and full.exr differ in size")
 
     @property
     def indirect(self):
         return self.full - self.direct
+
+    @property
+    def indirect_one_bounce(self):
+        """The first indirect bounce alone (one_bounce minus direct), or None without one_bounce.exr."""
+        return None if self.one_bounce is None else self.one_bounce - self.direct
 
 
 def noise_floor(ref_folder, other_folder):

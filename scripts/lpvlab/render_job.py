@@ -126,7 +126,8 @@ def run_point(job):
     """
     from .references import Reference
 
-    result = {"status": "failed", "message": "", "stats": None, "full": None, "indirect": None, "regions": None}
+    result = {"status": "failed", "message": "", "stats": None, "full": None, "indirect": None, "one_bounce": None,
+              "regions": None}
     files = {}
     with tempfile.TemporaryDirectory(prefix="lpv-point-") as tmp:
         code, message = render(job["binary"], job["scene"], tmp, job["width"], job["height"], job["frames"],
@@ -150,6 +151,16 @@ def run_point(job):
                     result["indirect"], indirect_map = score(test_indirect, ref.indirect, ref.scales)
                     files["indirect.exr"] = _read_bytes(indirect_path)
                     files["error_indirect.png"] = _error_map_png(indirect_map, tmp, "error_indirect.png")
+                    if ref.indirect_one_bounce is not None:
+                        result["one_bounce"], _ = score(test_indirect, ref.indirect_one_bounce, ref.scales)
+                    # Indirect light as a fraction of the reference's direct light: the measure that
+                    # stays defined where the reference has no indirect light at all (a lit plane
+                    # alone, whose energy ratio and NRMSE are undefined).
+                    direct_mean = float(np.mean(ref.direct))
+                    result["indirect"]["of_direct"] = (float(np.mean(test_indirect)) / direct_mean
+                                                       if direct_mean > 0.0 else None)
+                    result["indirect"]["reference_of_direct"] = (float(np.mean(ref.indirect)) / direct_mean
+                                                                 if direct_mean > 0.0 else None)
                 if job.get("regions"):
                     result["regions"] = {"test": region_means(test, job["regions"]),
                                          "reference": region_means(ref.full, job["regions"])}

@@ -41,7 +41,7 @@ from .render_job import METRICS, repo_relative, resolve, run_point
 # The GI methods the toolkit knows, in chart order: the values of the renderer's gi.method (keep in
 # step with src/config/config.cpp). A method a given renderer build lacks still runs: its points fail
 # with the renderer's error and are reported as pending.
-GI_METHODS = ("none", "ambient", "ssao", "ssdo", "lpv", "lpv+ssao", "lpv+ssdo", "lpv+ssdo+bentcone")
+GI_METHODS = ("none", "ambient", "ssao", "ssdo", "lpv", "lpv+ssao", "lpv+ssdo", "lpv+ssdo+bentcone", "vpl_gather")
 TOP_LEVEL_KEYS = ("name", "description", "scenes", "methods", "grid", "method_grid", "set", "scene_set", "extra_points",
                   "width", "height", "frames", "warmup", "config", "references", "regions", "timeout_s")
 RESERVED_KEYS = {"gi.method": "use \"methods\"", "render.width": "use \"width\"", "render.height": "use \"height\"",
@@ -391,7 +391,8 @@ def _run_dask(jobs, client, progress):
 # ---------------------------------------------------------------- running a sweep
 
 ROW_FIELDS = ["sweep", "id", "scene", "method", "label", "status", "message", "cached", "frame_gpu_ms",
-              "frame_cpu_ms"] + [f"{part}_{m}" for part in ("full", "indirect") for m in METRICS]
+              "frame_cpu_ms"] + [f"{part}_{m}" for part in ("full", "indirect", "one_bounce") for m in METRICS] + [
+              "indirect_of_direct", "reference_indirect_of_direct"]
 
 
 def run_sweep(args):
@@ -479,9 +480,11 @@ def _row(record):
     stats = record.get("stats") or {}
     row["frame_gpu_ms"] = stats.get("frame_gpu_ms")
     row["frame_cpu_ms"] = stats.get("frame_cpu_ms")
-    for part in ("full", "indirect"):
+    for part in ("full", "indirect", "one_bounce"):
         for m in METRICS:
             row[f"{part}_{m}"] = (record.get(part) or {}).get(m)
+    row["indirect_of_direct"] = (record.get("indirect") or {}).get("of_direct")
+    row["reference_indirect_of_direct"] = (record.get("indirect") or {}).get("reference_of_direct")
     for key, value in record["grid"].items():
         row[f"set:{key}"] = _short(value)
     for name, ms in (stats.get("passes") or {}).items():

@@ -12,13 +12,18 @@
 // (unless it holds the whole scene): past it the LPV knows nothing, and a fade shows less than a
 // cut. Irradiance is then E(n) = dot(radiance, clampedCosine(-n)); both uses are linear in the SH,
 // so blending the radiance is blending the irradiance. lpvParams.intensity is applied.
+// With self-exclusion (lpvParams.bins > 1) the light of the bin of the point's own normal is left
+// out: surfaces that face the same way cannot light each other (lpv_constants.h).
 #ifndef LPV_LOOKUP_GLSL
 #define LPV_LOOKUP_GLSL
 
+#include "lpv_constants.h"
 #include "lpv_types.h"
 
-void lpvCascadeIntensity(int cascade, vec3 u, out vec4 intensity[3]) {
+// slot: 0 for the sum of all bins, 1 + b for bin b alone (self-exclusion, lpv_volume.h).
+void lpvCascadeIntensity(int cascade, int slot, vec3 u, out vec4 intensity[3]) {
     int n = lpvParams.gridSize;
+    int slotBase = slot * n * n * n;
     vec3 t = clamp(u - 0.5, vec3(0.0), vec3(float(n - 1)));
     ivec3 i0 = min(ivec3(floor(t)), ivec3(n - 2));
     vec3 f = t - vec3(i0);
@@ -28,7 +33,7 @@ void lpvCascadeIntensity(int cascade, vec3 u, out vec4 intensity[3]) {
         vec3 w3 = mix(1.0 - f, f, vec3(offset));
         float weight = w3.x * w3.y * w3.z;
         ivec3 cell = i0 + offset;
-        int base = (cell.x + n * (cell.y + n * cell.z)) * 3;
+        int base = (slotBase + cell.x + n * (cell.y + n * cell.z)) * 3;
         for (int c = 0; c < 3; ++c) intensity[c] += weight * lpvAccumulated[cascade].sh[base + c];
     }
 }
@@ -49,7 +54,13 @@ void lpvRadianceAt(vec3 position, vec3 normal, out vec4 radiance[3]) {
         if (margin < (keep ? -0.5 : 0.0)) continue;
         float weight = keep || lpvParams.blendBand <= 0.0 ? 1.0 : clamp(margin / lpvParams.blendBand, 0.0, 1.0);
         vec4 intensity[3];
-        lpvCascadeIntensity(i, u, intensity);
+        lpvCascadeIntensity(i, 0, u, intensity);
+        if (lpvParams.bins > 1u) {
+            // Self-exclusion: not the light of surfaces facing the way this one does.
+            vec4 ownBin[3];
+            lpvCascadeIntensity(i, 1 + lpvNormalBin(normal), u, ownBin);
+            for (int c = 0; c < 3; ++c) intensity[c] -= ownBin[c];
+        }
         float scale = remaining * weight * lpvParams.intensity / (cascade.cellSize * cascade.cellSize);
         for (int c = 0; c < 3; ++c) radiance[c] += scale * intensity[c];
         remaining *= 1.0 - weight;

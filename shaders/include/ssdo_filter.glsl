@@ -1,17 +1,12 @@
-// Helpers of the depth- and normal-aware SSDO filters (ssdo_blur.comp, ssdo_upsample.comp): world
-// positions from clip depth, and the weight of a neighbour by its distance from the centre's
+// Helpers of the depth- and normal-aware SSDO filters (ssdo_blur.comp, ssdo_upsample.comp): the
+// weight of a neighbour by its distance from the centre's
 // tangent plane and by its normal (docs/SSDO.md). Weights are exactly zero across a crease or a
 // depth edge, so light does not bleed between surfaces.
 #ifndef SSDO_FILTER_GLSL
 #define SSDO_FILTER_GLSL
 
 #include "gpu_types.h"
-
-vec3 filterWorldPosition(mat4 worldFromClip, vec2 pixelCentre, vec2 size, float depth) {
-    vec2 ndc = pixelCentre / size * 2.0 - 1.0;
-    vec4 world = worldFromClip * vec4(ndc, depth, 1.0);
-    return world.xyz / world.w;
-}
+#include "screen_position.glsl"
 
 // Centre, in full-resolution pixels, of the pixel a G-buffer texel stands for. At full resolution
 // (factor 1) the texel itself; on the downsampled G-buffer the pixel of its factor x factor block

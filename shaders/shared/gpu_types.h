@@ -16,6 +16,7 @@ using uvec4 = glm::uvec4;
 using ivec4 = glm::ivec4;
 using mat4 = glm::mat4;
 using uint = uint32_t;
+using glm::abs;
 using glm::clamp;
 using glm::dot;
 using glm::exp;

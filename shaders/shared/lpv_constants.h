@@ -118,6 +118,21 @@ LPV_INLINE vec4 lpvReemitCoefficients(int kernel) {
     return vec4(band0, band1, 0.0f, band1);
 }
 
+// Self-exclusion (lpv.self_exclusion, docs/LPV_CALIBRATION.md): the VPLs are injected into
+// LPV_NORMAL_BINS light volumes by their normal's dominant axis and sign, in the order of
+// LPV_DIRECTIONS, and a receiver reads the sum of all bins minus its own normal's bin. Two
+// surfaces with the same normal cannot light each other (light leaving one has d.n > 0, light
+// reaching the other's front has d.n < 0), so this removes exactly the light a surface sends out
+// from what it receives, which a 2-band volume cannot tell apart from light arriving at it.
+// Ties go to the lower axis, so the CPU and the GPU agree on every normal.
+#define LPV_NORMAL_BINS 6
+
+LPV_INLINE int lpvNormalBin(vec3 n) {
+    vec3 a = abs(n);
+    int axis = (a.x >= a.y && a.x >= a.z) ? 0 : (a.y >= a.z ? 1 : 2);
+    return 2 * axis + (n[axis] < 0.0f ? 1 : 0);
+}
+
 // The lobe a face flux of 1 is re-emitted with (table index face = d * 5 + f).
 LPV_INLINE vec4 lpvReemitLobe(int kernel, int face) {
     if (kernel == LPV_PROPAGATION_DIRECTIONAL) {

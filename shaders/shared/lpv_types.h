@@ -61,7 +61,7 @@ struct LpvInjectParams {
     float normalOffsetCells;  // VPLs move this many cells along their normal (0.5)
     uint mode;        // LPV_INJECT_* / LPV_RESOLVE_*
     float lightFixedScale;    // fixed-point steps per W/sr of the light sums (lpvLightFixedScale)
-    uint pad0;
+    uint bins;        // light volumes: 1, or LPV_NORMAL_BINS with self-exclusion (lpv_constants.h)
     uint pad1;
     uint pad2;
 };
@@ -71,6 +71,10 @@ struct LpvPropagateParams {
     uint applyOcclusion;  // 0 on the first step: the injected light still sits on its surface
     uint applyBounces;    // blocked light re-emitted with the geometry's albedo (needs applyOcclusion)
     uint propagation;     // LPV_PROPAGATION_CLASSIC or LPV_PROPAGATION_DIRECTIONAL (lpv_constants.h)
+    uint bins;            // light volumes: 1, or LPV_NORMAL_BINS with self-exclusion
+    uint pad0;
+    uint pad1;
+    uint pad2;
 };
 
 // One RSM layer (one light) of the RSM pass, indexed by DrawPushConstants.passIndex.
@@ -96,6 +100,14 @@ struct LpvExtractParams {
     uint pad0;
 };
 
+// Brute-force VPL gather (vpl_gather.comp), push constants.
+struct VplGatherParams {
+    uint vplCount;  // records in the VPL and surfel buffers (RSM texels; empty ones have zero flux)
+    uint width;     // output size in pixels
+    uint height;
+    uint pad0;
+};
+
 // Resolve (lpv_resolve.comp): LPV irradiance / pi into the indirect light buffer.
 #define LPV_MAX_CASCADES 6
 
@@ -115,7 +127,7 @@ struct LpvResolveParams {
     uint height;
     uint fadeOutermost;       // 0 when the outermost cascade holds the whole scene
     uint bentCone;            // 1: look up through the bent cone image (xyz axis, w cos aperture)
-    uint pad0;
+    uint bins;                // light volumes per cascade: 1, or LPV_NORMAL_BINS (self-exclusion)
     uint pad1;
     uint pad2;
 };

@@ -29,10 +29,19 @@ nlohmann::json lpvJson(const Config& config, const LpvGi* lpv) {
             {"cells", config.lpvCells},
             {"cascades", cascades},
             {"rsm_resolution", config.lpvRsmResolution},
+            {"propagation", config.lpvPropagation},
+            {"light_volumes_per_cascade", lpv->volumes().empty() ? 0 : lpv->volumes().front().bins},
             {"vpls", info.vplCount},
             {"surfels", info.surfelCount},
             {"storage", "float32 buffers"},
             {"memory_bytes", info.memoryBytes}};
+}
+
+nlohmann::json vplGatherJson(const Config& config, const VplGatherGi* gather) {
+    if (!gather) return nullptr;
+    return {{"rsm_resolution", config.vplGatherRsmResolution},
+            {"vpls", gather->vplCount()},
+            {"memory_bytes", gather->memoryBytes()}};
 }
 
 }  // namespace
@@ -106,6 +115,7 @@ nlohmann::json buildStatsJson(const RenderOptions& options, const VulkanContext&
           {"scale", lum.exposureScale}}},
         {"gi_method", c.giMethod},
         {"lpv", lpvJson(c, renderer.lpv())},
+        {"vpl_gather", vplGatherJson(c, renderer.vplGather())},
         {"gpu_memory_bytes", renderer.gpuMemoryBytes()},
         {"validation_messages", ctx.validationMessageCount()},
     };

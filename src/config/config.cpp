@@ -71,7 +71,8 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "tonemap.saturation", .member = &Config::saturation, .minValue = 0, .maxValue = 1},
         {.name = "gi.method",
          .member = &Config::giMethod,
-         .allowed = {"none", "ambient", "ssao", "ssdo", "lpv", "lpv+ssao", "lpv+ssdo", "lpv+ssdo+bentcone"}},
+         .allowed = {"none", "ambient", "ssao", "ssdo", "lpv", "lpv+ssao", "lpv+ssdo", "lpv+ssdo+bentcone", "vpl_gather"}},
+        {.name = "vpl_gather.rsm_resolution", .member = &Config::vplGatherRsmResolution, .minValue = 16, .maxValue = 512},
         {.name = "ambient.enabled", .member = &Config::ambientEnabled},
         {.name = "ambient.environment", .member = &Config::ambientEnvironment},
         {.name = "ambient.intensity", .member = &Config::ambientIntensity, .minValue = 0, .maxValue = 100},
@@ -95,6 +96,7 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "lpv.gbuffer_occlusion", .member = &Config::lpvGbufferOcclusion},
         {.name = "lpv.gbuffer_stride", .member = &Config::lpvGbufferStride, .minValue = 1, .maxValue = 16},
         {.name = "lpv.multiple_bounces", .member = &Config::lpvMultipleBounces},
+        {.name = "lpv.self_exclusion", .member = &Config::lpvSelfExclusion},
         {.name = "lpv.propagation", .member = &Config::lpvPropagation, .allowed = {"classic", "directional"}},
         {.name = "lpv.injection_offset", .member = &Config::lpvInjectionOffset, .minValue = 0, .maxValue = 2},
         {.name = "lpv.sample_offset", .member = &Config::lpvSampleOffset, .minValue = 0, .maxValue = 2},
@@ -488,6 +490,7 @@ GiMethod parseGiMethod(const std::string& name) {
     if (name == "lpv+ssdo") return {.lpv = true, .ambient = true, .occlusion = GiOcclusion::Ssdo};
     if (name == "lpv+ssdo+bentcone")
         return {.lpv = true, .ambient = true, .occlusion = GiOcclusion::Ssdo, .bentCone = true};
+    if (name == "vpl_gather") return {.vplGather = true};
     throw InputError("gi.method = \"" + name + "\" is not a known method");
 }
 

@@ -56,8 +56,12 @@ struct Config {
 
     // gi.*
     // gi.method: none, ambient, ssao, ssdo, lpv, lpv+ssao, lpv+ssdo, lpv+ssdo+bentcone (docs/SSDO.md
-    // gives the composition of each)
+    // gives the composition of each), vpl_gather (the brute-force reference, docs/VPL_GATHER.md)
     std::string giMethod = "lpv";
+    // vpl_gather.rsm_resolution [16, 512] RSM texels per side per light of the gather: its cost is
+    // VPLs x pixels, so it defaults far below lpv.rsm_resolution; set both equal to gather the
+    // LPV's own VPLs.
+    uint32_t vplGatherRsmResolution = 64;
 
     // ambient.* (SH ambient light, docs/SSDO.md): used by every method but none and lpv.
     bool ambientEnabled = false;     // ambient.enabled: off unless a config turns it on (a glTF scene names no environment)
@@ -79,7 +83,7 @@ struct Config {
     // scene bounds and the camera (src/lpv/lpv_cascades.h); the manual keys are then ignored.
     std::string lpvMode = "auto";        // lpv.mode: auto, manual
     uint32_t lpvCascades = 3;            // lpv.cascades        [1, 6] (manual)
-    uint32_t lpvCells = 32;              // lpv.cells           [8, 64] cells per axis of every cascade
+    uint32_t lpvCells = 16;              // lpv.cells           [8, 64] cells per axis of every cascade (16: as accurate as 32 at 1/15 the cost, docs/LPV_CALIBRATION.md)
     uint32_t lpvIterations = 8;          // lpv.iterations      [1, 128] propagation steps (manual)
     float lpvExtent = 8.0f;              // lpv.extent          [0.01, 1e5] world edge of the innermost cascade (manual)
     float lpvViewOffset = 0.0f;          // lpv.view_offset     [0, 0.5] cascade centres pushed ahead along the view, in extents
@@ -90,7 +94,8 @@ struct Config {
     bool lpvGbufferOcclusion = false;    // lpv.gbuffer_occlusion camera G-buffer surfels join the geometry volume (view-dependent)
     uint32_t lpvGbufferStride = 4;       // lpv.gbuffer_stride  [1, 16] one surfel per stride x stride pixels
     bool lpvMultipleBounces = false;     // lpv.multiple_bounces blocked light is re-emitted with the blocker's albedo
-    std::string lpvPropagation = "classic";  // lpv.propagation: classic, directional (docs/LPV_CALIBRATION.md)
+    bool lpvSelfExclusion = true;        // lpv.self_exclusion  6 light volumes by VPL normal; a receiver skips its own normal's (4.5x propagation)
+    std::string lpvPropagation = "directional";  // lpv.propagation: classic, directional (docs/LPV_CALIBRATION.md)
     float lpvInjectionOffset = 0.5f;     // lpv.injection_offset [0, 2] VPLs move this many cells along their normal
     float lpvSampleOffset = 0.5f;        // lpv.sample_offset   [0, 2] lookup this many cells along the surface normal
     float lpvBlend = 0.25f;              // lpv.blend           [0, 0.5] cascade blend band, in inner-cascade extents
@@ -104,6 +109,7 @@ struct Config {
 enum class GiOcclusion { None, Ssao, Ssdo };
 struct GiMethod {
     bool lpv = false;      // the LPV's irradiance
+    bool vplGather = false;  // every VPL to every pixel (the reference of the LPV's transport)
     bool ambient = false;  // the SH ambient light (unless ambient.enabled is false)
     GiOcclusion occlusion = GiOcclusion::None;
     bool bentCone = false;  // LPV and ambient looked up through the SSDO bent cone

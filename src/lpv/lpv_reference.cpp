@@ -163,7 +163,8 @@ void setReflectanceFromAlbedo(GeometryGrid& geometry, const std::vector<glm::vec
 // receivers (the band-1 terms cancel over the 30 faces), which gives the uniform-field band-0 gain
 // of exactly 1 (band-1 gain 0.36864318 classic, 1 directional), and makes
 // injected = remaining + left + absorbed.
-StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool bounces, int kernel) {
+StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool bounces, int kernel,
+                         std::vector<ShGrid>* bounceBins) {
     const GridPlacement& placement = input.placement;
     assert(geometry == nullptr || geometry->placement.size == placement.size);
     StepResult result{ShGrid(placement)};
@@ -189,6 +190,8 @@ StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool
                     glm::vec3 reflectance =
                         bounces && geometry ? sampleReflectance(*geometry, sharedFaceCentre) : glm::vec3(0.0f);
                     glm::vec4 bounceLobe = gpu::shClampedCosine2(-glm::vec3(direction)) / gpu::SH_PI;
+                    ShGrid& bounceTarget =
+                        bounceBins ? (*bounceBins)[size_t(gpu::lpvNormalBin(-glm::vec3(direction)))] : result.output;
                     for (int f = 0; f < gpu::LPV_FACES_PER_DIRECTION; ++f) {
                         int face = d * gpu::LPV_FACES_PER_DIRECTION + f;
                         glm::vec3 evalDirection = gpu::LPV_FACE_EVAL_DIRECTIONS[face];
@@ -202,7 +205,7 @@ StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool
                             float reflected = incoming * reflectance[c];
                             gathered[c] += transmitted * reemitLobe;
                             received[c] += transmitted;
-                            result.output.at(c, source) += reflected * bounceLobe;
+                            bounceTarget.at(c, source) += reflected * bounceLobe;
                             result.fluxAbsorbed[c] += double(incoming) * double(occlusion) - double(reflected);
                         }
                     }
@@ -241,6 +244,50 @@ ShGrid propagate(const ShGrid& injected, const GeometryGrid* geometry, int steps
         current = std::move(result.output);
     }
     return accumulated;
+}
+
+// ---- self-exclusion
+
+std::vector<ShGrid> makeNormalBins(const GridPlacement& placement) {
+    return std::vector<ShGrid>(LPV_NORMAL_BINS, ShGrid(placement));
+}
+
+bool injectVplBinned(std::vector<ShGrid>& bins, const Vpl& vpl, float normalOffsetCells) {
+    assert(bins.size() == LPV_NORMAL_BINS);
+    return injectVpl(bins[size_t(gpu::lpvNormalBin(vpl.normal))], vpl, normalOffsetCells);
+}
+
+std::vector<ShGrid> propagateBins(const std::vector<ShGrid>& injected, const GeometryGrid* geometry, int steps,
+                                  int occlusionFromStep, bool bounces, int kernel) {
+    assert(injected.size() == LPV_NORMAL_BINS);
+    std::vector<ShGrid> accumulated = injected;  // step 0
+    std::vector<ShGrid> current = injected;
+    for (int step = 1; step <= steps; ++step) {
+        const GeometryGrid* stepGeometry = step >= occlusionFromStep ? geometry : nullptr;
+        std::vector<ShGrid> next = makeNormalBins(injected[0].placement);
+        for (size_t b = 0; b < current.size(); ++b) {
+            StepResult result = propagateStep(current[b], stepGeometry, bounces, kernel, &next);
+            accumulate(next[b], result.output);
+        }
+        for (size_t b = 0; b < next.size(); ++b) accumulate(accumulated[b], next[b]);
+        current = std::move(next);
+    }
+    return accumulated;
+}
+
+ShGrid sumBins(const std::vector<ShGrid>& bins) {
+    ShGrid sum = bins.at(0);
+    for (size_t b = 1; b < bins.size(); ++b) accumulate(sum, bins[b]);
+    return sum;
+}
+
+glm::vec3 irradianceExcludingOwnBin(const std::vector<ShGrid>& accumulatedBins, glm::vec3 world, glm::vec3 normal) {
+    assert(accumulatedBins.size() == LPV_NORMAL_BINS);
+    const size_t own = size_t(gpu::lpvNormalBin(normal));
+    glm::vec3 sum(0.0f);
+    for (size_t b = 0; b < accumulatedBins.size(); ++b)
+        if (b != own) sum += irradianceAt(accumulatedBins[b], world, normal);
+    return sum;
 }
 
 // ---- measurement and lookup

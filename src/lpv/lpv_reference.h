@@ -29,9 +29,9 @@
 
 namespace lpv {
 
-// The propagation kernel the renderer uses by default (lpv.propagation = classic; the directional
-// kernel is opt-in until its lookup stops cancelling incoming light, docs/LPV_CALIBRATION.md).
-inline constexpr int kDefaultPropagation = gpu::LPV_PROPAGATION_CLASSIC;
+// The propagation kernel the renderer uses by default (lpv.propagation = directional, with
+// lpv.self_exclusion; docs/LPV_CALIBRATION.md).
+inline constexpr int kDefaultPropagation = gpu::LPV_PROPAGATION_DIRECTIONAL;
 
 // Where a light grid sits in the world. Its geometry grid uses the same placement.
 struct GridPlacement {
@@ -142,8 +142,11 @@ struct StepResult {
 // clamped-cosine lobe facing against the propagation direction (the blocker faces the light); only
 // (occlusion - reflectance) of it is absorbed.
 // kernel: gpu::LPV_PROPAGATION_CLASSIC or gpu::LPV_PROPAGATION_DIRECTIONAL (lpv_constants.h).
+// bounceBins: with self-exclusion, the LPV_NORMAL_BINS output grids the bounced light goes to,
+// each lobe into the bin of the direction it faces (gpu::lpvNormalBin), instead of into
+// result.output.
 StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool bounces = false,
-                         int kernel = kDefaultPropagation);
+                         int kernel = kDefaultPropagation, std::vector<ShGrid>* bounceBins = nullptr);
 
 // sum += add, cell by cell.
 void accumulate(ShGrid& sum, const ShGrid& add);
@@ -153,6 +156,26 @@ void accumulate(ShGrid& sum, const ShGrid& add);
 // injected light still sits on its own surface).
 ShGrid propagate(const ShGrid& injected, const GeometryGrid* geometry, int steps, int occlusionFromStep = 2,
                  bool bounces = false, int kernel = kDefaultPropagation);
+
+// ---- self-exclusion (lpv.self_exclusion; lpv_constants.h): one grid per VPL normal bin
+
+// LPV_NORMAL_BINS empty grids.
+std::vector<ShGrid> makeNormalBins(const GridPlacement& placement);
+
+// injectVpl into the grid of the VPL's normal bin.
+bool injectVplBinned(std::vector<ShGrid>& bins, const Vpl& vpl, float normalOffsetCells = 0.5f);
+
+// propagate() for every bin through the same geometry; bounced light moves to the bin it faces.
+// Returns each bin's accumulation (injected + all steps); their sum is what propagate() would give
+// for all VPLs in one grid.
+std::vector<ShGrid> propagateBins(const std::vector<ShGrid>& injected, const GeometryGrid* geometry, int steps,
+                                  int occlusionFromStep = 2, bool bounces = false, int kernel = kDefaultPropagation);
+
+// The sum of the bins, cell by cell (the GPU's accumulation slot 0).
+ShGrid sumBins(const std::vector<ShGrid>& bins);
+
+// irradianceAt of the sum of all bins but the one of `normal`.
+glm::vec3 irradianceExcludingOwnBin(const std::vector<ShGrid>& accumulatedBins, glm::vec3 world, glm::vec3 normal);
 
 // ---- measurement and lookup
 

@@ -66,16 +66,20 @@ uint64_t LpvVolume::geometryBytes() const { return geometry.size + reflectance.s
 
 uint64_t LpvVolume::injectionBufferBytes() const { return lightInjection.size + geometryInjection.size; }
 
-LpvVolume createLpvVolume(VulkanContext& ctx, int size) {
+LpvVolume createLpvVolume(VulkanContext& ctx, int size, int bins) {
     if (size < 2) throw InputError("lpv grid size " + std::to_string(size) + ": must be at least 2");
+    if (bins != 1 && bins != LPV_NORMAL_BINS)
+        throw InputError("lpv light volumes per cascade " + std::to_string(bins) + ": must be 1 or " +
+                         std::to_string(LPV_NORMAL_BINS));
     LpvVolume volume;
     volume.size = size;
+    volume.bins = bins;
     const VkDeviceSize cells = volume.cellCount();
-    for (Buffer& b : volume.propagation) b = createBuffer(ctx, cells * 3 * sizeof(glm::vec4), kUsage, false);
-    volume.accumulated = createBuffer(ctx, cells * 3 * sizeof(glm::vec4), kUsage, false);
+    for (Buffer& b : volume.propagation) b = createBuffer(ctx, bins * cells * 3 * sizeof(glm::vec4), kUsage, false);
+    volume.accumulated = createBuffer(ctx, volume.accumulatedSlots() * cells * 3 * sizeof(glm::vec4), kUsage, false);
     volume.geometry = createBuffer(ctx, cells * sizeof(glm::vec4), kUsage, false);
     volume.reflectance = createBuffer(ctx, cells * sizeof(glm::vec4), kUsage, false);
-    volume.lightInjection = createBuffer(ctx, cells * 3 * 4 * sizeof(int64_t), kUsage, false);
+    volume.lightInjection = createBuffer(ctx, bins * cells * 3 * 4 * sizeof(int64_t), kUsage, false);
     volume.geometryInjection =
         createBuffer(ctx, LPV_SURFEL_SOURCES * cells * LPV_GEOMETRY_SUM_VALUES * sizeof(int64_t), kUsage, false);
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
@@ -94,20 +98,25 @@ void destroyLpvVolume(VulkanContext& ctx, LpvVolume& volume) {
     volume = {};
 }
 
-void uploadShGrid(VulkanContext& ctx, const Buffer& buffer, const ShGrid& grid) {
-    const size_t cells = grid.channels[0].size();
-    std::vector<glm::vec4> interleaved(cells * 3);
-    for (size_t i = 0; i < cells; ++i)
-        for (int c = 0; c < 3; ++c) interleaved[i * 3 + c] = grid.channels[c][i];
+void uploadShGrids(VulkanContext& ctx, const Buffer& buffer, const std::vector<ShGrid>& slots) {
+    assert(!slots.empty());
+    const size_t cells = slots[0].channels[0].size();
+    std::vector<glm::vec4> interleaved(slots.size() * cells * 3);
+    for (size_t s = 0; s < slots.size(); ++s)
+        for (size_t i = 0; i < cells; ++i)
+            for (int c = 0; c < 3; ++c) interleaved[(s * cells + i) * 3 + c] = slots[s].channels[c][i];
     upload(ctx, {{&buffer, std::move(interleaved)}});
 }
 
-ShGrid readbackShGrid(VulkanContext& ctx, const Buffer& buffer, const GridPlacement& placement) {
+void uploadShGrid(VulkanContext& ctx, const Buffer& buffer, const ShGrid& grid) { uploadShGrids(ctx, buffer, {grid}); }
+
+ShGrid readbackShGrid(VulkanContext& ctx, const Buffer& buffer, const GridPlacement& placement, int slot) {
     std::vector<glm::vec4> interleaved = std::move(readback(ctx, {&buffer})[0]);
     ShGrid grid(placement);
-    assert(interleaved.size() == grid.channels[0].size() * 3);
-    for (size_t i = 0; i < grid.channels[0].size(); ++i)
-        for (int c = 0; c < 3; ++c) grid.channels[c][i] = interleaved[i * 3 + c];
+    const size_t cells = grid.channels[0].size();
+    assert(interleaved.size() >= (size_t(slot) + 1) * cells * 3);
+    for (size_t i = 0; i < cells; ++i)
+        for (int c = 0; c < 3; ++c) grid.channels[c][i] = interleaved[(slot * cells + i) * 3 + c];
     return grid;
 }
 

@@ -19,9 +19,11 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "core/vk_resources.h"
 #include "lpv/lpv_reference.h"
+#include "lpv_constants.h"
 
 namespace lpv {
 
@@ -29,10 +31,15 @@ class VulkanContext;
 
 struct LpvVolume {
     int size = 0;
+    // Light volumes: 1, or LPV_NORMAL_BINS with self-exclusion (lpv_constants.h), one per VPL
+    // normal bin, stored one after the other: [bin][cell][channel].
+    int bins = 1;
     // propagation[i]: the ping-pong pair. Injection writes propagation[0]; step k (1-based) reads
     // propagation[(k - 1) % 2] and writes propagation[k % 2].
     std::array<Buffer, 2> propagation;
-    Buffer accumulated;  // injected grid + every step's output: what lighting reads
+    // Injected grid + every step's output: what lighting reads. Slot 0 is the sum of all bins;
+    // with bins, slot 1 + b holds bin b alone ([slot][cell][channel]).
+    Buffer accumulated;
     Buffer geometry;     // blocking potential, clamped to [0, 1]
     Buffer reflectance;  // albedo * mean blocking
     // Injection sums in 64-bit fixed point (lpv_inject.comp): light [cell][channel] 4 values;
@@ -42,6 +49,7 @@ struct LpvVolume {
     Buffer geometryInjection;
 
     uint32_t cellCount() const { return uint32_t(size) * uint32_t(size) * uint32_t(size); }
+    int accumulatedSlots() const { return bins > 1 ? 1 + bins : 1; }
     // Bytes of the three SH grids, of geometry + reflectance, of the injection sums.
     uint64_t shBytes() const;
     uint64_t geometryBytes() const;
@@ -52,14 +60,18 @@ struct LpvVolume {
 // Index of the ping-pong buffer that holds the output of the last of `steps` steps.
 inline int lpvLatestPropagationIndex(int steps) { return steps % 2; }
 
-// Creates the buffers, cleared to zero. Throws InputError for a size below 2.
-LpvVolume createLpvVolume(VulkanContext& ctx, int size);
+// Creates the buffers, cleared to zero. Throws InputError for a size below 2 or a bin count other
+// than 1 and LPV_NORMAL_BINS.
+LpvVolume createLpvVolume(VulkanContext& ctx, int size, int bins = 1);
 void destroyLpvVolume(VulkanContext& ctx, LpvVolume& volume);
 
 // ---- host transfers (tests, debugging, CPU-side seeding); each submits and waits
 
+// A buffer of one grid, or of several one after the other (bins, accumulation slots).
 void uploadShGrid(VulkanContext& ctx, const Buffer& buffer, const ShGrid& grid);
-ShGrid readbackShGrid(VulkanContext& ctx, const Buffer& buffer, const GridPlacement& placement);
+void uploadShGrids(VulkanContext& ctx, const Buffer& buffer, const std::vector<ShGrid>& slots);
+// Grid `slot` of the buffer (0: the first, or the only one).
+ShGrid readbackShGrid(VulkanContext& ctx, const Buffer& buffer, const GridPlacement& placement, int slot = 0);
 void uploadGeometryGrid(VulkanContext& ctx, const LpvVolume& volume, const GeometryGrid& geometry);
 GeometryGrid readbackGeometryGrid(VulkanContext& ctx, const LpvVolume& volume, const GridPlacement& placement);
 

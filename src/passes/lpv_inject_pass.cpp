@@ -18,7 +18,7 @@ static_assert(sizeof(gpu::LpvExtractParams) == 32);
 static_assert(sizeof(gpu::RsmLayerParams) == 16);
 static_assert(sizeof(gpu::LpvResolveParams) == 6 * 16 + 48);
 static_assert(sizeof(gpu::LpvInjectParams) == 48);
-static_assert(sizeof(gpu::LpvPropagateParams) == 16);
+static_assert(sizeof(gpu::LpvPropagateParams) == 32);
 
 namespace lpv {
 
@@ -39,12 +39,13 @@ enum Binding : uint32_t {
 
 uint32_t groupsFor(uint32_t items) { return (items + kGroupSize - 1) / kGroupSize; }
 
-gpu::LpvInjectParams paramsFor(const GridPlacement& placement, uint32_t mode) {
+gpu::LpvInjectParams paramsFor(const GridPlacement& placement, const LpvVolume& volume, uint32_t mode) {
     gpu::LpvInjectParams params{};
     params.origin = placement.origin;
     params.cellSize = placement.cellSize;
     params.gridSize = placement.size;
     params.mode = mode;
+    params.bins = uint32_t(volume.bins);
     return params;
 }
 
@@ -130,7 +131,7 @@ void LpvInjectPass::recordVpls(VkCommandBuffer cmd, const LpvVolume& volume, con
                                const GridPlacement& placement, uint32_t vplCount, double fluxBound,
                                float normalOffsetCells) const {
     assert(placement.size == volume.size);
-    gpu::LpvInjectParams params = paramsFor(placement, LPV_INJECT_VPLS);
+    gpu::LpvInjectParams params = paramsFor(placement, volume, LPV_INJECT_VPLS);
     params.itemCount = vplCount;
     params.normalOffsetCells = normalOffsetCells;
     params.lightFixedScale = lpvLightFixedScale(fluxBound);
@@ -148,7 +149,7 @@ void LpvInjectPass::recordVpls(VkCommandBuffer cmd, const LpvVolume& volume, con
 void LpvInjectPass::recordSurfels(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings,
                                   const GridPlacement& placement, uint32_t surfelCount) const {
     assert(placement.size == volume.size);
-    gpu::LpvInjectParams params = paramsFor(placement, LPV_INJECT_SURFELS);
+    gpu::LpvInjectParams params = paramsFor(placement, volume, LPV_INJECT_SURFELS);
     params.itemCount = surfelCount;
     clearBeforeAdding(cmd, volume.geometryInjection);
     if (surfelCount > 0) {

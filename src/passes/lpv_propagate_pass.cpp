@@ -84,6 +84,7 @@ void LpvPropagatePass::record(VkCommandBuffer cmd, const LpvVolume& volume, cons
         params.applyOcclusion = step >= occlusionFromStep ? 1u : 0u;
         params.applyBounces = bounces ? 1u : 0u;
         params.propagation = uint32_t(propagation);
+        params.bins = uint32_t(volume.bins);
         vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
         vkCmdDispatch(cmd, (n + kGroupX - 1) / kGroupX, (n + kGroupY - 1) / kGroupY, (n + kGroupZ - 1) / kGroupZ);
         if (timer && timeEachStep) timer->end(cmd);

@@ -43,7 +43,7 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
     injectPass_.create(ctx, cascades);
     propagatePass_.create(ctx, cascades);
     for (uint32_t i = 0; i < cascades; ++i) {
-        volumes_.push_back(createLpvVolume(ctx, int(config.lpvCells)));
+        volumes_.push_back(createLpvVolume(ctx, int(config.lpvCells), config.lpvSelfExclusion ? LPV_NORMAL_BINS : 1));
         injectBindings_.push_back(injectPass_.bind(ctx, volumes_.back(), vpls_.buffer, surfels_.buffer));
         propagateBindings_.push_back(propagatePass_.bind(ctx, volumes_.back()));
     }
@@ -98,6 +98,7 @@ void LpvGi::prepare(const glm::vec3& eye, const glm::vec3& viewDirection, std::v
     params.width = frame.targets->width;
     params.height = frame.targets->height;
     params.fadeOutermost = plan.sceneCentred ? 0u : 1u;
+    params.bins = uint32_t(volumes_.front().bins);
     for (size_t i = 0; i < plan.cascades.size(); ++i)
         params.cascades[i] = {plan.cascades[i].placement.origin, plan.cascades[i].placement.cellSize};
     resolvePass_.update(params);

@@ -54,8 +54,10 @@ Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config,
     : ctx_(ctx), scene_(scene), config_(config) {
     uint32_t shadowLayers = 0, pointLights = 0;
     countShadowMaps(scene, shadowLayers, pointLights);
-    const bool useLpv = parseGiMethod(config.giMethod).lpv;
-    uint32_t maxViews = 1 + shadowLayers + 6 * pointLights + (useLpv ? LpvGi::viewCount(scene) : 0);
+    const GiMethod method = parseGiMethod(config.giMethod);
+    const bool useLpv = method.lpv;
+    uint32_t maxViews = 1 + shadowLayers + 6 * pointLights + (useLpv ? LpvGi::viewCount(scene) : 0) +
+                        (method.vplGather ? VplGatherGi::viewCount(scene) : 0);
     pool_ = createDescriptorPool(ctx, uint32_t(scene.materials.size()) + 20);
     gpuScene_ = uploadScene(ctx, scene, pool_, maxViews, config.textureAnisotropy);
     targets_ = createRenderTargets(ctx, config.width, config.height, shadowLayers, config.shadowResolution, pointLights,
@@ -85,6 +87,9 @@ Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config,
         }
     }
 
+    if (method.vplGather)
+        vplGather_ = std::make_unique<VplGatherGi>(ctx, pool_, scene, config_, gpuScene_, targets_, gpuScene_.views, lightsBuffer_);
+
     frame_.scene = &scene_;
     frame_.gpuScene = &gpuScene_;
     frame_.targets = &targets_;
@@ -104,6 +109,7 @@ Renderer::~Renderer() {
     vkDeviceWaitIdle(ctx_.device);
     vkDestroyFence(ctx_.device, fence_, nullptr);
     vkFreeCommandBuffers(ctx_.device, ctx_.commandPool, 1, &cmd_);
+    vplGather_.reset();
     lpv_.reset();
     screenSpace_.reset();
     tonemapPass_.destroy(ctx_);
@@ -136,6 +142,7 @@ void Renderer::prepareFrame() {
     views.insert(views.end(), lights.shadowViews.begin(), lights.shadowViews.end());
     frame_.cameraYfov = camera_.yfov;
     if (lpv_) lpv_->prepare(eye, cam.viewDirection(), views, frame_);
+    if (vplGather_) vplGather_->prepare(views, frame_);
     if (screenSpace_) screenSpace_->prepare(views[0]);
     std::memcpy(gpuScene_.views.mapped, views.data(), views.size() * sizeof(gpu::ViewUniforms));
     if (!lights.lights.empty())
@@ -167,11 +174,13 @@ void Renderer::recordFrame(VkCommandBuffer cmd) {
     timer_->reset(cmd);
     shadowPass_.record(cmd, frame_);
     if (lpv_) lpv_->recordRsm(cmd, frame_);
+    if (vplGather_) vplGather_->recordRsm(cmd, frame_);
     gbufferPass_.record(cmd, frame_);
     if (lpv_) lpv_->recordVolumes(cmd, frame_);
     lightPrepass_.record(cmd, frame_);
     if (screenSpace_) screenSpace_->recordOcclusion(cmd, frame_);
     if (lpv_) lpv_->recordResolve(cmd, frame_);
+    if (vplGather_) vplGather_->recordGather(cmd, frame_);
     if (screenSpace_) screenSpace_->recordCombine(cmd, frame_);
     composePass_.record(cmd, frame_);
     tonemapPass_.record(cmd, frame_, tonemapParams_);
@@ -284,7 +293,8 @@ HostImage Renderer::readbackImageAs(const Image& target, VkImageLayout layout, u
 
 uint64_t Renderer::gpuMemoryBytes() const {
     return renderTargetBytes(targets_) + gpuScene_.vertices.size + gpuScene_.indices.size + gpuScene_.textureBytes +
-           (lpv_ ? lpv_->info().memoryBytes : 0) + (screenSpace_ ? screenSpace_->memoryBytes() : 0);
+           (lpv_ ? lpv_->info().memoryBytes : 0) + (vplGather_ ? vplGather_->memoryBytes() : 0) +
+           (screenSpace_ ? screenSpace_->memoryBytes() : 0);
 }
 
 }  // namespace lpv

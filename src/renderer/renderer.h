@@ -16,6 +16,7 @@
 #include "passes/tonemap_pass.h"
 #include "renderer/light_setup.h"
 #include "renderer/lpv_gi.h"
+#include "renderer/vpl_gather_gi.h"
 #include "renderer/screen_space_gi.h"
 
 namespace lpv {
@@ -65,6 +66,8 @@ public:
     const FrameData& frameData() const { return frame_; }
     // The LPV, when gi.method uses it (else null).
     const LpvGi* lpv() const { return lpv_.get(); }
+    // The brute-force VPL gather, when gi.method is vpl_gather (else null).
+    const VplGatherGi* vplGather() const { return vplGather_.get(); }
     // The ambient / SSAO / SSDO part, when gi.method uses it (else null).
     const ScreenSpaceGi* screenSpace() const { return screenSpace_.get(); }
 
@@ -87,6 +90,7 @@ private:
     TonemapPass tonemapPass_;
     std::unique_ptr<ScreenSpaceGi> screenSpace_;  // before lpv_: the LPV resolve reads its images
     std::unique_ptr<LpvGi> lpv_;
+    std::unique_ptr<VplGatherGi> vplGather_;
     FrameData frame_;
     CameraState camera_;
     gpu::TonemapParams tonemapParams_{};

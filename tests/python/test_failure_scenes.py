@@ -12,7 +12,7 @@ from conftest import REPO_ROOT
 
 from lpvlab.gltf import load_scene
 
-NAMES = ["leak_wall", "offscreen_occluder", "cascade_span", "far_light"]
+NAMES = ["leak_wall", "offscreen_occluder", "cascade_span", "far_light", "open_plane", "plane_wall", "street_canyon"]
 
 
 @pytest.fixture(scope="module")

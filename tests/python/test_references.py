@@ -14,7 +14,11 @@ from lpvlab.compare import score, scales_from_reference
 from lpvlab.render_job import renderer_env
 
 REFERENCES = os.path.join(REPO_ROOT, "tests", "data", "references")
-SCENES = ["cornell_box", "courtyard", "leak_wall", "offscreen_occluder", "cascade_span", "far_light"]
+SCENES = ["cornell_box", "courtyard", "leak_wall", "offscreen_occluder", "cascade_span", "far_light", "plane_wall",
+          "street_canyon", "open_plane"]
+# A sunlit plane alone under a directional light has no noise: every path from the camera either
+# sees the sun's direct light or escapes, so both seeds give the same image and no indirect light.
+NOISELESS = {"open_plane"}
 
 
 @pytest.mark.parametrize("scene", SCENES)
@@ -25,7 +29,13 @@ def test_reference_folder_is_complete(scene):
     assert settings["pixel_type"] == "half"
     assert not os.path.isabs(settings["scene"]) and settings["scene"] == f"scenes/{scene}.gltf"
     floor = settings["noise_floor"]
-    assert floor["seeds"] == [0, 1] and 0.0 < floor["full"]["hdr_flip"] < 0.2
+    assert floor["seeds"] == [0, 1]
+    if scene in NOISELESS:
+        assert floor["full"]["hdr_flip"] == 0.0
+        full, direct = (exr.read_rgb(os.path.join(folder, f"{name}.exr")) for name in ("full", "direct"))
+        assert np.array_equal(full, direct)
+    else:
+        assert 0.0 < floor["full"]["hdr_flip"] < 0.2
     for name in ("direct", "one_bounce", "full"):
         image = exr.read_rgb(os.path.join(folder, f"{name}.exr"))
         assert image.shape == (240, 320, 3) and np.all(np.isfinite(image))

@@ -90,6 +90,10 @@ def test_tiny_sweep_writes_csv_json_and_scores_against_the_reference(tiny_local)
         # No GI against a reference with all bounces: a clear, non-zero error, well short of total.
         assert 0.05 < float(row["full_hdr_flip"]) < 0.95
         assert 0.0 < float(row["full_ssim"]) < 1.0
+        # gi.method=none has no indirect light: energy 0 against all bounces and the first alone,
+        # and the reference's indirect light is a stated fraction of its direct light.
+        assert float(row["indirect_energy_ratio"]) == 0.0 and float(row["one_bounce_energy_ratio"]) == 0.0
+        assert float(row["indirect_of_direct"]) == 0.0 and float(row["reference_indirect_of_direct"]) > 0.1
     doc = json.loads((out / "results.json").read_text())
     assert doc["noise_floor"]["cornell_box"]["full"]["hdr_flip"] < float(rows[0]["full_hdr_flip"])
     for point in doc["points"]:

@@ -1,0 +1,59 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Brute-force VPL gather (Dachsbacher and Stamminger 2005, "Reflective shadow maps"; docs/VPL_GATHER.md):
+// per pixel, the irradiance from every VPL of every RSM, with no visibility term,
+//   E(x) = sum_j Phi_j max(0, n_j . d) max(0, -n_x . d) / (pi r^2 + A_j),   d = (x - y_j) / r,
+// where A_j is the VPL's surfel area. pi r^2 + A_j instead of pi r^2 makes each VPL the disk of
+// area A_j it stands for (on its axis the form factor of a disk is A / (pi r^2 + A)), so a pixel
+// next to a VPL gets a bounded value instead of a 1 / r^2 spike. Written as E / pi to the indirect
+// light buffer (the compose pass multiplies by the albedo), like the LPV resolve.
+//
+// It is the exact one-bounce transport of the LPV's own VPLs: what it gets wrong is what the RSMs
+// leave out (surfaces no light sees, light that a surface the RSM does see would block); what the
+// LPV gets wrong on top of it is injection, propagation and lookup.
+#include "gpu_types.h"
+#include "lpv_types.h"
+#include "include/screen_position.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(set = 0, binding = 0) uniform sampler2D gbufferDepth;
+layout(set = 0, binding = 1) uniform sampler2D gbufferNormalSpecPower;
+layout(set = 0, binding = 2, std430) readonly buffer Views { ViewUniforms views[]; };
+layout(set = 0, binding = 3, std430) readonly buffer Vpls { LpvVpl vpls[]; };
+layout(set = 0, binding = 4, std430) readonly buffer Surfels { LpvSurfel surfels[]; };
+layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D indirectLight;
+
+layout(push_constant) uniform Push { VplGatherParams params; };
+
+const float PI = 3.14159265358979;
+
+void main() {
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    bool inside = pixel.x < int(params.width) && pixel.y < int(params.height);
+    vec3 position = vec3(0.0), normal = vec3(0.0);
+    bool surface = false;
+    if (inside) {
+        float depth = texelFetch(gbufferDepth, pixel, 0).r;
+        surface = depth < 1.0;
+        ViewUniforms view = views[0];
+        position = worldPositionAt(view.worldFromClip, vec2(pixel) + 0.5, view.viewport.xy, depth);
+        normal = normalize(texelFetch(gbufferNormalSpecPower, pixel, 0).xyz);
+    }
+
+    vec3 irradiance = vec3(0.0);
+    if (surface) {
+        for (uint j = 0; j < params.vplCount; ++j) {
+            vec4 positionArea = vec4(vpls[j].position, surfels[j].area);
+            if (positionArea.w <= 0.0) continue;  // an empty RSM texel
+            vec3 toReceiver = position - positionArea.xyz;
+            float distanceSquared = dot(toReceiver, toReceiver);
+            // |d| cos at both ends, over |d|^2 (pi |d|^2 + A): the cosines without normalising d.
+            float emit = max(dot(vpls[j].normal, toReceiver), 0.0);
+            float receive = max(-dot(normal, toReceiver), 0.0);
+            float weight = emit * receive / (max(distanceSquared, 1e-12) * (PI * distanceSquared + positionArea.w));
+            irradiance += vpls[j].flux * weight;
+        }
+    }
+    if (inside) imageStore(indirectLight, pixel, vec4(surface ? irradiance / PI : vec3(0.0), 0.0));
+}

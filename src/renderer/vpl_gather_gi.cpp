@@ -1,0 +1,60 @@
+#include "renderer/vpl_gather_gi.h"
+
+#include <algorithm>
+
+#include "core/gpu_timer.h"
+#include "core/vk_context.h"
+#include "renderer/light_setup.h"
+
+namespace lpv {
+
+uint32_t VplGatherGi::viewCount(const Scene& scene) { return countRsmLayers(scene); }
+
+VplGatherGi::VplGatherGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, const Config& config,
+                         const GpuScene& gpuScene, const RenderTargets& targets, const Buffer& views, const Buffer& lights)
+    : ctx_(ctx), scene_(scene), config_(config) {
+    rsmLayers_ = countRsmLayers(scene);
+    const uint32_t res = config.vplGatherRsmResolution;
+    rsm_ = createRsmTargets(ctx, res, rsmLayers_);
+    vplCount_ = rsmLayers_ * res * res;
+    const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+    vpls_ = createBuffer(ctx, std::max(vplCount_, 1u) * sizeof(gpu::LpvVpl), usage, false);
+    surfels_ = createBuffer(ctx, std::max(vplCount_, 1u) * sizeof(gpu::LpvSurfel), usage, false);
+    rsmPass_.create(ctx, pool, gpuScene, lights, rsmLayers_);
+    extractPass_.create(ctx, pool, rsm_, targets, views, vpls_, surfels_);
+    gatherPass_.create(ctx, pool, targets, views, vpls_, surfels_, targets.indirectLight);
+}
+
+VplGatherGi::~VplGatherGi() {
+    gatherPass_.destroy(ctx_);
+    extractPass_.destroy(ctx_);
+    rsmPass_.destroy(ctx_);
+    destroyBuffer(ctx_, vpls_);
+    destroyBuffer(ctx_, surfels_);
+    destroyRsmTargets(ctx_, rsm_);
+}
+
+void VplGatherGi::prepare(std::vector<gpu::ViewUniforms>& views, FrameData& frame) {
+    RsmSetup rsm = buildRsmSetup(scene_, config_.vplGatherRsmResolution, uint32_t(views.size()), config_.lpvRsmSnap);
+    views.insert(views.end(), rsm.views.begin(), rsm.views.end());
+    rsmPass_.updateLayers(rsm.layers);
+    frame.rsmViews = std::move(rsm.rsmViews);
+}
+
+void VplGatherGi::recordRsm(VkCommandBuffer cmd, const FrameData& frame) {
+    if (rsmLayers_ == 0) return;
+    rsmPass_.record(cmd, frame, rsm_);
+}
+
+void VplGatherGi::recordGather(VkCommandBuffer cmd, const FrameData& frame) {
+    // The extraction's descriptor set also names the G-buffer (for the LPV's G-buffer surfels),
+    // so it runs after the G-buffer pass, like the LPV's.
+    if (rsmLayers_ > 0) {
+        frame.timer->begin(cmd, "lpv_vpls");
+        extractPass_.recordRsm(cmd, rsm_, rsmLayers_);
+        frame.timer->end(cmd);
+    }
+    gatherPass_.record(cmd, *frame.targets, rsmLayers_ == 0 ? 0u : vplCount_, *frame.timer);
+}
+
+}  // namespace lpv

@@ -1,0 +1,52 @@
+// gi.method = vpl_gather: the brute-force reference of the LPV's one-bounce light (Dachsbacher
+// and Stamminger 2005; docs/VPL_GATHER.md). Owns RSMs of vpl_gather.rsm_resolution texels, the VPL
+// and surfel buffers and the gather pass. The renderer calls
+//   recordRsm (after the shadow maps): rsm
+//   recordGather (after the light pre-pass): lpv_vpls (the RSM texels as VPLs, the extraction the
+//     LPV injects from), then vpl_gather, into RenderTargets::indirectLight.
+// Not a real-time method: its cost is VPLs x pixels (docs/BENCHMARKS.md).
+#pragma once
+
+#include "config/config.h"
+#include "passes/lpv_extract_pass.h"
+#include "passes/rsm_pass.h"
+#include "passes/vpl_gather_pass.h"
+#include "renderer/frame_data.h"
+
+namespace lpv {
+
+class VulkanContext;
+
+class VplGatherGi {
+public:
+    VplGatherGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, const Config& config, const GpuScene& gpuScene,
+                const RenderTargets& targets, const Buffer& views, const Buffer& lights);
+    ~VplGatherGi();
+    VplGatherGi(const VplGatherGi&) = delete;
+    VplGatherGi& operator=(const VplGatherGi&) = delete;
+
+    // Views the RSMs need, for sizing the views buffer before construction.
+    static uint32_t viewCount(const Scene& scene);
+
+    // Appends the RSM views to `views` and fills frame.rsmViews (without draws).
+    void prepare(std::vector<gpu::ViewUniforms>& views, FrameData& frame);
+    void recordRsm(VkCommandBuffer cmd, const FrameData& frame);
+    void recordGather(VkCommandBuffer cmd, const FrameData& frame);
+
+    uint32_t vplCount() const { return vplCount_; }  // RSM texels, the empty ones included
+    const Buffer& vplBuffer() const { return vpls_; }
+    uint64_t memoryBytes() const { return rsm_.bytes() + vpls_.size + surfels_.size; }
+
+private:
+    VulkanContext& ctx_;
+    const Scene& scene_;
+    const Config& config_;
+    RsmTargets rsm_;
+    uint32_t rsmLayers_ = 0, vplCount_ = 0;
+    Buffer vpls_, surfels_;
+    RsmPass rsmPass_;
+    LpvExtractPass extractPass_;
+    VplGatherPass gatherPass_;
+};
+
+}  // namespace lpv
