@@ -209,6 +209,11 @@ TEST_F(Cli, OutOfRangeLpvKeysAreRejected) {
         EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", bad})), {key})) << bad;
     }
     EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "lpv.mode=fast"})), {"lpv.mode"}));
+    // A gather that would take minutes per frame on a CPU device is refused up front.
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_,
+                                                        {"--set", "gi.method=vpl_gather", "--set", "vpl_gather.rsm_resolution=512",
+                                                         "--width", "1920", "--height", "1080"})),
+                                      {"vpl_gather", "VPL-pixel pairs", "vpl_gather.rsm_resolution"}));
     EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "lpv.propagation=sideways"})),
                                       {"lpv.propagation", "classic, directional"}));
     EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=magic"})), {"gi.method"}));

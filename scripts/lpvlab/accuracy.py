@@ -35,8 +35,11 @@ def add_arguments(parser):
     parser.add_argument("--work", default=os.path.join("out", "accuracy"), help="sweep results and cache")
     parser.add_argument("--doc", default=os.path.join("docs", "ACCURACY.md"))
     parser.add_argument("--figures", default=os.path.join("docs", "accuracy"), help="charts linked from --doc")
-    parser.add_argument("--metric", default="full.hdr_flip")
-    parser.add_argument("--margin", type=float, default=0.05)
+    # NRMSE, not HDR-FLIP, ranks the settings: FLIP rewards any light in a dark region, so a setting
+    # with the wrong energy can win by it (docs/LPV_CALIBRATION.md). Picks: the cheapest setting
+    # within 10 % of the best.
+    parser.add_argument("--metric", default="full.nrmse")
+    parser.add_argument("--margin", type=float, default=0.10)
     parser.add_argument("--jobs", type=int, default=1)
     parser.add_argument("--scheduler", help="Dask scheduler for the sweep, tcp://HOST:PORT")
     parser.add_argument("--stability-frames", type=int, help="override the paths' frame counts")

@@ -18,6 +18,8 @@
 // - Flux of a cell (per channel): sqrt(4 pi) * c00, the integral over the sphere of the 2-band
 //   intensity. For a VPL lobe it equals the VPL's flux exactly (band 1 integrates to zero).
 // - Accumulation: accumulated = injected grid (step 0) + the outputs of steps 1..K.
+// - Self-exclusion: one ShGrid per VPL normal bin (gpu::lpvNormalBin), LPV_NORMAL_BINS of them;
+//   the GPU stores them one after the other in each buffer.
 #pragma once
 
 #include <array>

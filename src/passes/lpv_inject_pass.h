@@ -1,7 +1,8 @@
 // LPV injection (shaders/lpv_inject.comp.glsl): VPLs from a storage buffer of gpu::LpvVpl into a
 // volume's propagation[0] and accumulated buffers, surfels (gpu::LpvSurfel) into its geometry and
-// reflectance, both exactly as the CPU reference injects them (src/lpv/lpv_reference.h). Each
-// record clears its target, adds with float atomics, then copies or resolves.
+// reflectance, both exactly as the CPU reference injects them (src/lpv/lpv_reference.h); with
+// self-exclusion bins each VPL goes to its normal's bin (injectVplBinned). Each record clears its
+// target, adds with 64-bit integer atomics, then resolves.
 // Needs shaderInt64 and shaderBufferInt64Atomics (64-bit fixed-point sums, bit-for-bit repeatable),
 // which VulkanContext enables where the device has them.
 #pragma once

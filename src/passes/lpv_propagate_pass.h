@@ -3,7 +3,8 @@
 // writes propagation[k % 2] and adds it to accumulated (which injection set to step 0). Step k
 // applies the geometry volume's occlusion (and, with bounces, its reflectance) only when
 // k >= occlusionFromStep. One dispatch per step,
-// a memory barrier between steps.
+// a memory barrier between steps. A volume with self-exclusion bins (LpvVolume::bins) propagates
+// every bin in the same dispatch, as the reference's propagateBins().
 #pragma once
 
 #include <array>

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/gpu_timer.h"
+#include "core/input_error.h"
 #include "core/vk_context.h"
 #include "renderer/light_setup.h"
 
@@ -15,8 +16,17 @@ VplGatherGi::VplGatherGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene&
     : ctx_(ctx), scene_(scene), config_(config) {
     rsmLayers_ = countRsmLayers(scene);
     const uint32_t res = config.vplGatherRsmResolution;
-    rsm_ = createRsmTargets(ctx, res, rsmLayers_);
     vplCount_ = rsmLayers_ * res * res;
+    // Every VPL lights every pixel: past this many pairs a frame takes minutes on a CPU device
+    // (about 45 million pairs per second on lavapipe, docs/BENCHMARKS.md), which is a hang to
+    // the user, not a reference.
+    const uint64_t pairs = uint64_t(vplCount_) * targets.width * targets.height;
+    if (pairs > kMaxVplGatherPairs)
+        throw InputError("vpl_gather: " + std::to_string(vplCount_) + " VPLs x " + std::to_string(targets.width) + "x" +
+                         std::to_string(targets.height) + " pixels = " + std::to_string(pairs) +
+                         " VPL-pixel pairs per frame, more than " + std::to_string(kMaxVplGatherPairs) +
+                         "; lower vpl_gather.rsm_resolution or the render size");
+    rsm_ = createRsmTargets(ctx, res, rsmLayers_);
     const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
     vpls_ = createBuffer(ctx, std::max(vplCount_, 1u) * sizeof(gpu::LpvVpl), usage, false);
     surfels_ = createBuffer(ctx, std::max(vplCount_, 1u) * sizeof(gpu::LpvSurfel), usage, false);

@@ -7,6 +7,8 @@
 // Not a real-time method: its cost is VPLs x pixels (docs/BENCHMARKS.md).
 #pragma once
 
+#include <cstdint>
+
 #include "config/config.h"
 #include "passes/lpv_extract_pass.h"
 #include "passes/rsm_pass.h"
@@ -16,6 +18,10 @@
 namespace lpv {
 
 class VulkanContext;
+
+// The most VPL-pixel pairs one frame may gather (2^34: about 6 minutes on lavapipe, a few tens
+// of milliseconds on a desktop GPU). Above it the constructor throws InputError.
+inline constexpr uint64_t kMaxVplGatherPairs = uint64_t(1) << 34;
 
 class VplGatherGi {
 public:
