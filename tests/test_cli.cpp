@@ -347,12 +347,23 @@ TEST_F(Cli, NoVulkanDriver) {
     EXPECT_FALSE(fs::exists(dir_ / "frame.png"));
 }
 
+TEST_F(Cli, MethodsListsTheGiMethodsDebugViewsAndAovs) {
+    ProcessResult r = runLpv({"methods"});
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    for (const std::string& method : allowedValues("gi.method")) EXPECT_NE(r.out.find(" " + method), std::string::npos) << method;
+    ProcessResult json = runLpv({"methods", "--json"});
+    EXPECT_EQ(json.exitCode, 0) << json.err;
+    EXPECT_NE(json.out.find("\"gi_methods\""), std::string::npos);
+    EXPECT_NE(json.out.find("\"vpl_gather\""), std::string::npos);
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv({"methods", "--yaml"}), {"methods", "--yaml"}));
+}
+
 TEST_F(Cli, HelpListsTheOptions) {
     ProcessResult r = runLpv({"--help"});
     EXPECT_EQ(r.exitCode, 0);
     EXPECT_TRUE(r.err.empty()) << r.err;
     for (const char* option : {"render", "--scene", "--config", "--set", "--width", "--height", "--frames", "--camera",
-                               "--out", "--stats", "--aov", "--device", "--validate"})
+                               "--out", "--stats", "--aov", "--device", "--validate", "methods"})
         EXPECT_NE(r.out.find(option), std::string::npos) << option;
     for (const std::string& key : configKeys()) EXPECT_NE(r.out.find(key), std::string::npos) << key;
     // Without arguments the usage goes to stderr and the exit status says it did not run.

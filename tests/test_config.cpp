@@ -281,3 +281,16 @@ TEST(ConfigValidate, ChecksStoredValuesAgainstTheirKeys) {
     config.height = 16384;
     EXPECT_NO_THROW(lpv::validateConfig(config));
 }
+
+// The GI method list lives in one place, the gi.method key: every name it allows is a method
+// parseGiMethod knows (and `lpv methods` prints the same list; tests/python/test_sweep.py checks
+// the sweep harness against it).
+TEST(Config, EveryAllowedGiMethodParses) {
+    const std::vector<std::string> methods = lpv::allowedValues("gi.method");
+    ASSERT_GE(methods.size(), 9u);
+    for (const std::string& name : methods) EXPECT_NO_THROW(lpv::parseGiMethod(name)) << name;
+    EXPECT_THROW(lpv::parseGiMethod("not_a_method"), lpv::InputError);
+    EXPECT_FALSE(lpv::allowedValues("render.debug_view").empty());
+    EXPECT_TRUE(lpv::allowedValues("render.width").empty());
+    EXPECT_THROW(lpv::allowedValues("no.such_key"), lpv::InputError);
+}

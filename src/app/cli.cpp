@@ -18,6 +18,7 @@ std::string usageText() {
          "usage:\n"
          "  lpv render --scene FILE [options]   render a glTF 2.0 scene (.gltf or .glb)\n"
          "  lpv devices                         list the Vulkan devices\n"
+         "  lpv methods [--json]                list the GI methods, debug views and AOVs\n"
          "  lpv --help                          this text\n"
          "\n"
          "render options:\n"

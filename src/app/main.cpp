@@ -85,6 +85,26 @@ int runDevices() {
     return 0;
 }
 
+// `lpv methods [--json]`: the names other tools must not copy (the sweep harness is tested against
+// this output): GI methods, debug views and AOVs.
+int runMethods(const std::vector<std::string>& args) {
+    const bool json = !args.empty() && args[0] == "--json";
+    if (args.size() > (json ? 1u : 0u)) throw InputError("methods: unexpected argument '" + args.back() + "' (only --json)");
+    const nlohmann::json lists = {{"gi_methods", allowedValues("gi.method")},
+                                  {"debug_views", allowedValues("render.debug_view")},
+                                  {"aovs", knownAovs()}};
+    if (json) {
+        std::printf("%s\n", lists.dump(2).c_str());
+        return 0;
+    }
+    for (const auto& [name, values] : lists.items()) {
+        std::printf("%s:", name.c_str());
+        for (const auto& v : values) std::printf(" %s", v.get<std::string>().c_str());
+        std::printf("\n");
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -103,6 +123,7 @@ int main(int argc, char** argv) {
             return runRender(rest);
         }
         if (args[0] == "devices") return runDevices();
+        if (args[0] == "methods") return runMethods(std::vector<std::string>(args.begin() + 1, args.end()));
         throw lpv::InputError("unknown command '" + args[0] + "' (see lpv --help)");
     } catch (const lpv::InputError& e) {
         std::fprintf(stderr, "error: %s\n", e.what());

@@ -506,6 +506,13 @@ nlohmann::json configToJson(const Config& config) {
     return result;
 }
 
+std::vector<std::string> allowedValues(const std::string& keyName) {
+    for (const KeyDescriptor& key : keyTable()) {
+        if (key.name == keyName) return std::vector<std::string>(key.allowed.begin(), key.allowed.end());
+    }
+    throw InputError("no config key '" + keyName + "'");
+}
+
 std::vector<std::string> configKeys() {
     std::vector<std::string> names;
     for (const KeyDescriptor& key : keyTable()) {

@@ -138,4 +138,9 @@ nlohmann::json configToJson(const Config& config);
 // All known keys, in declaration order (for --help and error messages).
 std::vector<std::string> configKeys();
 
+// The values a string key allows, in the order the key table lists them (empty for keys that take
+// any string); gi.method's are the GI methods, render.debug_view's the debug views. The one list
+// `lpv methods` prints and the sweep harness is tested against. Throws InputError for an unknown key.
+std::vector<std::string> allowedValues(const std::string& keyName);
+
 }  // namespace lpv

@@ -4,6 +4,7 @@ the cache, failed points, and the same sweep on a Dask LocalCluster giving ident
 import csv
 import json
 import os
+import subprocess
 
 import pytest
 from conftest import REPO_ROOT, assert_one_line_error, run_lpvlab
@@ -185,3 +186,15 @@ def test_toolkit_knows_exactly_the_renderers_gi_methods(lpv_binary):
     assert done.returncode == 1 and "is not one of:" in done.stderr, done.stderr
     allowed = done.stderr.strip().splitlines()[-1].split("is not one of:")[1]
     assert sorted(m.strip() for m in allowed.split(",")) == sorted(GI_METHODS)
+
+
+def test_harness_method_list_is_the_renderers(lpv_binary):
+    """The toolkit's GI_METHODS must be the renderer's gi.method values, in the same order (the
+    chart order): `lpv methods --json` prints the renderer's one list."""
+    from lpvlab.sweep import GI_METHODS
+
+    done = subprocess.run([lpv_binary, "methods", "--json"], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    lists = json.loads(done.stdout)
+    assert list(GI_METHODS) == lists["gi_methods"]
+    assert "indirect" in lists["aovs"] and "final" in lists["debug_views"]
