@@ -90,12 +90,7 @@ RenderedFrame renderSceneForTest(const std::string& scenePath, uint32_t width, u
         throw InputError("render.camera = " + std::to_string(config.cameraIndex) + " but " + scenePath + " has " +
                          std::to_string(scene.cameras.size()) + " camera(s)");
 
-    // Goldens are pinned to lavapipe; LPV_TEST_DEVICE lets someone run the suite elsewhere.
-    ContextOptions options;
-    options.validation = true;
-    const char* device = std::getenv("LPV_TEST_DEVICE");
-    options.device = device != nullptr ? device : "llvmpipe";
-    VulkanContext ctx(options);
+    VulkanContext ctx(testContextOptions());
     // A zero message count only means something when the layer is really listening.
     if (!ctx.validationEnabled()) throw std::runtime_error("renderSceneForTest: the validation layer is not active");
 
@@ -244,18 +239,22 @@ fs::path goldenPath(const std::string& name) {
                                          << "; difference x16: " << diffPath << rebless;
 }
 
-std::unique_ptr<VulkanContext> LavapipeSuite::ctx_;
-
-void LavapipeSuite::SetUpTestSuite() {
+ContextOptions testContextOptions() {
+    // Goldens are pinned to lavapipe; LPV_TEST_DEVICE lets someone run the suite elsewhere.
     ContextOptions options;
     options.validation = true;
-    options.device = "llvmpipe";
-    ctx_ = std::make_unique<VulkanContext>(options);
+    const char* device = std::getenv("LPV_TEST_DEVICE");
+    options.device = device != nullptr ? device : "llvmpipe";
+    return options;
 }
 
-void LavapipeSuite::TearDownTestSuite() { ctx_.reset(); }
+std::unique_ptr<VulkanContext> GpuSuite::ctx_;
 
-void LavapipeSuite::TearDown() { EXPECT_EQ(ctx_->validationMessageCount(), 0u); }
+void GpuSuite::SetUpTestSuite() { ctx_ = std::make_unique<VulkanContext>(testContextOptions()); }
+
+void GpuSuite::TearDownTestSuite() { ctx_.reset(); }
+
+void GpuSuite::TearDown() { EXPECT_EQ(ctx_->validationMessageCount(), 0u); }
 
 fs::path scratchDirectory(const std::string& name) {
     fs::path dir = testOutputDirectory() / "scratch" / name;

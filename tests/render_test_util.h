@@ -78,9 +78,13 @@ std::filesystem::path goldenPath(const std::string& name);
 ::testing::AssertionResult matchesGolden(const Rgba8Image& actual, const std::string& name,
                                          const GoldenTolerance& tolerance = {});
 
-// A suite that shares one Vulkan context on lavapipe with the validation layer on, created for
-// the suite and destroyed after it; every test must leave the layer silent.
-class LavapipeSuite : public ::testing::Test {
+// The context every GPU test uses: validation layer on, the llvmpipe device unless
+// LPV_TEST_DEVICE names another.
+ContextOptions testContextOptions();
+
+// A suite that shares one Vulkan context (testContextOptions) with the validation layer on,
+// created for the suite and destroyed after it; every test must leave the layer silent.
+class GpuSuite : public ::testing::Test {
 protected:
     static void SetUpTestSuite();
     static void TearDownTestSuite();

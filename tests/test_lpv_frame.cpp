@@ -56,7 +56,7 @@ struct LpvSnapshot {
     LpvPlan plan;
 };
 
-class LpvFrame : public LavapipeSuite {
+class LpvFrame : public GpuSuite {
 protected:
 
     static LpvSnapshot render(const Scene& scene, const Config& config) {

@@ -23,6 +23,7 @@
 #include "passes/lpv_inject_pass.h"
 #include "passes/lpv_propagate_pass.h"
 #include "sh.h"
+#include "render_test_util.h"
 #include "test_support.h"
 
 namespace {
@@ -106,33 +107,18 @@ std::vector<gpu::LpvSurfel> toGpu(const std::vector<lpv::Surfel>& surfels) {
     return result;
 }
 
-class LpvGpu : public ::testing::Test {
+// The shared GPU suite (validation layer on, LPV_TEST_DEVICE or llvmpipe) with the two LPV passes.
+class LpvGpu : public lpv::test::GpuSuite {
 protected:
     static void SetUpTestSuite() {
-        try {
-            lpv::ContextOptions options;
-            options.validation = true;
-            ctx_ = std::make_unique<lpv::VulkanContext>(options);
-            inject_.create(*ctx_, 64);
-            propagate_.create(*ctx_, 64);
-        } catch (const lpv::InputError& e) {
-            skipReason_ = e.what();
-            ctx_.reset();
-        }
+        GpuSuite::SetUpTestSuite();
+        inject_.create(*ctx_, 64);
+        propagate_.create(*ctx_, 64);
     }
     static void TearDownTestSuite() {
-        if (!ctx_) return;
         inject_.destroy(*ctx_);
         propagate_.destroy(*ctx_);
-        ctx_.reset();
-    }
-    void SetUp() override {
-        if (!ctx_) GTEST_SKIP() << "no usable Vulkan device: " << skipReason_;
-    }
-    void TearDown() override {
-        if (ctx_) {
-            EXPECT_EQ(ctx_->validationMessageCount(), 0u);
-        }
+        GpuSuite::TearDownTestSuite();
     }
 
     struct Volume {
@@ -190,16 +176,12 @@ protected:
         return v;
     }
 
-    static std::unique_ptr<lpv::VulkanContext> ctx_;
     static lpv::LpvInjectPass inject_;
     static lpv::LpvPropagatePass propagate_;
-    static std::string skipReason_;
 };
 
-std::unique_ptr<lpv::VulkanContext> LpvGpu::ctx_;
 lpv::LpvInjectPass LpvGpu::inject_;
 lpv::LpvPropagatePass LpvGpu::propagate_;
-std::string LpvGpu::skipReason_;
 
 }  // namespace
 

@@ -24,6 +24,7 @@
 #include "passes/ssdo_blur_pass.h"
 #include "passes/ssdo_pass.h"
 #include "passes/ssdo_temporal_pass.h"
+#include "render_test_util.h"
 #include "ssdo/ssdo_chain.h"
 #include "ssdo/ssdo_reference.h"
 #include "ssdo_synthetic.h"
@@ -55,31 +56,16 @@ struct Readback {
     glm::vec4 at(size_t i) const { return texels[i]; }
 };
 
-class SsdoGpu : public ::testing::Test {
+// The shared GPU suite (validation layer on, LPV_TEST_DEVICE or llvmpipe) with the SSDO pass.
+class SsdoGpu : public lpv::test::GpuSuite {
 protected:
     static void SetUpTestSuite() {
-        try {
-            lpv::ContextOptions options;
-            options.validation = true;
-            ctx_ = std::make_unique<lpv::VulkanContext>(options);
-            pass_.create(*ctx_, 16);
-        } catch (const lpv::InputError& e) {
-            skipReason_ = e.what();
-            ctx_.reset();
-        }
+        GpuSuite::SetUpTestSuite();
+        pass_.create(*ctx_, 16);
     }
     static void TearDownTestSuite() {
-        if (!ctx_) return;
         pass_.destroy(*ctx_);
-        ctx_.reset();
-    }
-    void SetUp() override {
-        if (!ctx_) GTEST_SKIP() << "no usable Vulkan device: " << skipReason_;
-    }
-    void TearDown() override {
-        if (ctx_) {
-            EXPECT_EQ(ctx_->validationMessageCount(), 0u);
-        }
+        GpuSuite::TearDownTestSuite();
     }
 
     static lpv::Image upload(const void* data, VkDeviceSize bytes, VkFormat format, uint32_t w, uint32_t h,
@@ -182,14 +168,10 @@ protected:
         destroyBuffers(gpuBuffers);
     }
 
-    static std::unique_ptr<lpv::VulkanContext> ctx_;
     static lpv::SsdoPass pass_;
-    static std::string skipReason_;
 };
 
-std::unique_ptr<lpv::VulkanContext> SsdoGpu::ctx_;
 lpv::SsdoPass SsdoGpu::pass_;
-std::string SsdoGpu::skipReason_;
 
 lpv::SsdoSettings settingsFor(uint32_t mode, bool bentCone, uint32_t samples = 16) {
     lpv::SsdoSettings s;

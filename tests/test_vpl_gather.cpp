@@ -58,7 +58,7 @@ struct GatherFrame {
     RenderedFrame images;  // display (for its size), indirect, direct and the camera only
 };
 
-class VplGatherFrame : public LavapipeSuite {
+class VplGatherFrame : public GpuSuite {
 protected:
 
     static GatherFrame render(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
