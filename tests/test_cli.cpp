@@ -347,6 +347,30 @@ TEST_F(Cli, NoVulkanDriver) {
     EXPECT_FALSE(fs::exists(dir_ / "frame.png"));
 }
 
+// A newline (or another control character) in a path or key must not split the error line, nor
+// let a name inject a line of its own into a script's log.
+TEST_F(Cli, ControlCharactersInInputsStayOnTheErrorLine) {
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "render.wid\nerror: fake=1"})),
+                                      {"render.wid\\nerror: fake"}));
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs((dir_ / "no\rsuch\tscene.gltf").string(), dir_)),
+                                      {"no\\rsuch\\tscene.gltf"}));
+}
+
+// Output paths are checked before anything is rendered: no frame.png is left behind by a run
+// whose stats file cannot be written.
+TEST_F(Cli, UnusableOutputPathsFailBeforeRendering) {
+    fs::path out = dir_ / "fresh_out";
+    fs::create_directories(dir_ / "a_folder");
+    EXPECT_TRUE(failsWithOneErrorLine(
+        runLpv(renderArgs(cornellBox(), out, {"--stats", (dir_ / "a_folder").string()})), {"--stats", "is a folder"}));
+    EXPECT_FALSE(fs::exists(out / "frame.png"));
+    fs::path file = writeTextFile(dir_ / "plain_file", "x\n");
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), file)), {"--out", "not a folder"}));
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), out, {"--stats", (file / "stats.json").string()})),
+                                      {"--stats", "cannot create its folder"}));
+    EXPECT_FALSE(fs::exists(out / "frame.png"));
+}
+
 TEST_F(Cli, MethodsListsTheGiMethodsDebugViewsAndAovs) {
     ProcessResult r = runLpv({"methods"});
     EXPECT_EQ(r.exitCode, 0) << r.err;

@@ -1,6 +1,9 @@
 #include "app/cli.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
 #include <sstream>
 
 namespace lpv {
@@ -40,6 +43,24 @@ std::string usageText() {
     for (const std::string& key : configKeys()) s << "  " << key << "\n";
     s << "\nexit status: 0 success, 1 bad input (one 'error:' line), 2 validation-layer messages\n";
     return s.str();
+}
+
+void prepareOutputPaths(const RenderOptions& options) {
+    namespace fs = std::filesystem;
+    std::error_code error;
+    const fs::path out(options.outDir);
+    if (fs::exists(out, error) && !fs::is_directory(out, error))
+        throw InputError("--out " + options.outDir + ": exists and is not a folder");
+    fs::create_directories(out, error);
+    if (error) throw InputError("--out " + options.outDir + ": cannot create the folder (" + error.message() + ")");
+    if (options.statsPath.empty()) return;
+    const fs::path stats(options.statsPath);
+    if (fs::is_directory(stats, error)) throw InputError("--stats " + options.statsPath + ": is a folder, not a file");
+    if (stats.has_parent_path()) {
+        fs::create_directories(stats.parent_path(), error);
+        if (error)
+            throw InputError("--stats " + options.statsPath + ": cannot create its folder (" + error.message() + ")");
+    }
 }
 
 RenderOptions parseRenderArguments(const std::vector<std::string>& args) {

@@ -27,4 +27,9 @@ RenderOptions parseRenderArguments(const std::vector<std::string>& args);
 
 std::string usageText();
 
+// Checks the output folder and the stats path before anything is rendered, creating the
+// folders they need: an unusable path fails here, not after the images were written. Throws
+// InputError.
+void prepareOutputPaths(const RenderOptions& options);
+
 }  // namespace lpv

@@ -36,6 +36,7 @@ void writeImageExr(const std::string& path, const HostImage& image) {
 
 int runRender(const std::vector<std::string>& args) {
     RenderOptions options = parseRenderArguments(args);
+    prepareOutputPaths(options);
     Config& config = options.config;
     Scene scene = loadGltfScene(options.scenePath);
     addDefaultCameraAndLights(scene, config, float(config.width) / float(config.height));
@@ -54,7 +55,6 @@ int runRender(const std::vector<std::string>& args) {
         if (counted) cpuFrameMs.push_back(std::chrono::duration<double, std::milli>(end - start).count());
     }
 
-    std::filesystem::create_directories(options.outDir);
     std::string png = options.outDir + "/frame.png", exr = options.outDir + "/frame.exr";
     writeDisplayPng(png, renderer.readback("display"));
     writeImageExr(exr, renderer.readback("hdr"));
@@ -65,8 +65,6 @@ int runRender(const std::vector<std::string>& args) {
         std::printf("wrote %s\n", path.c_str());
     }
     if (!options.statsPath.empty()) {
-        std::filesystem::path statsPath(options.statsPath);
-        if (statsPath.has_parent_path()) std::filesystem::create_directories(statsPath.parent_path());
         std::ofstream file(options.statsPath);
         if (!file) throw InputError(options.statsPath + ": cannot write");
         file << buildStatsJson(options, ctx, scene, renderer, cpuFrameMs).dump(2) << "\n";
@@ -126,10 +124,10 @@ int main(int argc, char** argv) {
         if (args[0] == "methods") return runMethods(std::vector<std::string>(args.begin() + 1, args.end()));
         throw lpv::InputError("unknown command '" + args[0] + "' (see lpv --help)");
     } catch (const lpv::InputError& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
+        std::fprintf(stderr, "error: %s\n", lpv::escapeControlCharacters(e.what()).c_str());
         return 1;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
+        std::fprintf(stderr, "error: %s\n", lpv::escapeControlCharacters(e.what()).c_str());
         return 1;
     }
 }

@@ -105,7 +105,7 @@ private:
 
     void warn(const std::string& text) {
         if (!warned_.insert(text).second) return;
-        std::cerr << "warning: " << path_ << ": " << text << "\n";
+        std::cerr << "warning: " << escapeControlCharacters(path_ + ": " + text) << "\n";
         scene_.warnings.push_back(path_ + ": " + text);
     }
 

@@ -6,13 +6,15 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/input_error.h"
+
 namespace lpv {
 
 namespace {
 
 void warn(Scene& scene, const std::string& text) {
     const std::string line = scene.sourcePath + ": " + text;
-    std::cerr << "warning: " << line << "\n";
+    std::cerr << "warning: " << escapeControlCharacters(line) << "\n";
     scene.warnings.push_back(line);
 }
 
