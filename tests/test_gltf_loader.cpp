@@ -4,11 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
 
 #include "core/input_error.h"
+#include "render_test_util.h"
 #include "scene/gltf_loader.h"
 
 namespace {
@@ -332,6 +336,54 @@ INSTANTIATE_TEST_SUITE_P(
                       BadFile{"minversion_21.gltf", "minVersion 2.1"}, BadFile{"minversion_22.gltf", "minVersion 2.2"}, BadFile{"points_only.gltf", "no triangles"},
                       BadFile{"oob_accessor.gltf", "past the end"}, BadFile{"nan_position.gltf", "NaN"},
                       BadFile{"sparse.gltf", "sparse"}, BadFile{"does_not_exist.gltf", "not found"}));
+
+// Numbers that are finite as doubles but not as floats (1e39) would reach the GPU as infinity and
+// leave NaN in the frame: the loader refuses them, naming what is wrong.
+TEST(GltfLoader, NumbersInfiniteAsFloatAreRefused) {
+    namespace fs = std::filesystem;
+    const fs::path dir = lpv::test::scratchDirectory("float_overflow");
+    fs::copy_file(fixture("triangle.bin"), dir / "triangle.bin");
+    const nlohmann::json base = nlohmann::json::parse(std::ifstream(fixture("triangle.gltf")));
+    struct Case {
+        const char* name;
+        void (*edit)(nlohmann::json&);
+        const char* expected;
+    };
+    const Case cases[] = {
+        {"base_color", [](nlohmann::json& g) { g["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"][0] = 1e39; },
+         "non-finite factor"},
+        {"roughness", [](nlohmann::json& g) { g["materials"][0]["pbrMetallicRoughness"]["roughnessFactor"] = -1e39; },
+         "non-finite factor"},
+        {"light_color",
+         [](nlohmann::json& g) {
+             g["extensionsUsed"] = {"KHR_lights_punctual"};
+             g["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"color", {1e39, 1.0, 1.0}}}};
+             g["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+             g["scenes"][0]["nodes"].push_back(g["nodes"].size() - 1);
+         },
+         "non-finite color"},
+    };
+    for (const Case& c : cases) {
+        nlohmann::json gltf = base;
+        c.edit(gltf);
+        const fs::path path = dir / (std::string(c.name) + ".gltf");
+        std::ofstream(path) << gltf.dump();
+        try {
+            lpv::loadGltfScene(path.string());
+            ADD_FAILURE() << c.name << ": no error";
+        } catch (const lpv::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << c.name << ": " << e.what();
+        }
+    }
+    // Out of [0, 1] but finite: clamped, with a warning.
+    nlohmann::json bright = base;
+    bright["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"][0] = 3.0;
+    std::ofstream(dir / "bright.gltf") << bright.dump();
+    const Scene scene = lpv::loadGltfScene((dir / "bright.gltf").string());
+    EXPECT_EQ(scene.materials.at(0).baseColorFactor.r, 1.0f);
+    ASSERT_FALSE(scene.warnings.empty());
+    EXPECT_NE(scene.warnings.back().find("clamped"), std::string::npos);
+}
 
 // ---- the generated scenes in scenes/
 

@@ -382,8 +382,13 @@ private:
         if (light.color.size() == 3) out.color = glm::vec3(light.color[0], light.color[1], light.color[2]);
         out.intensity = float(light.intensity);
         out.range = float(light.range);
-        if (!(out.intensity >= 0.0f) || !std::isfinite(out.intensity) || !(out.range >= 0.0f))
+        // As float: a double such as 1e39 is finite in the file but infinite on the GPU.
+        if (!(out.intensity >= 0.0f) || !std::isfinite(out.intensity) || !(out.range >= 0.0f) || !std::isfinite(out.range))
             fail("light " + std::to_string(index) + " has a negative or non-finite intensity or range");
+        if (!glm::all(glm::greaterThanEqual(out.color, glm::vec3(0.0f))) || !std::isfinite(out.color.r + out.color.g + out.color.b))
+            fail("light " + std::to_string(index) + " has a negative or non-finite color");
+        if (!std::isfinite(float(light.spot.innerConeAngle)) || !std::isfinite(float(light.spot.outerConeAngle)))
+            fail("light " + std::to_string(index) + " has non-finite cone angles");
         if (out.type == LightType::Spot) {
             const float halfPi = 1.5707963268f;
             out.outerConeAngle = std::clamp(float(light.spot.outerConeAngle), 1e-4f, halfPi);
@@ -534,6 +539,15 @@ private:
         const std::vector<double>& factor = m.pbrMetallicRoughness.baseColorFactor;
         if (factor.size() != 4) fail(what + " baseColorFactor does not have 4 numbers");
         out.baseColorFactor = glm::vec4(factor[0], factor[1], factor[2], factor[3]);
+        // Checked as floats (1e39 is finite as a double, infinite on the GPU).
+        const float numbers[] = {out.baseColorFactor.r, out.baseColorFactor.g, out.baseColorFactor.b, out.baseColorFactor.a,
+                                 float(m.pbrMetallicRoughness.metallicFactor), float(m.pbrMetallicRoughness.roughnessFactor),
+                                 float(m.alphaCutoff), float(m.normalTexture.scale)};
+        for (float v : numbers)
+            if (!std::isfinite(v)) fail(what + " has a non-finite factor (baseColorFactor, metallic, roughness, alphaCutoff or normal scale)");
+        const glm::vec4 clamped = glm::clamp(out.baseColorFactor, glm::vec4(0.0f), glm::vec4(1.0f));
+        if (clamped != out.baseColorFactor) warn(what + " baseColorFactor clamped to [0, 1]");
+        out.baseColorFactor = clamped;
         out.metallic = std::clamp(float(m.pbrMetallicRoughness.metallicFactor), 0.0f, 1.0f);
         out.roughness = std::clamp(float(m.pbrMetallicRoughness.roughnessFactor), 0.0f, 1.0f);
         if (m.alphaMode == "MASK") {
