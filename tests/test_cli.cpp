@@ -371,6 +371,19 @@ TEST_F(Cli, UnusableOutputPathsFailBeforeRendering) {
     EXPECT_FALSE(fs::exists(out / "frame.png"));
 }
 
+// Readers are bounded: JSON nested thousands of levels deep (it used to overflow the parser's
+// stack) and a config that never ends are refused with one error line, quickly.
+TEST_F(Cli, DeepJsonAndEndlessConfigsAreRefused) {
+    const std::string deep = std::string(30000, '[') + std::string(30000, ']');
+    fs::path scene = writeTextFile(dir_ / "deep.gltf", "{\"asset\": {\"version\": \"2.0\", \"extras\": " + deep + "}}\n");
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(scene.string(), dir_)), {"deep.gltf", "nested more than 512"}));
+    fs::path config = writeTextFile(dir_ / "deep.json", "{\"render.width\": " + deep + "}\n");
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--config", config.string()})),
+                                      {"deep.json", "nested more than 512"}));
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--config", "/dev/zero"})),
+                                      {"/dev/zero", "larger than"}));
+}
+
 TEST_F(Cli, MethodsListsTheGiMethodsDebugViewsAndAovs) {
     ProcessResult r = runLpv({"methods"});
     EXPECT_EQ(r.exitCode, 0) << r.err;

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "config/config.h"
+#include "core/json_limits.h"
 
 #include "test_support.h"
 
@@ -293,4 +294,12 @@ TEST(Config, EveryAllowedGiMethodParses) {
     EXPECT_FALSE(lpv::allowedValues("render.debug_view").empty());
     EXPECT_TRUE(lpv::allowedValues("render.width").empty());
     EXPECT_THROW(lpv::allowedValues("no.such_key"), lpv::InputError);
+}
+
+// Brackets inside strings (escaped quotes included) do not count; the count stops past the limit.
+TEST(Config, JsonNestingDepthCountsOnlyStructure) {
+    EXPECT_EQ(lpv::jsonNestingDepth(R"({"a": [1, {"b": []}]})"), 4u);
+    EXPECT_EQ(lpv::jsonNestingDepth(R"({"a": "[[[[{{{{", "b": "\"[["})"), 1u);
+    EXPECT_EQ(lpv::jsonNestingDepth("1"), 0u);
+    EXPECT_EQ(lpv::jsonNestingDepth(std::string(100000, '['), 512), 513u);
 }

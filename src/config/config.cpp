@@ -16,6 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_limits.h"
+
 namespace lpv {
 
 namespace {
@@ -390,9 +392,18 @@ void applyConfigFile(Config& config, const std::string& path) {
     if (!in || std::filesystem::is_directory(path, error)) {
         throw InputError(path + ": cannot open");
     }
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // Bounded: a device such as /dev/zero would otherwise be read until memory runs out.
+    std::string text(kMaxConfigFileBytes + 1, '\0');
+    in.read(text.data(), std::streamsize(text.size()));
     if (in.bad()) {
         throw InputError(path + ": cannot open");
+    }
+    text.resize(size_t(in.gcount()));
+    if (text.size() > kMaxConfigFileBytes) {
+        throw InputError(path + ": larger than " + std::to_string(kMaxConfigFileBytes) + " bytes (a config is a flat object of keys)");
+    }
+    if (jsonNestingDepth(text) > kMaxJsonNesting) {
+        throw InputError(path + ": JSON nested more than " + std::to_string(kMaxJsonNesting) + " levels deep");
     }
 
     json document;

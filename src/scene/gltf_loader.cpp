@@ -19,6 +19,7 @@
 #include <tiny_gltf.h>
 
 #include "core/input_error.h"
+#include "core/json_limits.h"
 #include "scene/gltf_accessors.h"
 #include "scene/gltf_textures.h"
 #include "scene/mesh_geometry.h"
@@ -135,6 +136,8 @@ private:
             jsonText.assign(reinterpret_cast<const char*>(bytes_.data()), bytes_.size());
         }
 
+        if (jsonNestingDepth(jsonText) > kMaxJsonNesting)
+            fail("JSON nested more than " + std::to_string(kMaxJsonNesting) + " levels deep");
         nlohmann::json json;
         try {
             json = nlohmann::json::parse(jsonText);
