@@ -20,10 +20,11 @@
 #include "lpv_constants.h"
 #include "lpv_types.h"
 
-// slot: 0 for the sum of all bins, 1 + b for bin b alone (self-exclusion, lpv_volume.h).
-void lpvCascadeIntensity(int cascade, int slot, vec3 u, out vec4 intensity[3]) {
+// excludedSlot: 0 for none, else 1 + b to leave bin b out of the sum of all bins (slot 0);
+// self-exclusion, lpv_volume.h. Both slots are read at the same trilinear corners.
+void lpvCascadeIntensity(int cascade, int excludedSlot, vec3 u, out vec4 intensity[3]) {
     int n = lpvParams.gridSize;
-    int slotBase = slot * n * n * n;
+    int excludedBase = excludedSlot * n * n * n;
     vec3 t = clamp(u - 0.5, vec3(0.0), vec3(float(n - 1)));
     ivec3 i0 = min(ivec3(floor(t)), ivec3(n - 2));
     vec3 f = t - vec3(i0);
@@ -33,8 +34,12 @@ void lpvCascadeIntensity(int cascade, int slot, vec3 u, out vec4 intensity[3]) {
         vec3 w3 = mix(1.0 - f, f, vec3(offset));
         float weight = w3.x * w3.y * w3.z;
         ivec3 cell = i0 + offset;
-        int base = (slotBase + cell.x + n * (cell.y + n * cell.z)) * 3;
-        for (int c = 0; c < 3; ++c) intensity[c] += weight * lpvAccumulated[cascade].sh[base + c];
+        int base = (cell.x + n * (cell.y + n * cell.z)) * 3;
+        for (int c = 0; c < 3; ++c) {
+            vec4 sh = lpvAccumulated[cascade].sh[base + c];
+            if (excludedSlot > 0) sh -= lpvAccumulated[cascade].sh[excludedBase * 3 + base + c];
+            intensity[c] += weight * sh;
+        }
     }
 }
 
@@ -54,13 +59,8 @@ void lpvRadianceAt(vec3 position, vec3 normal, out vec4 radiance[3]) {
         if (margin < (keep ? -0.5 : 0.0)) continue;
         float weight = keep || lpvParams.blendBand <= 0.0 ? 1.0 : clamp(margin / lpvParams.blendBand, 0.0, 1.0);
         vec4 intensity[3];
-        lpvCascadeIntensity(i, 0, u, intensity);
-        if (lpvParams.bins > 1u) {
-            // Self-exclusion: not the light of surfaces facing the way this one does.
-            vec4 ownBin[3];
-            lpvCascadeIntensity(i, 1 + lpvNormalBin(normal), u, ownBin);
-            for (int c = 0; c < 3; ++c) intensity[c] -= ownBin[c];
-        }
+        // Self-exclusion: not the light of surfaces facing the way this one does.
+        lpvCascadeIntensity(i, lpvParams.bins > 1u ? 1 + lpvNormalBin(normal) : 0, u, intensity);
         float scale = remaining * weight * lpvParams.intensity / (cascade.cellSize * cascade.cellSize);
         for (int c = 0; c < 3; ++c) radiance[c] += scale * intensity[c];
         remaining *= 1.0 - weight;

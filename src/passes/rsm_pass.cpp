@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/gpu_timer.h"
+#include "renderer/light_setup.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
 #include "passes/gbuffer_pass.h"
@@ -90,8 +91,13 @@ void RsmPass::create(VulkanContext& ctx, VkDescriptorPool pool, const GpuScene& 
     pipelines.doubleSided = pipelines.singleSided;
 }
 
-void RsmPass::updateLayers(const std::vector<gpu::RsmLayerParams>& layers) {
-    if (!layers.empty()) std::memcpy(layerParams.mapped, layers.data(), layers.size() * sizeof(gpu::RsmLayerParams));
+void RsmPass::prepare(const Scene& scene, uint32_t resolution, bool snap, std::vector<gpu::ViewUniforms>& views,
+                      FrameData& frame) {
+    RsmSetup rsm = buildRsmSetup(scene, resolution, uint32_t(views.size()), snap);
+    views.insert(views.end(), rsm.views.begin(), rsm.views.end());
+    if (!rsm.layers.empty())
+        std::memcpy(layerParams.mapped, rsm.layers.data(), rsm.layers.size() * sizeof(gpu::RsmLayerParams));
+    frame.rsmViews = std::move(rsm.rsmViews);
 }
 
 void RsmPass::record(VkCommandBuffer cmd, const FrameData& frame, RsmTargets& t) const {

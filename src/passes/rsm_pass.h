@@ -38,7 +38,11 @@ struct RsmPass {
     Buffer layerParams;  // host-visible RsmLayerParams per layer
 
     void create(VulkanContext& ctx, VkDescriptorPool pool, const GpuScene& scene, const Buffer& lights, uint32_t layers);
-    void updateLayers(const std::vector<gpu::RsmLayerParams>& layers);
+    // Per frame, before recording: places the RSMs of `resolution` texels (renderer/light_setup's
+    // buildRsmSetup), appends their views to `views`, uploads the layer parameters and fills
+    // frame.rsmViews (without draws). Shared by the LPV and the VPL gather.
+    void prepare(const Scene& scene, uint32_t resolution, bool snap, std::vector<gpu::ViewUniforms>& views,
+                 FrameData& frame);
     // Timer scope "rsm".
     void record(VkCommandBuffer cmd, const FrameData& frame, RsmTargets& targets) const;
     void destroy(VulkanContext& ctx);

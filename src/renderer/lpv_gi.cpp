@@ -84,10 +84,7 @@ void LpvGi::prepare(const glm::vec3& eye, const glm::vec3& viewDirection, std::v
     plan.cascades.resize(volumes_.size(), plan.cascades.back());
     info_.plan = plan;
 
-    RsmSetup rsm = buildRsmSetup(scene_, config_.lpvRsmResolution, uint32_t(views.size()), config_.lpvRsmSnap);
-    views.insert(views.end(), rsm.views.begin(), rsm.views.end());
-    rsmPass_.updateLayers(rsm.layers);
-    frame.rsmViews = std::move(rsm.rsmViews);
+    rsmPass_.prepare(scene_, config_.lpvRsmResolution, config_.lpvRsmSnap, views, frame);
 
     gpu::LpvResolveParams params{};
     params.cascadeCount = int(plan.cascades.size());

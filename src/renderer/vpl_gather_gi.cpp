@@ -45,10 +45,7 @@ VplGatherGi::~VplGatherGi() {
 }
 
 void VplGatherGi::prepare(std::vector<gpu::ViewUniforms>& views, FrameData& frame) {
-    RsmSetup rsm = buildRsmSetup(scene_, config_.vplGatherRsmResolution, uint32_t(views.size()), config_.lpvRsmSnap);
-    views.insert(views.end(), rsm.views.begin(), rsm.views.end());
-    rsmPass_.updateLayers(rsm.layers);
-    frame.rsmViews = std::move(rsm.rsmViews);
+    rsmPass_.prepare(scene_, config_.vplGatherRsmResolution, config_.lpvRsmSnap, views, frame);
 }
 
 void VplGatherGi::recordRsm(VkCommandBuffer cmd, const FrameData& frame) {
