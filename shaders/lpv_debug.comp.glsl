@@ -10,6 +10,7 @@
 //     the reflected albedo where multiple bounces have one.
 #include "gpu_types.h"
 #include "lpv_types.h"
+#include "lpv_blocking.h"
 #include "color.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -18,7 +19,7 @@ layout(set = 0, binding = 0) uniform sampler2DArray rsmPositionArea;
 layout(set = 0, binding = 1) uniform sampler2DArray rsmNormal;
 layout(set = 0, binding = 2) uniform sampler2DArray rsmFlux;
 layout(set = 0, binding = 3, std430) readonly buffer Accumulated { vec4 accumulated[]; };  // [cell][channel]
-layout(set = 0, binding = 4, std430) readonly buffer Geometry { vec4 geometry[]; };
+layout(set = 0, binding = 4, std430) readonly buffer Geometry { LpvBlocking geometry[]; };
 layout(set = 0, binding = 5, std430) readonly buffer Reflectance { vec4 reflectance[]; };
 layout(set = 0, binding = 6, rgba8) uniform writeonly image2D displayImage;
 
@@ -58,7 +59,8 @@ void main() {
                 display = vec3(signedLog(accumulated[index * 3 + 0][k]), signedLog(accumulated[index * 3 + 1][k]),
                                signedLog(accumulated[index * 3 + 2][k]));
             } else {
-                float blocking = 0.282094791774 * geometry[index].x;
+                vec4 diagonal = geometry[index].diagonal;
+                float blocking = (diagonal.x + diagonal.y + diagonal.z) / 3.0;  // lpvBlockingMean
                 vec3 tint = blocking > 0.0 && any(greaterThan(reflectance[index].rgb, vec3(0.0))) ? reflectance[index].rgb / blocking : vec3(1.0);
                 display = srgbEncode(vec3(blocking) * tint);
             }

@@ -7,8 +7,9 @@
 //   LPV_INJECT_VPLS:      one invocation per VPL. The VPL moves normalOffsetCells cells along its
 //                         normal; its intensity lobe flux / pi * clampedCosine(normal) is added to
 //                         the light sums of the cell it lands in (VPLs outside are dropped).
-//   LPV_INJECT_SURFELS:   one invocation per surfel: its blocking SH (and albedo * area, area, all
-//                         over the cell area) is added to the geometry cell containing it (the
+//   LPV_INJECT_SURFELS:   one invocation per surfel: its blocking tensor (lpv_blocking.h, oriented
+//                         or isotropic as params.orientedBlocking says; and albedo * area, area,
+//                         all over the cell area) is added to the geometry cell containing it (the
 //                         half-cell offset grid), in the sums of the surfel's source.
 //   LPV_RESOLVE_LIGHT:    one invocation per cell: the light sums go to propagation[0] (the first
 //                         step's input) and to the accumulation (step 0).
@@ -16,7 +17,7 @@
 // normal's bin (lpvNormalBin); the resolve writes every bin to propagation[0] and to its own
 // accumulation slot 1 + bin, and their sum to slot 0.
 //   LPV_RESOLVE_GEOMETRY: one invocation per cell: of the two sources' sums the one that blocks
-//                         more, clamped to [0, 1] in every direction, goes to the geometry buffer;
+//                         more on average, clamped (lpvClampBlocking), goes to the geometry buffer;
 //                         its mean albedo times its mean blocking (the fraction of arriving light
 //                         the cell reflects) to the reflectance buffer.
 // Zero-flux VPLs and zero-area surfels (empty RSM texels, background pixels) are skipped.
@@ -26,6 +27,7 @@
 // point grid (params.lightFixedScale, LPV_GEOMETRY_FIXED_SCALE), far below float32 precision of
 // the cell's total. A gather (binning VPLs by cell) would avoid atomics but needs a sort.
 #include "sh.h"
+#include "lpv_blocking.h"
 #include "lpv_constants.h"
 #include "lpv_types.h"
 
@@ -35,7 +37,7 @@ layout(set = 0, binding = 0, std430) readonly buffer Vpls { LpvVpl vpls[]; };
 layout(set = 0, binding = 1, std430) readonly buffer Surfels { LpvSurfel surfels[]; };
 layout(set = 0, binding = 2, std430) buffer LightSum { int64_t lightSum[]; };        // [bin][cell][channel][4]
 layout(set = 0, binding = 3, std430) buffer GeometrySum { int64_t geometrySum[]; };  // [source][cell][8]
-layout(set = 0, binding = 4, std430) writeonly buffer Geometry { vec4 geometry[]; };        // [cell]
+layout(set = 0, binding = 4, std430) writeonly buffer Geometry { LpvBlocking geometry[]; };  // [cell]
 layout(set = 0, binding = 5, std430) writeonly buffer Reflectance { vec4 reflectance[]; };  // [cell]
 layout(set = 0, binding = 6, std430) writeonly buffer Injected { vec4 injected[]; };        // propagation[0]: [bin][cell][channel]
 layout(set = 0, binding = 7, std430) writeonly buffer Accumulated { vec4 accumulated[]; };  // [slot][cell][channel]
@@ -69,36 +71,22 @@ void injectVpl(LpvVpl vpl) {
     }
 }
 
-// B(w) = min(1, k |n.w|), k = area / cell area, is even in w: its 2-band projection is the constant
-// sphere average k / 2 (k <= 1) or 1 - 1 / (2k), whatever the normal (see lpv_reference.h).
+// B(w) = min(1, k |n.w|), k = area / cell area, to band 2 as a tensor (lpv_blocking.h).
 void injectSurfel(LpvSurfel surfel) {
     precise vec3 cellCoords = (surfel.position - params.origin) / params.cellSize - 0.5;
     ivec3 cell = ivec3(floor(cellCoords));
     if (!insideGrid(cell) || !(surfel.area > 0.0)) return;
     float k = surfel.area / (params.cellSize * params.cellSize);
-    float mean = k <= 1.0 ? 0.5 * k : 1.0 - 0.5 / k;
+    LpvBlocking blocking = lpvSurfelBlocking(k, surfel.normal, params.orientedBlocking != 0u);
     int cellCount = params.gridSize * params.gridSize * params.gridSize;
     int base = ((int(surfel.source) * cellCount) + linearIndex(cell)) * LPV_GEOMETRY_SUM_VALUES;
     const float scale = float(LPV_GEOMETRY_FIXED_SCALE);
-    // Band 1 is zero, so only c00 is added; the sum keeps 4 coefficients for anisotropic blockers.
-    atomicAdd(geometrySum[base], toFixed(mean / SH_Y00, scale));
-    for (int c = 0; c < 3; ++c) atomicAdd(geometrySum[base + 4 + c], toFixed(surfel.albedo[c] * k, scale));
-    atomicAdd(geometrySum[base + 7], toFixed(k, scale));
-}
-
-// The reference's clampBlockingSh: shorten band 1 until min over w reaches 0, then scale so the
-// maximum is at most 1.
-vec4 clampBlocking(vec4 blocking) {
-    float mean = SH_Y00 * blocking.x;
-    if (!(mean > 0.0)) return vec4(0.0);
-    vec3 band1 = blocking.yzw;
-    float swing = SH_Y1 * length(band1);
-    if (swing > mean) {
-        band1 *= mean / swing;
-        swing = mean;
+    for (int i = 0; i < 3; ++i) {
+        atomicAdd(geometrySum[base + i], toFixed(blocking.diagonal[i], scale));
+        atomicAdd(geometrySum[base + 3 + i], toFixed(blocking.offDiagonal[i], scale));
+        atomicAdd(geometrySum[base + 6 + i], toFixed(surfel.albedo[i] * k, scale));
     }
-    float scale = mean + swing > 1.0 ? 1.0 / (mean + swing) : 1.0;
-    return vec4(blocking.x, band1) * scale;
+    atomicAdd(geometrySum[base + 9], toFixed(k, scale));
 }
 
 void main() {
@@ -126,22 +114,28 @@ void main() {
     } else if (params.mode == LPV_RESOLVE_GEOMETRY) {
         if (index >= cellCount) return;
         const float scale = float(LPV_GEOMETRY_FIXED_SCALE);
-        vec4 blocking = vec4(0.0);
+        LpvBlocking blocking = lpvBlockingZero();
         vec3 albedo = vec3(0.0);
         for (int source = 0; source < LPV_SURFEL_SOURCES; ++source) {
             int base = (source * cellCount + index) * LPV_GEOMETRY_SUM_VALUES;
-            vec4 sourceBlocking;
-            for (int i = 0; i < 4; ++i) sourceBlocking[i] = fromFixed(geometrySum[base + i], scale);
-            if (sourceBlocking.x > blocking.x) {
+            LpvBlocking sourceBlocking;
+            sourceBlocking.diagonal = vec4(0.0);
+            sourceBlocking.offDiagonal = vec4(0.0);
+            for (int i = 0; i < 3; ++i) {
+                sourceBlocking.diagonal[i] = fromFixed(geometrySum[base + i], scale);
+                sourceBlocking.offDiagonal[i] = fromFixed(geometrySum[base + 3 + i], scale);
+            }
+            if (lpvBlockingMean(sourceBlocking) > lpvBlockingMean(blocking)) {
                 blocking = sourceBlocking;
-                float area = fromFixed(geometrySum[base + 7], scale);
-                vec3 albedoArea = vec3(fromFixed(geometrySum[base + 4], scale), fromFixed(geometrySum[base + 5], scale),
-                                       fromFixed(geometrySum[base + 6], scale));
+                float area = fromFixed(geometrySum[base + 9], scale);
+                vec3 albedoArea = vec3(fromFixed(geometrySum[base + 6], scale), fromFixed(geometrySum[base + 7], scale),
+                                       fromFixed(geometrySum[base + 8], scale));
                 albedo = area > 0.0 ? albedoArea / area : vec3(0.0);
             }
         }
-        blocking = clampBlocking(blocking);
-        geometry[index] = blocking;
-        reflectance[index] = vec4(albedo * (SH_Y00 * blocking.x), 0.0);
+        blocking = lpvClampBlocking(blocking);
+        geometry[index].diagonal = blocking.diagonal;  // member by member: buffer and local structs differ in SPIR-V
+        geometry[index].offDiagonal = blocking.offDiagonal;
+        reflectance[index] = vec4(albedo * lpvBlockingMean(blocking), 0.0);
     }
 }

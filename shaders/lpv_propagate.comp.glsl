@@ -5,17 +5,18 @@
 // each of the 5 faces of the receiving cell that do not touch it,
 //   Phi_f = omega_f * I_src(w_f) * (1 - occlusion_f),  re-emitted with the kernel's lobe
 // (params.propagation: classic Phi_f / pi * clampedCos(n_f), directional Phi_f * Y(w_f)),
-// I_src not clamped (the kernel is linear). occlusion_f is the geometry volume at the centre of the
-// face shared with the neighbour, evaluated towards w_f, clamped to [0, 1]; off on the first step.
+// I_src not clamped (the kernel is linear). occlusion_f is the geometry volume's blocking tensor
+// (lpv_blocking.h) at the centre of the face shared with the neighbour, evaluated towards w_f,
+// clamped to [0, 1]; off on the first step.
 // The output goes to the next ping-pong buffer and is added to the accumulation.
 // With self-exclusion (params.bins = LPV_NORMAL_BINS, lpv_constants.h) each bin propagates on its
 // own through the same geometry, is accumulated into its own slot and into the total (slot 0);
 // bounced light goes to the bin of the direction it is re-emitted facing.
 // With multiple bounces (params.applyBounces), the light this cell sends towards each neighbour
-// that the shared face blocks comes back, times the face's reflectance (albedo * blocking), as a
-// clamped-cosine lobe facing against the propagation direction: the reference's bounce term, seen
-// from the source cell.
+// that the shared face blocks comes back, times the face's albedo, as a clamped-cosine lobe facing
+// against the propagation direction: the reference's bounce term, seen from the source cell.
 #include "sh.h"
+#include "lpv_blocking.h"
 #include "lpv_constants.h"
 #include "lpv_types.h"
 
@@ -28,7 +29,7 @@ layout(local_size_x = 8, local_size_y = 4, local_size_z = 2) in;
 layout(set = 0, binding = 0, std430) readonly buffer Source { vec4 source[]; };  // this step's input
 layout(set = 0, binding = 1, std430) writeonly buffer Destination { vec4 destination[]; };
 layout(set = 0, binding = 2, std430) buffer Accumulated { vec4 accumulated[]; };
-layout(set = 0, binding = 3, std430) readonly buffer Geometry { vec4 geometry[]; };
+layout(set = 0, binding = 3, std430) readonly buffer Geometry { LpvBlocking geometry[]; };  // lpv_blocking.h
 layout(set = 0, binding = 4, std430) readonly buffer Reflectance { vec4 reflectance[]; };  // rgb: albedo * mean blocking
 
 layout(push_constant) uniform Push { LpvPropagateParams params; };
@@ -44,57 +45,64 @@ bool insideGrid(ivec3 cell) {
 //   far face:  w = sign e_a,                      n = sign e_a,
 //   side face: w = A sign e_a + L side e_j (j != a, side = +-1),  n = side e_j,
 // so I(w) = Y00 c00 + Y1 (b . w) needs two band-1 components, and the re-emitted lobe adds to
-// band 0, to the axis' band-1 component and to the side's (lpvReemitCoefficients). Occlusion stays
-// per face (the blocking SH may have a band 1), so the 5 terms do not collapse into one per
-// neighbour.
+// band 0, to the axis' band-1 component and to the side's (lpvReemitCoefficients). Occlusion is
+// per face (oriented blocking differs between the far and the side faces), so the 5 terms do not
+// collapse into one per neighbour.
 // The bounce lobe is always clampedCos(n) / pi (the blocker reflects diffusely): the classic
 // kernel's far-face coefficients.
 
 // Band-1 coefficients as an xyz vector (sh.h stores them in the order y, z, x).
 vec3 band1(vec4 sh) { return vec3(sh.w, sh.y, sh.z); }
 
-// Light from the neighbour at cell - sign * e_axis into this cell. intensity: the neighbour's
-// three channels; blocking: the geometry at the shared face (zero without occlusion).
-void gatherFromNeighbour(int axis, float sign, vec4 intensity[3], vec4 blocking, vec4 reemit, inout float out0[3],
-                         inout vec3 out1[3]) {
+// The flux an intensity sends through the 5 faces of the neighbour in direction sign * e_axis,
+// unoccluded: the far face, then the side faces +sideA, -sideA, +sideB, -sideB (the table order).
+struct FaceFluxes {
+    float far;
+    vec4 sides;
+};
+
+FaceFluxes faceFluxes(int axis, float sign, vec4 intensity) {
     int sideA = axis == 0 ? 1 : 0;
     int sideB = axis == 2 ? 1 : 2;
-    vec3 b = band1(blocking);
-    float blockingMean = SH_Y00 * blocking.x;
-    float blockingAxial = SH_Y1 * sign * b[axis];
-    // Transmittance 1 - B(w_f) per face: far, then sides +sideA, -sideA, +sideB, -sideB.
-    float farT = 1.0 - clamp(blockingMean + blockingAxial, 0.0, 1.0);
-    float sideAxial = blockingMean + LPV_SIDE_AXIAL * blockingAxial;
-    float latA = SH_Y1 * LPV_SIDE_LATERAL * b[sideA];
-    float latB = SH_Y1 * LPV_SIDE_LATERAL * b[sideB];
-    vec4 sideT = 1.0 - clamp(vec4(sideAxial + latA, sideAxial - latA, sideAxial + latB, sideAxial - latB), 0.0, 1.0);
-    float farWeight = LPV_FAR_FACE_SOLID_ANGLE * farT;
-    vec4 sideWeight = LPV_SIDE_FACE_SOLID_ANGLE * sideT;
+    vec3 i1 = band1(intensity);
+    float mean = SH_Y00 * intensity.x;
+    float axial = SH_Y1 * sign * i1[axis];
+    float lateralA = SH_Y1 * LPV_SIDE_LATERAL * i1[sideA];
+    float lateralB = SH_Y1 * LPV_SIDE_LATERAL * i1[sideB];
+    float sideAxial = mean + LPV_SIDE_AXIAL * axial;
+    FaceFluxes f;
+    f.far = LPV_FAR_FACE_SOLID_ANGLE * (mean + axial);
+    f.sides = LPV_SIDE_FACE_SOLID_ANGLE *
+              vec4(sideAxial + lateralA, sideAxial - lateralA, sideAxial + lateralB, sideAxial - lateralB);
+    return f;
+}
+
+// Occlusion of the 5 faces for light travelling along LPV_DIRECTIONS[d] through a face whose
+// blocking is `blocking`: B at each face's evaluation direction, clamped to [0, 1].
+FaceFluxes faceOcclusion(int d, LpvBlocking blocking) {
+    FaceFluxes o;
+    o.far = clamp(lpvBlockingAt(blocking, LPV_FACE_EVAL_DIRECTIONS[d * 5]), 0.0, 1.0);
+    for (int f = 0; f < 4; ++f) o.sides[f] = clamp(lpvBlockingAt(blocking, LPV_FACE_EVAL_DIRECTIONS[d * 5 + 1 + f]), 0.0, 1.0);
+    return o;
+}
+
+// Light from the neighbour at cell - sign * e_axis into this cell. intensity: the neighbour's
+// three channels; transmittance: 1 - occlusion per face (1 without occlusion).
+void gatherFromNeighbour(int axis, float sign, vec4 intensity[3], FaceFluxes transmittance, vec4 reemit,
+                         inout float out0[3], inout vec3 out1[3]) {
+    int sideA = axis == 0 ? 1 : 0;
+    int sideB = axis == 2 ? 1 : 2;
     for (int c = 0; c < 3; ++c) {
-        vec3 i1 = band1(intensity[c]);
-        float mean = SH_Y00 * intensity[c].x;
-        float axial = SH_Y1 * sign * i1[axis];
-        float lateralA = SH_Y1 * LPV_SIDE_LATERAL * i1[sideA];
-        float lateralB = SH_Y1 * LPV_SIDE_LATERAL * i1[sideB];
-        float sideAxialI = mean + LPV_SIDE_AXIAL * axial;
+        FaceFluxes flux = faceFluxes(axis, sign, intensity[c]);
         // Flux through each face, then re-emitted from this cell's centre.
-        float farFlux = farWeight * (mean + axial);
-        vec4 sideFlux = sideWeight * vec4(sideAxialI + lateralA, sideAxialI - lateralA, sideAxialI + lateralB,
-                                          sideAxialI - lateralB);
+        float farFlux = transmittance.far * flux.far;
+        vec4 sideFlux = transmittance.sides * flux.sides;
         float sideSum = sideFlux.x + sideFlux.y + sideFlux.z + sideFlux.w;
         out0[c] += reemit.x * (farFlux + sideSum);
         out1[c][axis] += sign * (reemit.y * farFlux + reemit.z * sideSum);
         out1[c][sideA] += reemit.w * (sideFlux.x - sideFlux.y);
         out1[c][sideB] += reemit.w * (sideFlux.z - sideFlux.w);
     }
-}
-
-// Flux this cell sends in direction sign * e_axis through the 5 faces of that neighbour (no
-// occlusion): far face plus 4 side faces, whose lateral band-1 terms cancel in pairs.
-float fluxTowards(int axis, float sign, vec4 intensity) {
-    float mean = SH_Y00 * intensity.x;
-    float axial = SH_Y1 * sign * band1(intensity)[axis];
-    return LPV_FAR_FACE_SOLID_ANGLE * (mean + axial) + 4.0 * LPV_SIDE_FACE_SOLID_ANGLE * (mean + LPV_SIDE_AXIAL * axial);
 }
 
 void main() {
@@ -108,33 +116,46 @@ void main() {
     // lies on the geometry cells' plane along the neighbour's axis and half way between them on
     // the other two: the mean of 4 geometry cells, all among the 8 at cell - 1 .. cell. Fetch
     // those 8 once.
-    vec4 corner[8];
+    LpvBlocking corner[8];
     vec3 cornerReflectance[8];
     for (int i = 0; i < 8; ++i) {
         ivec3 offset = ivec3(i & 1, (i >> 1) & 1, (i >> 2) & 1);
         ivec3 g = cell - 1 + offset;
         bool present = occlusion && insideGrid(g);
-        corner[i] = present ? geometry[linearIndex(g)] : vec4(0.0);
+        // Member by member: a buffer struct and a local struct are different SPIR-V types.
+        corner[i] = lpvBlockingZero();
+        if (present) {
+            corner[i].diagonal = geometry[linearIndex(g)].diagonal;
+            corner[i].offDiagonal = geometry[linearIndex(g)].offDiagonal;
+        }
         cornerReflectance[i] = present && bounces ? reflectance[linearIndex(g)].rgb : vec3(0.0);
     }
 
-    // The geometry at the face shared with each neighbour, the same for every bin.
-    vec4 faceBlocking[LPV_DIRECTION_COUNT];
-    vec3 faceReflectance[LPV_DIRECTION_COUNT];
+    // Per face shared with a neighbour, the same for every bin: the transmittance of the light
+    // arriving from that neighbour, the occlusion of the light this cell sends to it (bounces),
+    // and the face's albedo (its reflectance over its mean blocking).
+    FaceFluxes transmittance[LPV_DIRECTION_COUNT];
+    FaceFluxes returned[LPV_DIRECTION_COUNT];
+    vec3 faceAlbedo[LPV_DIRECTION_COUNT];
     for (int d = 0; d < LPV_DIRECTION_COUNT; ++d) {
         int axis = d / 2;
         // The face towards the neighbour: corners on the neighbour's side of this cell's min corner.
         int sideBit = (d & 1) << axis;  // 0 for a +direction (geometry index cell - 1), else 1
-        faceBlocking[d] = vec4(0.0);
-        faceReflectance[d] = vec3(0.0);
+        LpvBlocking face = lpvBlockingZero();
+        vec3 faceReflectance = vec3(0.0);
         for (int i = 0; i < 8; ++i) {
             if ((i & (1 << axis)) == sideBit) {
-                faceBlocking[d] += corner[i];
-                faceReflectance[d] += cornerReflectance[i];
+                face = lpvBlockingAdd(face, corner[i]);
+                faceReflectance += cornerReflectance[i];
             }
         }
-        faceBlocking[d] *= 0.25;
-        faceReflectance[d] *= 0.25;
+        face = lpvBlockingScale(face, 0.25);
+        FaceFluxes blocked = faceOcclusion(d, face);
+        transmittance[d].far = 1.0 - blocked.far;
+        transmittance[d].sides = 1.0 - blocked.sides;
+        returned[d] = faceOcclusion(d ^ 1, face);  // LPV_DIRECTIONS alternates +axis, -axis
+        float meanBlocking = lpvBlockingMean(face);
+        faceAlbedo[d] = meanBlocking > 0.0 ? 0.25 * faceReflectance / meanBlocking : vec3(0.0);
     }
 
     vec4 reemit = lpvReemitCoefficients(int(params.propagation));
@@ -161,7 +182,9 @@ void main() {
             // The neighbour may lie outside the grid.
             if (bounces && (bins == 1 || bin == d)) {
                 for (int c = 0; c < 3; ++c) {
-                    float reflected = faceReflectance[d][c] * fluxTowards(axis, -sign, own[c]);
+                    FaceFluxes sent = faceFluxes(axis, -sign, own[c]);
+                    float blocked = returned[d].far * sent.far + dot(returned[d].sides, sent.sides);
+                    float reflected = faceAlbedo[d][c] * blocked;
                     out0[c] += bounceLobe.x * reflected;
                     out1[c][axis] += bounceLobe.y * sign * reflected;
                 }
@@ -169,7 +192,7 @@ void main() {
             if (!insideGrid(neighbour)) continue;  // cells outside the grid are empty
             vec4 intensity[3];
             for (int c = 0; c < 3; ++c) intensity[c] = source[(bin * cellCount + linearIndex(neighbour)) * 3 + c];
-            gatherFromNeighbour(axis, sign, intensity, faceBlocking[d], reemit, out0, out1);
+            gatherFromNeighbour(axis, sign, intensity, transmittance[d], reemit, out0, out1);
         }
         for (int c = 0; c < 3; ++c) {
             vec4 gathered = vec4(out0[c], out1[c].y, out1[c].z, out1[c].x);

@@ -53,7 +53,7 @@ std::string overrideError(const std::string& keyEqualsValue) {
 
 TEST(Config, KeysAreUniqueDottedAndInDeclarationOrder) {
     std::vector<std::string> keys = lpv::configKeys();
-    EXPECT_EQ(keys.size(), 58u);
+    EXPECT_EQ(keys.size(), 59u);
     EXPECT_EQ(keys.front(), "render.width");
     EXPECT_EQ(keys.back(), "lpv.debug_slice");
     std::set<std::string> unique(keys.begin(), keys.end());
@@ -302,4 +302,23 @@ TEST(Config, JsonNestingDepthCountsOnlyStructure) {
     EXPECT_EQ(lpv::jsonNestingDepth(R"({"a": "[[[[{{{{", "b": "\"[["})"), 1u);
     EXPECT_EQ(lpv::jsonNestingDepth("1"), 0u);
     EXPECT_EQ(lpv::jsonNestingDepth(std::string(100000, '['), 512), 513u);
+}
+
+// lpv.multiple_bounces is "auto", "true" or "false"; files may also give a JSON boolean, as they
+// did when the key was a boolean.
+TEST_F(ConfigFileTest, MultipleBouncesTakesAutoOrABoolean) {
+    lpv::Config config;
+    EXPECT_EQ(config.lpvMultipleBounces, "auto");
+    lpv::applyConfigFile(config, write("on.json", R"({"lpv.multiple_bounces": true})"));
+    EXPECT_EQ(config.lpvMultipleBounces, "true");
+    lpv::applyConfigFile(config, write("off.json", R"({"lpv.multiple_bounces": false})"));
+    EXPECT_EQ(config.lpvMultipleBounces, "false");
+    lpv::applyConfigFile(config, write("auto.json", R"({"lpv.multiple_bounces": "auto"})"));
+    EXPECT_EQ(config.lpvMultipleBounces, "auto");
+    lpv::applyOverride(config, "lpv.multiple_bounces=true");
+    EXPECT_EQ(config.lpvMultipleBounces, "true");
+    EXPECT_EQ(overrideError("lpv.multiple_bounces=sometimes"),
+              "--set: lpv.multiple_bounces = \"sometimes\" is not one of: auto, true, false");
+    std::string message = errorOf([&] { lpv::applyConfigFile(config, write("number.json", R"({"lpv.multiple_bounces": 1})")); });
+    EXPECT_TRUE(contains(message, "a string or a boolean")) << message;
 }

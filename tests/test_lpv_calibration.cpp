@@ -38,11 +38,12 @@ struct LpvVariant {
     int kernel = kDirectional;
     bool bounces = false;
     bool selfExclusion = false;
+    bool orientedBlocking = lpv::kDefaultOrientedBlocking;
 };
 
 std::string describe(const LpvVariant& v) {
     return std::string(v.kernel == kDirectional ? "directional" : "classic") + (v.bounces ? " + bounces" : "") +
-           (v.selfExclusion ? " + self-exclusion" : "");
+           (v.selfExclusion ? " + self-exclusion" : "") + (v.orientedBlocking ? "" : " + isotropic blocking");
 }
 
 // Lit surfels of exitance `exitance` per unit area (VPLs of flux exitance * area), every surfel
@@ -63,9 +64,9 @@ struct LitSurfel {
 };
 
 LpvRun runLpv(const lpv::GridPlacement& p, const std::vector<LitSurfel>& surfels, int steps, const LpvVariant& variant,
-              bool occlusion = true) {
+              bool occlusion = true, float albedo = 1.0f) {
     std::vector<lpv::ShGrid> injected = variant.selfExclusion ? lpv::makeNormalBins(p) : std::vector<lpv::ShGrid>{lpv::ShGrid(p)};
-    lpv::GeometryGrid geometry(p);
+    lpv::GeometryGrid geometry(p, variant.orientedBlocking);
     for (const LitSurfel& s : surfels) {
         lpv::injectSurfel(geometry, {s.position, s.normal, s.area});
         if (s.exitance == glm::vec3(0.0f)) continue;
@@ -74,7 +75,7 @@ LpvRun runLpv(const lpv::GridPlacement& p, const std::vector<LitSurfel>& surfels
         else lpv::injectVpl(injected[0], vpl);
     }
     lpv::clampBlocking(geometry);
-    lpv::setReflectanceFromAlbedo(geometry, std::vector<glm::vec3>(size_t(p.cellCount()), glm::vec3(1.0f)));
+    lpv::setReflectanceFromAlbedo(geometry, std::vector<glm::vec3>(size_t(p.cellCount()), glm::vec3(albedo)));
     const lpv::GeometryGrid* blockers = occlusion ? &geometry : nullptr;
     LpvRun run;
     run.selfExclusion = variant.selfExclusion;
@@ -210,10 +211,12 @@ TEST(LpvCalibration, LitPatchDoesNotLightItself) {
     EXPECT_GT(worstClassic, 0.3);
 }
 
-// With multiple bounces the plane's own light that the fuzzy (isotropic, 2-band) geometry volume
-// blocks beside it is re-emitted and partly comes back, facing the other way, so into other bins:
-// self-exclusion does not remove it. Measured: classic 60-150 % after 8-30 steps, directional -10
-// to +11 %, with self-exclusion 5-11 %. The 1 % target is not met: docs/LPV_CALIBRATION.md.
+// With multiple bounces the plane's own light that the geometry volume blocks beside it (light
+// grazing along the plane, in the cells whose face samples hold part of it) is re-emitted and
+// partly comes back, facing the other way, so into other bins: self-exclusion does not remove it.
+// Measured with oriented blocking: directional at most 9.3 %, with self-exclusion 5.4 % (isotropic
+// blocking, which blocks grazing light as much as crossing light: 11 %). The 1 % target is not
+// met: docs/LPV_CALIBRATION.md.
 TEST(LpvCalibration, LitPlaneWithBouncesMeasured) {
     double worst = 0.0, worstExcluded = 0.0;
     for (const PlaneCase& plane : kPlanes) {
@@ -230,18 +233,14 @@ TEST(LpvCalibration, LitPlaneWithBouncesMeasured) {
                 describe(LpvVariant{.kernel = kDirectional, .bounces = true}).c_str(), worst, worstExcluded);
 }
 
-// A closed box of 14 cells (16^3 grid, every wall blocking), lit in a disk on the floor (white,
-// exitance 1) and a disk on the red wall (red only): the LPV's irradiance at points on every wall
-// against the exact transport of the same VPLs (the box is convex: no visibility needed).
-// Measured (32 steps, twice the box: with fewer the far walls have not received all the light
-// yet, 0.28x of exact at the ceiling after 16): directional gives -0.41 at the floor's centre where
-// the exact value is +0.04, and -0.40 of red on the red wall; with self-exclusion every point is
-// positive and within 1.1-1.9x of exact (2-band lobes are wide: too much light reaches the walls).
-TEST(LpvCalibration, ClosedBoxAgainstExactTransport) {
-    const int size = 16;
-    lpv::GridPlacement p = placement(size);
+namespace {
+
+// The closed box of the two oracles below: 14 cells wide in a 16^3 grid, walls of surfels 4 per
+// cell edge facing inwards, lit in a disk on the floor (white, exitance 1) and a disk on the -x
+// wall (red only). spacing: the surfels' edge.
+std::vector<LitSurfel> closedBoxSurfels(float spacing) {
     std::vector<LitSurfel> surfels;
-    const float spacing = 0.25f, lo = 1.0f, hi = 15.0f;
+    const float lo = 1.0f, hi = 15.0f;
     auto wall = [&](int axis, float at, float sign) {
         for (float u = lo + 0.5f * spacing; u < hi; u += spacing)
             for (float v = lo + 0.5f * spacing; v < hi; v += spacing) {
@@ -260,43 +259,145 @@ TEST(LpvCalibration, ClosedBoxAgainstExactTransport) {
         wall(axis, lo, 1.0f);
         wall(axis, hi, -1.0f);
     }
-    struct Receiver {
-        const char* name;
-        glm::vec3 position, normal;
-    };
-    const Receiver receivers[] = {{"floor centre", {8, 1, 8}, {0, 1, 0}},   {"floor near red", {2, 1, 8}, {0, 1, 0}},
-                                  {"red wall centre", {1, 8, 8}, {1, 0, 0}}, {"red wall low", {1, 3, 8}, {1, 0, 0}},
-                                  {"green wall", {15, 8, 8}, {-1, 0, 0}},    {"ceiling", {8, 15, 8}, {0, -1, 0}},
-                                  {"back wall", {8, 8, 1}, {0, 0, 1}},       {"back wall low", {8, 3, 1}, {0, 0, 1}}};
-    auto exact = [&](const Receiver& r) {
-        glm::dvec3 e(0.0);
-        for (const LitSurfel& s : surfels) {
-            glm::dvec3 d = glm::dvec3(r.position - s.position);
-            double d2 = glm::dot(d, d);
-            if (s.exitance == glm::vec3(0.0f) || d2 < 1e-9) continue;
-            double cosines = std::max(glm::dot(glm::dvec3(s.normal), d), 0.0) * std::max(-glm::dot(glm::dvec3(r.normal), d), 0.0);
-            e += glm::dvec3(s.exitance * s.area) * cosines / (kPi * d2 * d2);
-        }
-        return e;
-    };
+    return surfels;
+}
+
+struct BoxReceiver {
+    const char* name;
+    glm::vec3 position, normal;
+};
+
+const BoxReceiver kBoxReceivers[] = {{"floor centre", {8, 1, 8}, {0, 1, 0}},   {"floor near red", {2, 1, 8}, {0, 1, 0}},
+                                     {"red wall centre", {1, 8, 8}, {1, 0, 0}}, {"red wall low", {1, 3, 8}, {1, 0, 0}},
+                                     {"green wall", {15, 8, 8}, {-1, 0, 0}},    {"ceiling", {8, 15, 8}, {0, -1, 0}},
+                                     {"back wall", {8, 8, 1}, {0, 0, 1}},       {"back wall low", {8, 3, 1}, {0, 0, 1}}};
+
+// Irradiance at a receiver from diffuse surfels of radiosity `radiosity` each (point to surfel,
+// the box is convex: no visibility).
+glm::dvec3 irradianceFromSurfels(glm::vec3 position, glm::vec3 normal, const std::vector<LitSurfel>& surfels,
+                                 const std::vector<glm::dvec3>& radiosity) {
+    glm::dvec3 e(0.0);
+    for (size_t j = 0; j < surfels.size(); ++j) {
+        glm::dvec3 d = glm::dvec3(position - surfels[j].position);
+        double d2 = glm::dot(d, d);
+        if (radiosity[j] == glm::dvec3(0.0) || d2 < 1e-9) continue;
+        double cosines = std::max(glm::dot(glm::dvec3(surfels[j].normal), d), 0.0) *
+                         std::max(-glm::dot(glm::dvec3(normal), d), 0.0);
+        e += radiosity[j] * double(surfels[j].area) * cosines / (kPi * d2 * d2);
+    }
+    return e;
+}
+
+glm::dvec3 exactFirstBounce(const BoxReceiver& r, const std::vector<LitSurfel>& surfels) {
+    std::vector<glm::dvec3> exitance;
+    for (const LitSurfel& s : surfels) exitance.push_back(glm::dvec3(s.exitance));
+    return irradianceFromSurfels(r.position, r.normal, surfels, exitance);
+}
+
+}  // namespace
+
+// The box above lit as described, all walls blocking: the LPV's irradiance at points on every wall
+// against the exact transport of the same VPLs (the box is convex: no visibility needed).
+// Measured (32 steps, twice the box: with fewer the far walls have not received all the light
+// yet, 0.28x of exact at the ceiling after 16): directional gives -0.41 at the floor's centre where
+// the exact value is +0.04, and -0.40 of red on the red wall; with self-exclusion every point is
+// positive and within 1.05-2.3x of exact (isotropic blocking 1.1-1.9x; 2-band lobes are wide: too
+// much light reaches the walls, most near the floor's edge, where light along the floor arrives at
+// grazing angles that oriented blocking no longer dims).
+TEST(LpvCalibration, ClosedBoxAgainstExactTransport) {
+    const int size = 16;
+    lpv::GridPlacement p = placement(size);
+    const std::vector<LitSurfel> surfels = closedBoxSurfels(0.25f);
     const int steps = 32;
     const LpvRun excluded = runLpv(p, surfels, steps, {.kernel = kDirectional, .selfExclusion = true});
+    const LpvRun isotropic = runLpv(p, surfels, steps, {.kernel = kDirectional, .selfExclusion = true, .orientedBlocking = false});
     const LpvRun directional = runLpv(p, surfels, steps, {.kernel = kDirectional});
     double mostNegative = 0.0;
-    for (const Receiver& r : receivers) {
-        glm::dvec3 e = exact(r);
+    for (const BoxReceiver& r : kBoxReceivers) {
+        glm::dvec3 e = exactFirstBounce(r, surfels);
         glm::vec3 lookup = r.position + 0.5f * r.normal;
         glm::vec3 withExclusion = excluded.irradiance(lookup, r.normal), without = directional.irradiance(lookup, r.normal);
-        std::printf("closed box, %-15s exact R %.4f G %.4f | directional %+.4f %+.4f | + self-exclusion %+.4f %+.4f\n", r.name,
-                    e.r, e.g, without.r, without.g, withExclusion.r, withExclusion.g);
+        glm::vec3 isotropicBlocking = isotropic.irradiance(lookup, r.normal);
+        std::printf("closed box, %-15s exact R %.4f G %.4f | directional %+.4f %+.4f | + self-exclusion %+.4f %+.4f | "
+                    "isotropic blocking %+.4f %+.4f\n", r.name, e.r, e.g, without.r, without.g, withExclusion.r,
+                    withExclusion.g, isotropicBlocking.r, isotropicBlocking.g);
         mostNegative = std::min({mostNegative, double(without.r), double(without.g)});
         for (int c = 0; c < 2; ++c) {
             if (e[c] < 0.01) continue;  // no green light reaches the floor: nothing to compare
             EXPECT_GT(withExclusion[c], 1.0 * e[c]) << r.name << " channel " << c;
-            EXPECT_LT(withExclusion[c], 2.0 * e[c]) << r.name << " channel " << c;
+            EXPECT_LT(withExclusion[c], 2.5 * e[c]) << r.name << " channel " << c;
         }
     }
     EXPECT_LT(mostNegative, -0.2);  // without self-exclusion the oracle sees the cancellation
+}
+
+// Multiple bounces in the closed box, walls of albedo 0.7: the LPV with bounces against the exact
+// radiosity solution of the same box (all bounces). The first bounce comes from the fine surfels
+// as above; the later bounces from a radiosity solve on patches one cell wide (smooth light).
+// This is where the isotropic geometry volume loses light: a wall blocks only half the light
+// crossing it and the rest leaves the box, so the bounces cannot build up. Oriented blocking keeps
+// it inside and reflects it.
+TEST(LpvCalibration, ClosedBoxWithBouncesAgainstRadiosity) {
+    const int size = 16;
+    const float albedo = 0.7f;
+    lpv::GridPlacement p = placement(size);
+    const std::vector<LitSurfel> fine = closedBoxSurfels(0.25f);
+    const std::vector<LitSurfel> patches = closedBoxSurfels(1.0f);
+    // Each patch's emission: the mean exitance of the fine surfels inside it.
+    std::vector<glm::dvec3> emission(patches.size(), glm::dvec3(0.0));
+    for (size_t i = 0; i < patches.size(); ++i) {
+        for (const LitSurfel& s : fine) {
+            glm::vec3 d = glm::abs(s.position - patches[i].position);
+            if (s.normal == patches[i].normal && std::max({d.x, d.y, d.z}) < 0.5f) emission[i] += glm::dvec3(s.exitance) / 16.0;
+        }
+    }
+    std::vector<glm::dvec3> radiosity = emission;
+    for (int iteration = 0; iteration < 60; ++iteration) {
+        std::vector<glm::dvec3> next(patches.size());
+        for (size_t i = 0; i < patches.size(); ++i)
+            next[i] = emission[i] + double(albedo) * irradianceFromSurfels(patches[i].position, patches[i].normal, patches, radiosity);
+        radiosity = std::move(next);
+    }
+    std::vector<glm::dvec3> reflectedOnly(patches.size());
+    for (size_t i = 0; i < patches.size(); ++i) reflectedOnly[i] = radiosity[i] - emission[i];
+
+    const int steps = 48;  // three times the box: the bounces need longer paths
+    struct Variant {
+        const char* name;
+        LpvVariant variant;
+    };
+    const Variant variants[] = {
+        {"oriented, bounces", {.kernel = kDirectional, .bounces = true, .selfExclusion = true, .orientedBlocking = true}},
+        {"isotropic, bounces", {.kernel = kDirectional, .bounces = true, .selfExclusion = true, .orientedBlocking = false}},
+        {"oriented, no bounces", {.kernel = kDirectional, .bounces = false, .selfExclusion = true, .orientedBlocking = true}},
+    };
+    double meanRatio[3] = {0.0, 0.0, 0.0};
+    double worstOriented = 1.0;
+    for (int v = 0; v < 3; ++v) {
+        const LpvRun run = runLpv(p, fine, steps, variants[v].variant, true, albedo);
+        int count = 0;
+        for (const BoxReceiver& r : kBoxReceivers) {
+            glm::dvec3 exact = exactFirstBounce(r, fine) + irradianceFromSurfels(r.position, r.normal, patches, reflectedOnly);
+            glm::vec3 lpv = run.irradiance(r.position + 0.5f * r.normal, r.normal);
+            for (int c = 0; c < 2; ++c) {
+                double ratio = lpv[c] / exact[c];
+                meanRatio[v] += ratio;
+                ++count;
+                if (v == 0) worstOriented = std::max(worstOriented, std::max(ratio, 1.0 / ratio));
+            }
+            if (v == 0)
+                std::printf("closed box, albedo %.1f, %-15s exact (all bounces) R %.4f G %.4f | LPV oriented + bounces %.4f %.4f\n",
+                            albedo, r.name, exact.r, exact.g, lpv.r, lpv.g);
+        }
+        meanRatio[v] /= count;
+        std::printf("closed box, albedo %.1f: LPV / exact (all bounces), mean over receivers and channels, %s: %.3f\n",
+                    albedo, variants[v].name, meanRatio[v]);
+    }
+    EXPECT_GT(meanRatio[0], 0.8);
+    EXPECT_LT(meanRatio[0], 1.25);
+    EXPECT_LT(worstOriented, 2.5);
+    // The oracle sees the isotropic volume's loss.
+    EXPECT_LT(meanRatio[1], 0.9 * meanRatio[0]);
 }
 
 namespace {

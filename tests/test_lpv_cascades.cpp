@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <initializer_list>
 
 #include "lpv/lpv_cascades.h"
+#include "scene/scene_enclosure.h"
 
 namespace {
 
@@ -163,4 +166,64 @@ TEST(LpvCascades, AutoIterationsFollowTheCellCount) {
 TEST(LpvCascades, EmptySceneIsAnInputError) {
     lpv::Config config;
     EXPECT_THROW(lpv::planLpvCascades(config, lpv::Aabb{}, glm::vec3(0.0f), kForward), lpv::InputError);
+}
+
+// ---- multiple bounces by enclosure (lpv.multiple_bounces = auto)
+
+namespace {
+
+// A scene of axis-aligned unit-cube faces (indices into kCubeFaces: -x, +x, -y, +y, -z, +z).
+lpv::Scene cubeFaces(std::initializer_list<int> faces) {
+    lpv::Scene scene;
+    for (int face : faces) {
+        int axis = face / 2;
+        float at = face % 2 == 0 ? -1.0f : 1.0f;
+        uint32_t base = uint32_t(scene.vertices.size());
+        for (int corner = 0; corner < 4; ++corner) {
+            glm::vec3 p(0.0f);
+            p[axis] = at;
+            p[(axis + 1) % 3] = (corner & 1) ? 1.0f : -1.0f;
+            p[(axis + 2) % 3] = (corner & 2) ? 1.0f : -1.0f;
+            gpu::Vertex v{};
+            v.position = p;
+            scene.vertices.push_back(v);
+            scene.bounds.extend(p);
+        }
+        for (uint32_t i : {0u, 1u, 2u, 1u, 3u, 2u}) scene.indices.push_back(base + i);
+    }
+    scene.worldFromObject.push_back(glm::mat4(1.0f));
+    scene.draws.push_back({.firstIndex = 0, .indexCount = uint32_t(scene.indices.size())});
+    return scene;
+}
+
+}  // namespace
+
+TEST(LpvCascades, EnclosureOfClosedOpenAndFlatScenes) {
+    const float closed = lpv::sceneEnclosure(cubeFaces({0, 1, 2, 3, 4, 5}));
+    const float noLid = lpv::sceneEnclosure(cubeFaces({0, 1, 2, 4, 5}));
+    const float floorAndWall = lpv::sceneEnclosure(cubeFaces({2, 0}));
+    const float floorOnly = lpv::sceneEnclosure(cubeFaces({2}));
+    std::printf("enclosure: closed cube %.3f, without its lid %.3f, floor and one wall %.3f, floor alone %.3f\n", closed,
+                noLid, floorAndWall, floorOnly);
+    EXPECT_EQ(closed, 1.0f);
+    // From the centre the lid subtends 1/6 of the sphere; the probes above and below see more or
+    // less of it.
+    EXPECT_GT(noLid, 0.7f);
+    EXPECT_LT(noLid, 0.9f);
+    EXPECT_LT(floorAndWall, noLid);
+    EXPECT_GT(floorAndWall, 0.2f);
+    EXPECT_EQ(floorOnly, 0.0f);  // every probe lies in the plane: a lone plane encloses nothing
+    EXPECT_EQ(lpv::sceneEnclosure(lpv::Scene{}), 0.0f);
+}
+
+TEST(LpvCascades, AutoBouncesFollowTheEnclosure) {
+    lpv::Config config;
+    EXPECT_EQ(config.lpvMultipleBounces, "auto");
+    EXPECT_TRUE(lpv::lpvMultipleBounces(config, 1.0f));
+    EXPECT_TRUE(lpv::lpvMultipleBounces(config, lpv::kAutoBouncesEnclosure));
+    EXPECT_FALSE(lpv::lpvMultipleBounces(config, 0.5f));
+    config.lpvMultipleBounces = "false";
+    EXPECT_FALSE(lpv::lpvMultipleBounces(config, 1.0f));
+    config.lpvMultipleBounces = "true";
+    EXPECT_TRUE(lpv::lpvMultipleBounces(config, 0.0f));
 }

@@ -50,15 +50,20 @@ lpv::ShGrid randomShGrid(const lpv::GridPlacement& p, unsigned seed) {
     return grid;
 }
 
-// Random blocking with band 1 too (anisotropic, unlike surfel blocking), so the per-face
-// occlusion factors differ; a third of the cells are empty.
+// Random oriented blocking: sums of up to 4 surfels of random normals and areas up to 1.5 cell
+// areas (clamped), so the per-face occlusion factors differ; a third of the cells are empty.
 lpv::GeometryGrid randomGeometry(const lpv::GridPlacement& p, unsigned seed) {
     std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> u(0.0f, 1.0f), s(-1.0f, 1.0f);
-    lpv::GeometryGrid geometry(p);
-    for (glm::vec4& cell : geometry.blocking) {
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    std::normal_distribution<float> gauss;
+    lpv::GeometryGrid geometry(p, true);
+    for (gpu::LpvBlocking& cell : geometry.blocking) {
         if (u(rng) < 0.33f) continue;
-        cell = lpv::clampBlockingSh(glm::vec4(3.0f * u(rng), s(rng), s(rng), s(rng)));
+        for (int s = 1 + int(4.0f * u(rng)); s > 0; --s) {
+            glm::vec3 n = glm::normalize(glm::vec3(gauss(rng), gauss(rng), gauss(rng)));
+            cell = gpu::lpvBlockingAdd(cell, gpu::lpvSurfelBlocking(1.5f * u(rng), n, true));
+        }
+        cell = gpu::lpvClampBlocking(cell);
     }
     return geometry;
 }
@@ -155,7 +160,8 @@ protected:
 
     // GPU injection of VPLs and surfels into a fresh volume.
     static Volume injectOnGpu(const lpv::GridPlacement& p, const std::vector<lpv::Vpl>& vpls,
-                              const std::vector<lpv::Surfel>& surfels, int bins = 1) {
+                              const std::vector<lpv::Surfel>& surfels, int bins = 1,
+                              bool oriented = lpv::kDefaultOrientedBlocking) {
         Volume v = makeVolume(p.size, bins);
         // One spare element each: a buffer cannot be empty.
         std::vector<gpu::LpvVpl> gpuVpls = toGpu(vpls);
@@ -169,7 +175,7 @@ protected:
         lpv::LpvInjectPass::Bindings bindings = inject_.bind(*ctx_, v.volume, vplBuffer.buffer, surfelBuffer.buffer);
         ctx_->submitAndWait([&](VkCommandBuffer cmd) {
             inject_.recordVpls(cmd, v.volume, bindings, p, uint32_t(vpls.size()), fluxBound(vpls));
-            inject_.recordSurfels(cmd, v.volume, bindings, p, uint32_t(surfels.size()));
+            inject_.recordSurfels(cmd, v.volume, bindings, p, uint32_t(surfels.size()), oriented);
         });
         lpv::destroyBuffer(*ctx_, vplBuffer);
         lpv::destroyBuffer(*ctx_, surfelBuffer);
@@ -189,11 +195,11 @@ lpv::LpvPropagatePass LpvGpu::propagate_;
 
 TEST_F(LpvGpu, VolumeByteCountsAndRoundTrip) {
     Volume v = makeVolume(8);
-    // Three SH grids of 8^3 cells x 3 channels x vec4: 3 * 512 * 48 bytes; geometry and
-    // reflectance 2 * 512 * 16; 64-bit sums: light 512 * 12 values, surfels 2 sources * 512 * 8.
+    // Three SH grids of 8^3 cells x 3 channels x vec4: 3 * 512 * 48 bytes; geometry (two vec4) and
+    // reflectance 512 * (32 + 16); 64-bit sums: light 512 * 12 values, surfels 2 sources * 512 * 10.
     EXPECT_EQ(v.volume.shBytes(), 3u * 512u * 48u);
-    EXPECT_EQ(v.volume.geometryBytes(), 2u * 512u * 16u);
-    EXPECT_EQ(v.volume.injectionBufferBytes(), 512u * 12u * 8u + 2u * 512u * 8u * 8u);
+    EXPECT_EQ(v.volume.geometryBytes(), 512u * (32u + 16u));
+    EXPECT_EQ(v.volume.injectionBufferBytes(), 512u * 12u * 8u + 2u * 512u * 10u * 8u);
     lpv::GridPlacement p = placement(8);
     // Created cleared.
     EXPECT_EQ(maxAbs(lpv::readbackShGrid(*ctx_, v.volume.accumulated, p)), 0.0f);
@@ -480,22 +486,29 @@ TEST_F(LpvGpu, SurfelInjectionMatchesReference) {
         // Areas up to one cell area, several per cell: many cells saturate and are clamped.
         surfels.push_back({p.worldFromCell(glm::vec3(u(rng), u(rng), u(rng)) * 16.0f), n, area(rng) * 0.25f});
     }
-    lpv::GeometryGrid expected(p);
-    for (const lpv::Surfel& s : surfels) lpv::injectSurfel(expected, s);
-    int saturated = 0;
-    for (const glm::vec4& cell : expected.blocking) saturated += gpu::SH_Y00 * cell.x > 1.0f ? 1 : 0;
-    lpv::clampBlocking(expected);
-    EXPECT_GT(saturated, 10);
+    for (bool oriented : {false, true}) {
+        SCOPED_TRACE(oriented ? "oriented" : "isotropic");
+        lpv::GeometryGrid expected(p, oriented);
+        for (const lpv::Surfel& s : surfels) lpv::injectSurfel(expected, s);
+        int saturated = 0;
+        for (const gpu::LpvBlocking& cell : expected.blocking) saturated += gpu::lpvBlockingMean(cell) > 1.0f ? 1 : 0;
+        lpv::clampBlocking(expected);
+        EXPECT_GT(saturated, 10);
 
-    Volume v = injectOnGpu(p, {vplInCell(p, {1, 1, 1}, {0, 0, 1}, glm::vec3(1.0f))}, surfels);
-    lpv::GeometryGrid geometry = lpv::readbackGeometryGrid(*ctx_, v.volume, p);
-    float worst = 0.0f;
-    for (size_t i = 0; i < expected.blocking.size(); ++i) {
-        for (int k = 0; k < 4; ++k) worst = std::max(worst, std::abs(geometry.blocking[i][k] - expected.blocking[i][k]));
-        ASSERT_EQ(geometry.blocking[i].x > 0.0f, expected.blocking[i].x > 0.0f) << "cell " << i;
+        Volume v = injectOnGpu(p, {vplInCell(p, {1, 1, 1}, {0, 0, 1}, glm::vec3(1.0f))}, surfels, 1, oriented);
+        lpv::GeometryGrid geometry = lpv::readbackGeometryGrid(*ctx_, v.volume, p);
+        float worst = 0.0f;
+        for (size_t i = 0; i < expected.blocking.size(); ++i) {
+            for (int k = 0; k < 4; ++k) {
+                worst = std::max(worst, std::abs(geometry.blocking[i].diagonal[k] - expected.blocking[i].diagonal[k]));
+                worst = std::max(worst, std::abs(geometry.blocking[i].offDiagonal[k] - expected.blocking[i].offDiagonal[k]));
+            }
+            ASSERT_EQ(gpu::lpvBlockingMean(geometry.blocking[i]) > 0.0f, gpu::lpvBlockingMean(expected.blocking[i]) > 0.0f)
+                << "cell " << i;
+        }
+        EXPECT_LE(worst, 3.0f * kRelativeTolerance);  // tensor entries are at most 3 after the clamp
+        lpv::destroyLpvVolume(*ctx_, v.volume);
     }
-    EXPECT_LE(worst, kRelativeTolerance / gpu::SH_Y00);  // blocking evaluates to at most 1
-    lpv::destroyLpvVolume(*ctx_, v.volume);
 }
 
 // ---- validation and timing

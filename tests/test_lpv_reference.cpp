@@ -58,9 +58,10 @@ glm::dvec3 fluxBeyondX(const lpv::ShGrid& grid, int firstX) {
 }
 
 // A wall across the plane between light cells x = wallX - 1 and x = wallX: geometry cells
-// (wallX - 1, j, k), centred on that plane, each given `surfelsPerCell` surfels of one cell area.
-lpv::GeometryGrid makeWall(const lpv::GridPlacement& p, int wallX, int surfelsPerCell) {
-    lpv::GeometryGrid geometry(p);
+// (wallX - 1, j, k), centred on that plane, each given `surfelsPerCell` surfels of one cell area
+// facing +-x, blocking isotropically or by orientation.
+lpv::GeometryGrid makeWall(const lpv::GridPlacement& p, int wallX, int surfelsPerCell, bool oriented) {
+    lpv::GeometryGrid geometry(p, oriented);
     for (int k = 0; k < p.size; ++k) {
         for (int j = 0; j < p.size; ++j) {
             glm::vec3 centre = p.geometryCellCentreWorld({wallX - 1, j, k});
@@ -224,37 +225,56 @@ TEST(LpvReference, EnergyBalancesWithOcclusion) {
 // ---- occlusion
 
 TEST(LpvReference, SurfelBlockingMatchesProjection) {
+    // Oriented: w^T Q w is the band 0-2 projection of min(1, k |n.w|); isotropic: band 0 alone.
     glm::vec3 n = glm::normalize(glm::vec3(0.2f, 0.9f, -0.4f));
+    const glm::vec3 probes[] = {n, glm::normalize(glm::cross(n, glm::vec3(1, 0, 0))), glm::normalize(glm::vec3(1, 1, 1)),
+                                glm::vec3(0, 0, 1)};
     for (float k : {0.3f, 1.0f, 2.5f}) {
-        glm::vec4 code = lpv::surfelBlockingSh(k);
-        for (int i = 0; i < 4; ++i) {
-            double projected = integrateSphere([&](glm::vec3 w) {
-                return std::min(1.0, k * std::abs(double(glm::dot(n, w)))) * gpu::shBasis2(w)[i];
+        double projected[9];
+        for (int i = 0; i < 9; ++i) {
+            projected[i] = integrateSphere([&](glm::vec3 w) {
+                return std::min(1.0, k * std::abs(double(glm::dot(n, w)))) * gpu::shBasis3(w).c[i];
             }, 2000, 800);
-            EXPECT_NEAR(code[i], projected, 2e-4) << "k " << k << " index " << i;
         }
+        EXPECT_NEAR(projected[1], 0.0, 1e-4);  // band 1 vanishes: B is even
+        gpu::LpvBlocking oriented = gpu::lpvSurfelBlocking(k, n, true);
+        gpu::LpvBlocking isotropic = gpu::lpvSurfelBlocking(k, n, false);
+        for (glm::vec3 w : probes) {
+            gpu::SH9 y = gpu::shBasis3(w);
+            double band0 = projected[0] * y.c[0], bands02 = band0;
+            for (int i = 4; i < 9; ++i) bands02 += projected[i] * y.c[i];
+            EXPECT_NEAR(gpu::lpvBlockingAt(oriented, w), bands02, 3e-4) << "k " << k;
+            EXPECT_NEAR(gpu::lpvBlockingAt(isotropic, w), band0, 3e-4) << "k " << k;
+        }
+        EXPECT_NEAR(gpu::lpvBlockingMean(oriented), gpu::lpvBlockingMean(isotropic), 1e-6f);
     }
-    // One surfel of a whole cell's area blocks half of every direction on average.
-    EXPECT_NEAR(gpu::shEvaluate2(lpv::surfelBlockingSh(1.0f), {0, 0, 1}), 0.5f, 1e-6f);
+    // A surfel of one cell's area blocks half of every direction on average; oriented, 9/8 across
+    // it and 3/16 along it (lpv_blocking.h).
+    EXPECT_NEAR(gpu::lpvBlockingAt(gpu::lpvSurfelBlocking(1.0f, n, false), {0, 0, 1}), 0.5f, 1e-6f);
+    EXPECT_NEAR(gpu::lpvBlockingAt(gpu::lpvSurfelBlocking(1.0f, n, true), n), 1.125f, 1e-6f);
+    EXPECT_NEAR(gpu::lpvBlockingAt(gpu::lpvSurfelBlocking(1.0f, n, true), probes[1]), 0.1875f, 1e-6f);
 }
 
-TEST(LpvReference, ClampKeepsBlockingInUnitInterval) {
+TEST(LpvReference, ClampBoundsMeanBlockingAndKeepsItPositive) {
     std::mt19937 rng(29);
-    std::uniform_real_distribution<float> coefficient(-4.0f, 4.0f);
+    std::uniform_real_distribution<float> area(0.0f, 3.0f);
     std::normal_distribution<float> gauss;
-    for (int trial = 0; trial < 200; ++trial) {
-        glm::vec4 clamped = lpv::clampBlockingSh(
-            {coefficient(rng), coefficient(rng), coefficient(rng), coefficient(rng)});
-        for (int i = 0; i < 50; ++i) {
-            glm::vec3 w = glm::normalize(glm::vec3(gauss(rng), gauss(rng), gauss(rng)));
-            float value = gpu::shEvaluate2(clamped, w);
-            EXPECT_GE(value, -1e-6f);
-            EXPECT_LE(value, 1.0f + 1e-6f);
+    auto randomUnit = [&] { return glm::normalize(glm::vec3(gauss(rng), gauss(rng), gauss(rng))); };
+    for (bool oriented : {false, true}) {
+        for (int trial = 0; trial < 200; ++trial) {
+            gpu::LpvBlocking sum = gpu::lpvBlockingZero();
+            for (int s = 0; s < 1 + trial % 5; ++s)
+                sum = gpu::lpvBlockingAdd(sum, gpu::lpvSurfelBlocking(area(rng), randomUnit(), oriented));
+            gpu::LpvBlocking clamped = gpu::lpvClampBlocking(sum);
+            EXPECT_LE(gpu::lpvBlockingMean(clamped), 1.0f + 1e-6f);
+            if (gpu::lpvBlockingMean(sum) <= 1.0f) {
+                EXPECT_EQ(clamped.diagonal, sum.diagonal);
+                EXPECT_EQ(clamped.offDiagonal, sum.offDiagonal);
+            }
+            for (int i = 0; i < 50; ++i) EXPECT_GE(gpu::lpvBlockingAt(clamped, randomUnit()), -1e-6f);
         }
     }
-    glm::vec4 valid = lpv::surfelBlockingSh(0.5f) + glm::vec4(0.0f, 0.1f, 0.0f, 0.0f);
-    EXPECT_EQ(lpv::clampBlockingSh(valid), valid);
-    EXPECT_NEAR(gpu::shEvaluate2(lpv::clampBlockingSh(lpv::surfelBlockingSh(1.0f) * 2.0f), {1, 0, 0}), 1.0f, 1e-6f);
+    EXPECT_EQ(gpu::lpvBlockingMean(gpu::lpvClampBlocking(gpu::lpvBlockingZero())), 0.0f);
 }
 
 TEST(LpvReference, SurfelsLandInHalfCellOffsetGeometryCells) {
@@ -264,17 +284,17 @@ TEST(LpvReference, SurfelsLandInHalfCellOffsetGeometryCells) {
     EXPECT_EQ(p.geometryCellContaining({12.0f, 2.0f, 2.0f}), glm::ivec3(0, 0, 0));
     EXPECT_EQ(p.geometryCellContaining({11.1f, 1.1f, 2.9f}), glm::ivec3(0, 0, 0));   // u = 0.55, 1.45
     EXPECT_EQ(p.geometryCellContaining({13.1f, 0.9f, 7.0f}), glm::ivec3(1, -1, 3));  // u = 1.55, 0.45, 3.5
-    lpv::GeometryGrid geometry(p);
+    lpv::GeometryGrid geometry(p, false);
     EXPECT_FALSE(lpv::injectSurfel(geometry, {{13.1f, 0.9f, 7.0f}, {0, 1, 0}, 1.0f}));
     EXPECT_TRUE(lpv::injectSurfel(geometry, {{18.9f, 8.9f, 8.9f}, {0, 1, 0}, 4.0f}));  // max-side half cell
-    EXPECT_NEAR(gpu::shEvaluate2(geometry.at({3, 3, 3}), {0, 1, 0}), 0.5f, 1e-6f);     // area = cell area
+    EXPECT_NEAR(gpu::lpvBlockingAt(geometry.at({3, 3, 3}), {0, 1, 0}), 0.5f, 1e-6f);   // area = cell area
 }
 
 TEST(LpvReference, HalfBlockingWallHalvesCrossingFlux) {
     // One surfel of area s^2 per geometry cell: B = 1/2 in every direction (mean of min(1, |cos|)
     // over the sphere), so each face transfer through the wall keeps exactly 1 - 1/2 of its flux.
     lpv::GridPlacement p = placement(8);
-    lpv::GeometryGrid wall = makeWall(p, 4, 1);
+    lpv::GeometryGrid wall = makeWall(p, 4, 1, false);
     lpv::ShGrid source(p);
     for (int k = 1; k < 7; ++k)
         for (int j = 1; j < 7; ++j)
@@ -291,7 +311,9 @@ TEST(LpvReference, SolidWallBlocksFromTheSecondStep) {
     // Two surfels per cell (both faces of a thin wall) saturate B at 1: nothing crosses once
     // occlusion is on. The first step ignores occlusion, so light injected right at the wall leaks.
     lpv::GridPlacement p = placement(8);
-    lpv::GeometryGrid wall = makeWall(p, 4, 2);
+    for (bool oriented : {false, true}) {
+    SCOPED_TRACE(oriented ? "oriented" : "isotropic");
+    lpv::GeometryGrid wall = makeWall(p, 4, 2, oriented);
     const glm::vec3 flux(1.0f);
 
     lpv::ShGrid far(p);  // two cells before the wall
@@ -318,6 +340,38 @@ TEST(LpvReference, SolidWallBlocksFromTheSecondStep) {
                 for (int x = 4; x < 8; ++x) nearSide.at(c, {x, y, z}) = glm::vec4(0.0f);
     EXPECT_GT(fluxBeyondX(lpv::propagateStep(nearSide, nullptr).output, 4).x, 0.05);
     EXPECT_NEAR(fluxBeyondX(lpv::propagateStep(nearSide, &wall).output, 4).x, 0.0, 1e-6);
+    }
+}
+
+TEST(LpvReference, OrientedWallBlocksLightCrossingItAndPassesLightAlongIt) {
+    // One surfel of a cell's area per geometry cell, facing +-x. Isotropic: B = 1/2 in every
+    // direction. Oriented: B(w) = 3/16 + 15/16 w_x^2, so the far face across the wall blocks all
+    // (9/8 clamped to 1), the side faces 0.8 * 9/8 + 0.2 * 3/16 = 0.9375. Light running along the
+    // wall in the cells beside it crosses faces whose samples are half wall: blocked 3/32 through
+    // the far face instead of 1/4, 3/16 or 3/32 through the side faces instead of 1/4, so about
+    // 1.16x as much gets through.
+    lpv::GridPlacement p = placement(8);
+    auto beyond = [&](bool oriented, glm::vec3 normal, int (*pick)(glm::ivec3)) {
+        lpv::GeometryGrid wall = makeWall(p, 4, 1, oriented);
+        lpv::ShGrid source(p);
+        for (int k = 1; k < 7; ++k)
+            for (int j = 1; j < 7; ++j) lpv::injectVpl(source, vplInCell(p, {3, j, k}, normal, {1, 1, 1}));
+        lpv::ShGrid out = lpv::propagateStep(source, &wall).output;
+        double sum = 0.0;
+        for (int z = 0; z < 8; ++z)
+            for (int y = 0; y < 8; ++y)
+                for (int x = 0; x < 8; ++x)
+                    if (pick({x, y, z})) sum += out.at(0, {x, y, z}).x;
+        return sum;
+    };
+    auto crossed = [](glm::ivec3 c) { return int(c.x >= 4); };
+    auto alongWall = [](glm::ivec3 c) { return int(c.x == 3 && c.y == 7); };
+    double crossIsotropic = beyond(false, {1, 0, 0}, crossed), crossOriented = beyond(true, {1, 0, 0}, crossed);
+    double alongIsotropic = beyond(false, {0, 1, 0}, alongWall), alongOriented = beyond(true, {0, 1, 0}, alongWall);
+    std::printf("wall of one surfel per cell: light crossing it isotropic %.4f oriented %.4f; along it isotropic %.4f "
+                "oriented %.4f\n", crossIsotropic, crossOriented, alongIsotropic, alongOriented);
+    EXPECT_LT(crossOriented, 0.2 * crossIsotropic);
+    EXPECT_GT(alongOriented, 1.1 * alongIsotropic);
 }
 
 // ---- injection

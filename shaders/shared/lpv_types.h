@@ -29,7 +29,7 @@ struct LpvVpl {
 struct LpvSurfel {
     vec3 position;  // world
     float area;     // world area
-    vec3 normal;    // unit (unused by the isotropic 2-band blocking, kept for the record)
+    vec3 normal;    // unit (the oriented blocking's axis; unused by isotropic blocking)
     uint source;    // LPV_SURFEL_FROM_RSM or LPV_SURFEL_FROM_GBUFFER: each has its own sum
     vec3 albedo;    // diffuse albedo, for re-emitting blocked light
     float pad0;
@@ -41,7 +41,9 @@ struct LpvSurfel {
 #define LPV_SURFEL_FROM_RSM 0u
 #define LPV_SURFEL_FROM_GBUFFER 1u
 #define LPV_SURFEL_SOURCES 2
-#define LPV_GEOMETRY_SUM_VALUES 8  // per source and cell: blocking SH (4), albedo * area (3), area, over the cell area
+// Per source and cell: blocking tensor (diagonal 3, off-diagonal 3; lpv_blocking.h), albedo * area
+// (3), area, all over the cell area.
+#define LPV_GEOMETRY_SUM_VALUES 10
 
 // Injection modes (LpvInjectParams.mode), one dispatch each.
 #define LPV_INJECT_VPLS 0u          // VPL lobes -> light sums (64-bit fixed point atomics)
@@ -62,7 +64,7 @@ struct LpvInjectParams {
     uint mode;        // LPV_INJECT_* / LPV_RESOLVE_*
     float lightFixedScale;    // fixed-point steps per W/sr of the light sums (lpvLightFixedScale)
     uint bins;        // light volumes: 1, or LPV_NORMAL_BINS with self-exclusion (lpv_constants.h)
-    uint pad1;
+    uint orientedBlocking;  // surfels block by orientation (1) or isotropically (0), lpv_blocking.h
     uint pad2;
 };
 

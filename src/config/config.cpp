@@ -97,8 +97,9 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "lpv.occlusion", .member = &Config::lpvOcclusion},
         {.name = "lpv.gbuffer_occlusion", .member = &Config::lpvGbufferOcclusion},
         {.name = "lpv.gbuffer_stride", .member = &Config::lpvGbufferStride, .minValue = 1, .maxValue = 16},
-        {.name = "lpv.multiple_bounces", .member = &Config::lpvMultipleBounces},
+        {.name = "lpv.multiple_bounces", .member = &Config::lpvMultipleBounces, .allowed = {"auto", "true", "false"}},
         {.name = "lpv.self_exclusion", .member = &Config::lpvSelfExclusion},
+        {.name = "lpv.oriented_blocking", .member = &Config::lpvOrientedBlocking},
         {.name = "lpv.propagation", .member = &Config::lpvPropagation, .allowed = {"classic", "directional"}},
         {.name = "lpv.injection_offset", .member = &Config::lpvInjectionOffset, .minValue = 0, .maxValue = 2},
         {.name = "lpv.sample_offset", .member = &Config::lpvSampleOffset, .minValue = 0, .maxValue = 2},
@@ -239,8 +240,13 @@ T parseValue(const KeyDescriptor& key, const json& value) {
     } else if constexpr (std::is_same_v<T, float>) {
         return float(parseFiniteNumber(key, value, true));
     } else if constexpr (std::is_same_v<T, std::string>) {
+        // A key whose values include "true" and "false" (and "auto") also takes a JSON boolean.
+        const bool takesBoolean = std::find(key.allowed.begin(), key.allowed.end(), "true") != key.allowed.end();
+        if (takesBoolean && value.is_boolean()) {
+            return std::string(value.get<bool>() ? "true" : "false");
+        }
         if (!value.is_string()) {
-            throwWrongType(key, "a string", value);
+            throwWrongType(key, takesBoolean ? "a string or a boolean" : "a string", value);
         }
         std::string text = value.get<std::string>();
         if (!key.allowed.empty() && std::find(key.allowed.begin(), key.allowed.end(), text) == key.allowed.end()) {

@@ -93,8 +93,9 @@ struct Config {
     bool lpvOcclusion = true;            // lpv.occlusion       geometry volume blocks propagation
     bool lpvGbufferOcclusion = false;    // lpv.gbuffer_occlusion camera G-buffer surfels join the geometry volume (view-dependent)
     uint32_t lpvGbufferStride = 4;       // lpv.gbuffer_stride  [1, 16] one surfel per stride x stride pixels
-    bool lpvMultipleBounces = false;     // lpv.multiple_bounces blocked light is re-emitted with the blocker's albedo
+    std::string lpvMultipleBounces = "auto";  // lpv.multiple_bounces blocked light is re-emitted with the blocker's albedo; auto: in enclosed scenes (lpv_cascades.h)
     bool lpvSelfExclusion = true;        // lpv.self_exclusion  6 light volumes by VPL normal; a receiver skips its own normal's (4.5x propagation)
+    bool lpvOrientedBlocking = true;     // lpv.oriented_blocking a wall blocks light crossing it, not light along it (band-2 geometry volume)
     std::string lpvPropagation = "directional";  // lpv.propagation: classic, directional (docs/LPV_CALIBRATION.md)
     float lpvInjectionOffset = 0.5f;     // lpv.injection_offset [0, 2] VPLs move this many cells along their normal
     float lpvSampleOffset = 0.5f;        // lpv.sample_offset   [0, 2] lookup this many cells along the surface normal

@@ -27,6 +27,11 @@ GridPlacement cameraPlacement(const Config& config, const glm::vec3& centre, flo
 
 }  // namespace
 
+bool lpvMultipleBounces(const Config& config, float enclosure) {
+    if (config.lpvMultipleBounces == "auto") return enclosure >= kAutoBouncesEnclosure;
+    return config.lpvMultipleBounces == "true";
+}
+
 GridPlacement snappedPlacement(const glm::vec3& centre, float cellSize, int cells) {
     // The grid's min corner sits on a multiple of the cell size: for even N the centre snaps to
     // a cell corner, so any point within the same cell yields the same grid.

@@ -19,6 +19,11 @@
 //   cascade's extent lies in [E_0, 2 E_0).
 // - Iterations of cascade i: the largest edge of (bounds inside cascade i), in cells of cascade i,
 //   rounded up: light can cross the part of the scene that cascade holds, and no more.
+// - Multiple bounces (lpv.multiple_bounces = auto, in either mode): on when the scene's enclosure
+//   (scene_enclosure.h) is at least kAutoBouncesEnclosure. In a closed room light keeps bouncing
+//   (the path tracer's later bounces carry as much light as the first in the Cornell box); in an
+//   open scene it leaves after one bounce, and the bounce term adds more error than light
+//   (docs/LPV_CALIBRATION.md, "Multiple bounces by enclosure").
 #pragma once
 
 #include <string>
@@ -34,6 +39,7 @@ namespace lpv {
 
 constexpr int kMaxLpvCascades = 6;
 constexpr float kAutoViewOffset = 0.25f;  // auto mode: camera cascades pushed ahead, in extents
+constexpr float kAutoBouncesEnclosure = 0.65f;  // lpv.multiple_bounces = auto: on from this enclosure
 
 struct LpvCascade {
     GridPlacement placement;
@@ -48,6 +54,9 @@ struct LpvPlan {
 // eye, viewDirection (unit): the camera. Throws InputError for an empty scene bounds.
 LpvPlan planLpvCascades(const Config& config, const Aabb& sceneBounds, const glm::vec3& eye,
                         const glm::vec3& viewDirection);
+
+// lpv.multiple_bounces resolved: "true", "false", or for "auto" enclosure >= kAutoBouncesEnclosure.
+bool lpvMultipleBounces(const Config& config, float enclosure);
 
 // A grid of `cells` cells of size `cellSize` whose centre is `centre` snapped to whole cells.
 GridPlacement snappedPlacement(const glm::vec3& centre, float cellSize, int cells);

@@ -20,7 +20,7 @@ bool isInRange(glm::ivec3 cell, int size) {
 // The occlusion a face transfer sees: the geometry volume sampled at the centre of the face
 // shared by the two cells, evaluated in the transfer's direction, kept in [0, 1] against rounding.
 float occlusionAt(const GeometryGrid& geometry, glm::vec3 sharedFaceCentre, glm::vec3 direction) {
-    float occlusion = gpu::shEvaluate2(sampleGeometry(geometry, sharedFaceCentre), direction);
+    float occlusion = gpu::lpvBlockingAt(sampleGeometry(geometry, sharedFaceCentre), direction);
     return glm::clamp(occlusion, 0.0f, 1.0f);
 }
 
@@ -46,9 +46,9 @@ ShGrid::ShGrid(GridPlacement placement_) : placement(placement_) {
     }
 }
 
-GeometryGrid::GeometryGrid(GridPlacement placement_) : placement(placement_) {
+GeometryGrid::GeometryGrid(GridPlacement placement_, bool oriented_) : placement(placement_), oriented(oriented_) {
     assert(placement.size > 0 && placement.cellSize > 0.0f);
-    blocking.assign(placement.cellCount(), glm::vec4(0.0f));
+    blocking.assign(placement.cellCount(), gpu::lpvBlockingZero());
     reflectance.assign(placement.cellCount(), glm::vec4(0.0f));
 }
 
@@ -72,82 +72,67 @@ bool injectVpl(ShGrid& grid, const Vpl& vpl, float normalOffsetCells) {
     return true;
 }
 
-glm::vec4 surfelBlockingSh(float areaOverCellArea) {
-    float k = areaOverCellArea;
-    // Over the sphere n.w is uniform in [-1, 1], so the mean of min(1, k |n.w|) is the mean of
-    // min(1, k t) for t uniform in [0, 1].
-    float mean = k <= 1.0f ? 0.5f * k : 1.0f - 0.5f / k;
-    return glm::vec4(mean / gpu::SH_Y00, 0.0f, 0.0f, 0.0f);
-}
-
 bool injectSurfel(GeometryGrid& geometry, const Surfel& surfel) {
     glm::ivec3 cell = geometry.placement.geometryCellContaining(surfel.position);
     if (!geometry.placement.contains(cell)) {
         return false;
     }
     float cellArea = geometry.placement.cellSize * geometry.placement.cellSize;
-    geometry.at(cell) += surfelBlockingSh(surfel.area / cellArea);
+    geometry.at(cell) = gpu::lpvBlockingAdd(geometry.at(cell),
+                                            gpu::lpvSurfelBlocking(surfel.area / cellArea, surfel.normal, geometry.oriented));
     return true;
 }
 
-glm::vec4 clampBlockingSh(glm::vec4 blocking) {
-    float mean = gpu::SH_Y00 * blocking.x;
-    if (!(mean > 0.0f)) {
-        return glm::vec4(0.0f);
-    }
-    glm::vec3 band1(blocking.y, blocking.z, blocking.w);
-    float swing = gpu::SH_Y1 * glm::length(band1);  // max over w of |band-1 part|
-    if (swing > mean) {
-        band1 *= mean / swing;
-        swing = mean;
-    }
-    float scale = mean + swing > 1.0f ? 1.0f / (mean + swing) : 1.0f;
-    return glm::vec4(blocking.x, band1) * scale;
-}
-
 void clampBlocking(GeometryGrid& geometry) {
-    for (glm::vec4& cell : geometry.blocking) {
-        cell = clampBlockingSh(cell);
+    for (gpu::LpvBlocking& cell : geometry.blocking) {
+        cell = gpu::lpvClampBlocking(cell);
     }
 }
 
 namespace {
 
 // Trilinear sample of one per-geometry-cell field (blocking or reflectance), zero outside.
-glm::vec4 sampleGeometryField(const GeometryGrid& geometry, const std::vector<glm::vec4>& field,
-                              glm::vec3 lightCellCoords) {
+template <typename Value>
+Value sampleGeometryField(const GeometryGrid& geometry, const std::vector<Value>& field, glm::vec3 lightCellCoords,
+                          Value zero, Value (*addScaled)(Value, Value, float)) {
     // Geometry cell g is centred at light-cell coordinate g + 1.
     glm::vec3 t = lightCellCoords - 1.0f;
     glm::vec3 base = glm::floor(t);
     glm::vec3 f = t - base;
     glm::ivec3 i0(base);
-    glm::vec4 sum(0.0f);
+    Value sum = zero;
     for (int corner = 0; corner < 8; ++corner) {
         glm::ivec3 offset(corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
         float weight = (offset.x ? f.x : 1.0f - f.x) * (offset.y ? f.y : 1.0f - f.y) *
                        (offset.z ? f.z : 1.0f - f.z);
         glm::ivec3 cell = i0 + offset;
         if (weight != 0.0f && geometry.placement.contains(cell)) {
-            sum += weight * field[geometry.placement.linearIndex(cell)];
+            sum = addScaled(sum, field[geometry.placement.linearIndex(cell)], weight);
         }
     }
     return sum;
 }
 
+glm::vec4 addScaledVec4(glm::vec4 sum, glm::vec4 value, float weight) { return sum + weight * value; }
+
+gpu::LpvBlocking addScaledBlocking(gpu::LpvBlocking sum, gpu::LpvBlocking value, float weight) {
+    return gpu::lpvBlockingAdd(sum, gpu::lpvBlockingScale(value, weight));
+}
+
 }  // namespace
 
-glm::vec4 sampleGeometry(const GeometryGrid& geometry, glm::vec3 lightCellCoords) {
-    return sampleGeometryField(geometry, geometry.blocking, lightCellCoords);
+gpu::LpvBlocking sampleGeometry(const GeometryGrid& geometry, glm::vec3 lightCellCoords) {
+    return sampleGeometryField(geometry, geometry.blocking, lightCellCoords, gpu::lpvBlockingZero(), addScaledBlocking);
 }
 
 glm::vec3 sampleReflectance(const GeometryGrid& geometry, glm::vec3 lightCellCoords) {
-    return glm::vec3(sampleGeometryField(geometry, geometry.reflectance, lightCellCoords));
+    return glm::vec3(sampleGeometryField(geometry, geometry.reflectance, lightCellCoords, glm::vec4(0.0f), addScaledVec4));
 }
 
 void setReflectanceFromAlbedo(GeometryGrid& geometry, const std::vector<glm::vec3>& albedo) {
     assert(albedo.size() == geometry.blocking.size());
     for (size_t i = 0; i < albedo.size(); ++i) {
-        geometry.reflectance[i] = glm::vec4(albedo[i] * (gpu::SH_Y00 * geometry.blocking[i].x), 0.0f);
+        geometry.reflectance[i] = glm::vec4(albedo[i] * gpu::lpvBlockingMean(geometry.blocking[i]), 0.0f);
     }
 }
 
@@ -185,10 +170,14 @@ StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool
                         continue;  // cells outside the grid are empty
                     }
                     glm::vec3 sharedFaceCentre = glm::vec3(receiver) + 0.5f - 0.5f * glm::vec3(direction);
-                    // Multiple bounces: the fraction `reflectance` of the light arriving at the
-                    // shared face goes back into the source cell, facing where it came from.
-                    glm::vec3 reflectance =
-                        bounces && geometry ? sampleReflectance(*geometry, sharedFaceCentre) : glm::vec3(0.0f);
+                    // Multiple bounces: of the light the shared face blocks, the fraction `albedo`
+                    // goes back into the source cell, facing where it came from. The face's albedo
+                    // is its reflectance (albedo * mean blocking) over its mean blocking.
+                    glm::vec3 albedo(0.0f);
+                    if (bounces && geometry) {
+                        float meanBlocking = gpu::lpvBlockingMean(sampleGeometry(*geometry, sharedFaceCentre));
+                        if (meanBlocking > 0.0f) albedo = sampleReflectance(*geometry, sharedFaceCentre) / meanBlocking;
+                    }
                     glm::vec4 bounceLobe = gpu::shClampedCosine2(-glm::vec3(direction)) / gpu::SH_PI;
                     ShGrid& bounceTarget =
                         bounceBins ? (*bounceBins)[size_t(gpu::lpvNormalBin(-glm::vec3(direction)))] : result.output;
@@ -202,7 +191,7 @@ StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool
                         for (int c = 0; c < 3; ++c) {
                             float incoming = solidAngle * gpu::shEvaluate2(input.at(c, source), evalDirection);
                             float transmitted = incoming * (1.0f - occlusion);
-                            float reflected = incoming * reflectance[c];
+                            float reflected = incoming * occlusion * albedo[c];
                             gathered[c] += transmitted * reemitLobe;
                             received[c] += transmitted;
                             bounceTarget.at(c, source) += reflected * bounceLobe;

@@ -10,7 +10,8 @@
 // - ShGrid: per cell and colour channel one vec4 of 2-band SH of radiant intensity (W/sr), in the
 //   sh.h order (Y00, Y1-1, Y10, Y11); I(w) is the intensity travelling in direction w. Three
 //   arrays, one per channel (R, G, B), matching three RGBA 3-D images.
-// - GeometryGrid: also N^3 cells, one vec4 of 2-band SH of blocking potential each. Geometry cell
+// - GeometryGrid: also N^3 cells, one blocking tensor each (gpu::LpvBlocking, lpv_blocking.h: the
+//   blocking potential to band 2, B(w) = w^T Q w; band 0 only when not oriented). Geometry cell
 //   (i,j,k) is centred on the corner shared by light cells i..i+1, j..j+1, k..k+1, i.e. at
 //   u = (i + 1, j + 1, k + 1), and covers [i + 0.5, i + 1.5) on each axis. So it covers the light
 //   grid except the half-cell slab at each min side, and reaches half a cell past each max side.
@@ -27,6 +28,7 @@
 
 #include <glm/glm.hpp>
 
+#include "lpv_blocking.h"
 #include "lpv_constants.h"
 
 namespace lpv {
@@ -34,6 +36,8 @@ namespace lpv {
 // The propagation kernel the renderer uses by default (lpv.propagation = directional, with
 // lpv.self_exclusion; docs/LPV_CALIBRATION.md).
 inline constexpr int kDefaultPropagation = gpu::LPV_PROPAGATION_DIRECTIONAL;
+// Whether the geometry volume keeps the surfels' orientation by default (lpv.oriented_blocking).
+inline constexpr bool kDefaultOrientedBlocking = true;
 
 // Where a light grid sits in the world. Its geometry grid uses the same placement.
 struct GridPlacement {
@@ -67,13 +71,14 @@ struct ShGrid {
 };
 
 struct GeometryGrid {
-    explicit GeometryGrid(GridPlacement placement);
+    explicit GeometryGrid(GridPlacement placement, bool oriented = kDefaultOrientedBlocking);
 
-    glm::vec4& at(glm::ivec3 cell) { return blocking[placement.linearIndex(cell)]; }
-    const glm::vec4& at(glm::ivec3 cell) const { return blocking[placement.linearIndex(cell)]; }
+    gpu::LpvBlocking& at(glm::ivec3 cell) { return blocking[placement.linearIndex(cell)]; }
+    const gpu::LpvBlocking& at(glm::ivec3 cell) const { return blocking[placement.linearIndex(cell)]; }
 
-    GridPlacement placement;          // the light grid's placement (see the offset above)
-    std::vector<glm::vec4> blocking;  // [linear index]
+    GridPlacement placement;                 // the light grid's placement (see the offset above)
+    bool oriented = kDefaultOrientedBlocking;  // surfels block by orientation (band 2) or isotropically
+    std::vector<gpu::LpvBlocking> blocking;  // [linear index]
     // Multiple bounces: rgb = albedo * mean blocking, the fraction of the light arriving at the
     // cell that it reflects (w unused). Zero unless set.
     std::vector<glm::vec4> reflectance;
@@ -103,31 +108,22 @@ glm::ivec3 vplInjectionCell(const GridPlacement& placement, const Vpl& vpl, floa
 // Returns false (and changes nothing) when that cell is outside the grid.
 bool injectVpl(ShGrid& grid, const Vpl& vpl, float normalOffsetCells = 0.5f);
 
-// 2-band SH of a surfel's blocking potential B(w) = min(1, k |n.w|), k = surfel area / cell area.
-// B is even in w, so its band 1 vanishes and the surfel normal drops out: the 2-band projection is
-// the constant m(k), the sphere average of B: k / 2 for k <= 1, 1 - 1 / (2k) above. Occlusion from
-// the geometry volume is therefore isotropic per cell.
-glm::vec4 surfelBlockingSh(float areaOverCellArea);
-
-// Adds a surfel's blocking potential to the geometry cell containing it. Returns false (and
-// changes nothing) when that cell is outside the geometry grid.
+// Adds a surfel's blocking potential B(w) = min(1, k |n.w|), k = surfel area / cell area, to the
+// geometry cell containing it: gpu::lpvSurfelBlocking, oriented or not as the grid says. Returns
+// false (and changes nothing) when that cell is outside the geometry grid.
 bool injectSurfel(GeometryGrid& geometry, const Surfel& surfel);
 
-// Scales a 2-band blocking SH so that its evaluation lies in [0, 1] in every direction: band 1 is
-// shortened until the minimum a - |b| reaches 0, then everything is scaled so the maximum a + |b|
-// is at most 1 (a = Y00 c00, b = Y1 (c1-1, c10, c11)). Leaves valid SH unchanged.
-glm::vec4 clampBlockingSh(glm::vec4 blocking);
-
-// Applies clampBlockingSh to every cell; call once after all surfels are injected.
+// Applies gpu::lpvClampBlocking (mean blocking at most 1) to every cell; call once after all
+// surfels are injected. Occlusion is B clamped to [0, 1] in the direction it is evaluated.
 void clampBlocking(GeometryGrid& geometry);
 
 // Trilinear sample of the geometry volume at continuous light-cell coordinates u (zero outside).
-glm::vec4 sampleGeometry(const GeometryGrid& geometry, glm::vec3 lightCellCoords);
+gpu::LpvBlocking sampleGeometry(const GeometryGrid& geometry, glm::vec3 lightCellCoords);
 
 // Trilinear sample of the reflectance at continuous light-cell coordinates u (zero outside).
 glm::vec3 sampleReflectance(const GeometryGrid& geometry, glm::vec3 lightCellCoords);
 
-// reflectance = albedo * mean blocking, cell by cell (after clampBlocking).
+// reflectance = albedo * mean blocking (lpvBlockingMean), cell by cell (after clampBlocking).
 void setReflectanceFromAlbedo(GeometryGrid& geometry, const std::vector<glm::vec3>& albedo);
 
 // ---- propagation
@@ -140,9 +136,9 @@ struct StepResult {
 
 // One gather step. geometry == nullptr: no occlusion. Per face the transferred flux is
 // omega_f * I_src(w_f) * (1 - occlusion), linear (negative values are kept, see the .cpp).
-// bounces: the blocked flux times the face's reflectance goes back into the source cell as a
-// clamped-cosine lobe facing against the propagation direction (the blocker faces the light); only
-// (occlusion - reflectance) of it is absorbed.
+// bounces: the blocked flux times the face's albedo (its reflectance over its mean blocking) goes
+// back into the source cell as a clamped-cosine lobe facing against the propagation direction (the
+// blocker faces the light); only (1 - albedo) of it is absorbed.
 // kernel: gpu::LPV_PROPAGATION_CLASSIC or gpu::LPV_PROPAGATION_DIRECTIONAL (lpv_constants.h).
 // bounceBins: with self-exclusion, the LPV_NORMAL_BINS output grids the bounced light goes to,
 // each lobe into the bin of the direction it faces (gpu::lpvNormalBin), instead of into

@@ -77,7 +77,7 @@ LpvVolume createLpvVolume(VulkanContext& ctx, int size, int bins) {
     const VkDeviceSize cells = volume.cellCount();
     for (Buffer& b : volume.propagation) b = createBuffer(ctx, bins * cells * 3 * sizeof(glm::vec4), kUsage, false);
     volume.accumulated = createBuffer(ctx, volume.accumulatedSlots() * cells * 3 * sizeof(glm::vec4), kUsage, false);
-    volume.geometry = createBuffer(ctx, cells * sizeof(glm::vec4), kUsage, false);
+    volume.geometry = createBuffer(ctx, cells * sizeof(gpu::LpvBlocking), kUsage, false);
     volume.reflectance = createBuffer(ctx, cells * sizeof(glm::vec4), kUsage, false);
     volume.lightInjection = createBuffer(ctx, bins * cells * 3 * 4 * sizeof(int64_t), kUsage, false);
     volume.geometryInjection =
@@ -122,14 +122,21 @@ ShGrid readbackShGrid(VulkanContext& ctx, const Buffer& buffer, const GridPlacem
 
 void uploadGeometryGrid(VulkanContext& ctx, const LpvVolume& volume, const GeometryGrid& geometry) {
     assert(volume.size == geometry.placement.size);
-    upload(ctx, {{&volume.geometry, geometry.blocking}, {&volume.reflectance, geometry.reflectance}});
+    std::vector<glm::vec4> blocking;
+    blocking.reserve(geometry.blocking.size() * 2);
+    for (const gpu::LpvBlocking& cell : geometry.blocking) {
+        blocking.push_back(cell.diagonal);
+        blocking.push_back(cell.offDiagonal);
+    }
+    upload(ctx, {{&volume.geometry, std::move(blocking)}, {&volume.reflectance, geometry.reflectance}});
 }
 
 GeometryGrid readbackGeometryGrid(VulkanContext& ctx, const LpvVolume& volume, const GridPlacement& placement) {
     assert(volume.size == placement.size);
     GeometryGrid geometry(placement);
     std::vector<std::vector<glm::vec4>> data = readback(ctx, {&volume.geometry, &volume.reflectance});
-    geometry.blocking = std::move(data[0]);
+    assert(data[0].size() == 2 * geometry.blocking.size());
+    for (size_t i = 0; i < geometry.blocking.size(); ++i) geometry.blocking[i] = {data[0][2 * i], data[0][2 * i + 1]};
     geometry.reflectance = std::move(data[1]);
     return geometry;
 }

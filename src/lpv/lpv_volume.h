@@ -2,7 +2,8 @@
 // out like the CPU reference (src/lpv/lpv_reference.h), in storage buffers of float32 vec4s:
 // - SH grids (propagation ping-pong pair, accumulation): [cell][channel] -> vec4 of 2-band SH of
 //   radiant intensity in sh.h order; cell = the reference's linear index x + N (y + N z).
-// - geometry: [cell] -> vec4 of 2-band blocking SH, with the reference's half-cell offset
+// - geometry: [cell] -> gpu::LpvBlocking (two vec4: the blocking tensor's diagonal and
+//   off-diagonal, lpv_blocking.h), with the reference's half-cell offset
 //   (geometry cell g is centred at light-cell coordinate g + 1); reflectance: [cell] -> rgb
 //   albedo * mean blocking, for multiple bounces.
 //
@@ -40,7 +41,7 @@ struct LpvVolume {
     // Injected grid + every step's output: what lighting reads. Slot 0 is the sum of all bins;
     // with bins, slot 1 + b holds bin b alone ([slot][cell][channel]).
     Buffer accumulated;
-    Buffer geometry;     // blocking potential, clamped to [0, 1]
+    Buffer geometry;     // [cell] gpu::LpvBlocking (lpv_blocking.h), mean clamped to at most 1
     Buffer reflectance;  // albedo * mean blocking
     // Injection sums in 64-bit fixed point (lpv_inject.comp): light [cell][channel] 4 values;
     // geometry [source][cell] 8 values (blocking SH, albedo * area, area, over the cell area), one

@@ -147,10 +147,11 @@ void LpvInjectPass::recordVpls(VkCommandBuffer cmd, const LpvVolume& volume, con
 }
 
 void LpvInjectPass::recordSurfels(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings,
-                                  const GridPlacement& placement, uint32_t surfelCount) const {
+                                  const GridPlacement& placement, uint32_t surfelCount, bool oriented) const {
     assert(placement.size == volume.size);
     gpu::LpvInjectParams params = paramsFor(placement, volume, LPV_INJECT_SURFELS);
     params.itemCount = surfelCount;
+    params.orientedBlocking = oriented ? 1u : 0u;
     clearBeforeAdding(cmd, volume.geometryInjection);
     if (surfelCount > 0) {
         dispatch(cmd, *this, bindings, params, LPV_INJECT_SURFELS, surfelCount);

@@ -43,8 +43,9 @@ struct LpvInjectPass {
     void recordVpls(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings, const GridPlacement& placement,
                     uint32_t vplCount, double fluxBound, float normalOffsetCells = 0.5f) const;
     // Replaces the geometry with the surfels' clamped blocking, the reflectance with its albedo.
+    // oriented: lpv.oriented_blocking (gpu::lpvSurfelBlocking).
     void recordSurfels(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings,
-                       const GridPlacement& placement, uint32_t surfelCount) const;
+                       const GridPlacement& placement, uint32_t surfelCount, bool oriented) const;
     void destroy(VulkanContext& ctx);
 };
 

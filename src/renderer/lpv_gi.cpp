@@ -8,6 +8,7 @@
 #include "core/vk_context.h"
 #include "lpv_constants.h"
 #include "renderer/light_setup.h"
+#include "scene/scene_enclosure.h"
 
 namespace lpv {
 
@@ -27,6 +28,8 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
     : ctx_(ctx), scene_(scene), config_(config) {
     // The cascade count is fixed here; prepare() re-places the cascades every frame.
     info_.plan = planLpvCascades(config, scene.bounds, eye, viewDirection);
+    if (config.lpvMultipleBounces == "auto") info_.enclosure = sceneEnclosure(scene);
+    info_.multipleBounces = lpvMultipleBounces(config, info_.enclosure);
     rsmLayers_ = countRsmLayers(scene);
     const uint32_t res = config.lpvRsmResolution;
     rsm_ = createRsmTargets(ctx, res, rsmLayers_);
@@ -122,7 +125,8 @@ void LpvGi::recordVolumes(VkCommandBuffer cmd, const FrameData& frame) {
     if (config_.lpvGbufferOcclusion)
         surfels += extractPass_.recordGbuffer(cmd, *frame.targets, config_.lpvGbufferStride, pixelAngle_, info_.vplCount);
     for (size_t i = 0; i < volumes_.size(); ++i)
-        injectPass_.recordSurfels(cmd, volumes_[i], injectBindings_[i], info_.plan.cascades[i].placement, surfels);
+        injectPass_.recordSurfels(cmd, volumes_[i], injectBindings_[i], info_.plan.cascades[i].placement, surfels,
+                                  config_.lpvOrientedBlocking);
     timer.end(cmd);
 
     // Without occlusion the geometry volume is still filled (debug views show it) but not applied.
@@ -130,7 +134,7 @@ void LpvGi::recordVolumes(VkCommandBuffer cmd, const FrameData& frame) {
     for (size_t i = 0; i < volumes_.size(); ++i) {
         timer.begin(cmd, "lpv_propagate_c" + std::to_string(i));
         propagatePass_.record(cmd, volumes_[i], propagateBindings_[i], info_.plan.cascades[i].iterations, occlusionFromStep,
-                              nullptr, false, config_.lpvMultipleBounces, propagationKernel(config_));
+                              nullptr, false, info_.multipleBounces, propagationKernel(config_));
         timer.end(cmd);
     }
 }

@@ -34,6 +34,8 @@ struct LpvFrameInfo {
     uint32_t vplCount = 0;     // RSM texels (VPLs, many of zero flux where the RSM saw nothing)
     uint32_t surfelCount = 0;  // RSM texels + G-buffer surfels
     uint64_t memoryBytes = 0;  // volumes, RSMs, VPL and surfel buffers
+    float enclosure = 0.0f;    // sceneEnclosure (computed only when lpv.multiple_bounces is auto)
+    bool multipleBounces = false;  // lpv.multiple_bounces, resolved (lpvMultipleBounces)
 };
 
 class LpvGi {

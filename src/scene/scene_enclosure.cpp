@@ -1,0 +1,76 @@
+#include "scene/scene_enclosure.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace lpv {
+
+namespace {
+
+struct Triangle {
+    glm::vec3 v0, edge1, edge2;
+};
+
+// Möller-Trumbore, both sides, hits strictly ahead of the origin.
+bool hits(const Triangle& t, glm::vec3 origin, glm::vec3 direction) {
+    glm::vec3 p = glm::cross(direction, t.edge2);
+    float det = glm::dot(t.edge1, p);
+    if (std::abs(det) < 1e-12f) return false;
+    float inv = 1.0f / det;
+    glm::vec3 s = origin - t.v0;
+    float u = glm::dot(s, p) * inv;
+    if (u < 0.0f || u > 1.0f) return false;
+    glm::vec3 q = glm::cross(s, t.edge1);
+    float v = glm::dot(direction, q) * inv;
+    if (v < 0.0f || u + v > 1.0f) return false;
+    return glm::dot(t.edge2, q) * inv > 1e-6f;
+}
+
+}  // namespace
+
+float sceneEnclosure(const Scene& scene) {
+    std::vector<Triangle> triangles;
+    for (const Draw& draw : scene.draws) {
+        const glm::mat4& m = scene.worldFromObject[draw.transformIndex];
+        for (uint32_t i = 0; i + 2 < draw.indexCount; i += 3) {
+            std::array<glm::vec3, 3> v;
+            for (int k = 0; k < 3; ++k) {
+                const gpu::Vertex& vertex = scene.vertices[size_t(draw.vertexOffset) + scene.indices[draw.firstIndex + i + k]];
+                v[size_t(k)] = glm::vec3(m * glm::vec4(vertex.position, 1.0f));
+            }
+            triangles.push_back({v[0], v[1] - v[0], v[2] - v[0]});
+        }
+    }
+    if (triangles.empty() || !scene.bounds.valid()) return 0.0f;
+
+    const double budget = kEnclosureMaxTests / (double(triangles.size()) * kEnclosurePoints);
+    const int rays = std::clamp(int(budget), 16, kEnclosureRaysPerPoint);
+    const glm::vec3 centre = scene.bounds.center(), quarter = 0.25f * scene.bounds.extent();
+    const std::array<glm::vec3, kEnclosurePoints> points = {
+        centre,
+        centre + glm::vec3(quarter.x, 0, 0), centre - glm::vec3(quarter.x, 0, 0),
+        centre + glm::vec3(0, quarter.y, 0), centre - glm::vec3(0, quarter.y, 0),
+        centre + glm::vec3(0, 0, quarter.z), centre - glm::vec3(0, 0, quarter.z)};
+    int hitCount = 0;
+    for (glm::vec3 origin : points) {
+        for (int r = 0; r < rays; ++r) {
+            // Fibonacci sphere: z uniform in (-1, 1), golden-angle longitude.
+            float z = 1.0f - 2.0f * (float(r) + 0.5f) / float(rays);
+            float radius = std::sqrt(std::max(0.0f, 1.0f - z * z));
+            float phi = float(std::numbers::pi) * (3.0f - std::sqrt(5.0f)) * float(r);
+            glm::vec3 direction(radius * std::cos(phi), radius * std::sin(phi), z);
+            for (const Triangle& t : triangles) {
+                if (hits(t, origin, direction)) {
+                    ++hitCount;
+                    break;
+                }
+            }
+        }
+    }
+    return float(hitCount) / float(rays * kEnclosurePoints);
+}
+
+}  // namespace lpv
