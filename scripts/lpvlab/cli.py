@@ -127,6 +127,10 @@ def add_reference_arguments(parser):
                         help="EXR pixel type (half: committed references, half the size)")
     parser.add_argument("--keep-meshes", action=argparse.BooleanOptionalAction, default=True,
                         help="keep the PLY files Mitsuba read in OUT/meshes (--no-keep-meshes deletes them)")
+    parser.add_argument("--environment", help="lat-long EXR environment light, as the renderer's ambient.environment "
+                                              "(added to full.exr only; see reference.py)")
+    parser.add_argument("--environment-scale", type=float, default=1.0,
+                        help="radiance scale of --environment (the renderer's ambient.intensity)")
     parser.add_argument("--table", action="store_true", help="print a table instead of JSON")
 
 

@@ -10,12 +10,21 @@ them) and gives the same result as 'path' on opaque scenes, so --integrator auto
 'volpath' when any material is alpha-masked and 'path' otherwise.
 All three images use the same seeds, so their differences (the indirect parts) share
 the direct light's noise and come out less noisy than independent renders would.
+
+--environment EXR adds an environment light (lat-long, in the renderer's convention:
+u = atan2(x, z) / 2 pi from +Z towards +X, v = acos(y) / pi from +Y; the renderer's
+ambient.environment) times --environment-scale (its ambient.intensity) to full.exr only.
+direct.exr and one_bounce.exr stay the punctual lights', so that full - direct, what the
+toolkit scores the renderer's indirect AOV against, holds all the environment's light: the
+renderer counts its SH ambient light as indirect. Mitsuba's envmap reads u = atan2(x, -z) /
+2 pi, so the map is handed over with its columns permuted (environment_for_mitsuba).
 """
 
 import json
 import os
 import platform
 import shutil
+import tempfile
 import time
 
 import numpy as np
@@ -53,6 +62,20 @@ def _select_camera_and_lights(scene, camera_json, warnings):
     return camera, lights, source
 
 
+def environment_for_mitsuba(image):
+    """The lat-long `image` (renderer convention) with its columns in Mitsuba's envmap order.
+
+    The renderer's u_r = atan2(x, z) / 2 pi and Mitsuba's u_m = atan2(x, -z) / 2 pi of the same
+    direction satisfy u_m = 1/2 - u_r (mod 1): on column centres (j + 1/2) / W, Mitsuba's column
+    j_m shows the renderer's column (W/2 - 1 - j_m) mod W. Exact for an even width.
+    """
+    width = image.shape[1]
+    if width % 2:
+        raise ToolkitError(f"the environment map is {width} pixels wide; the column mapping needs an even width")
+    columns = (width // 2 - 1 - np.arange(width)) % width
+    return np.ascontiguousarray(image[:, columns, :])
+
+
 def _check_args(args):
     if args.width < 1 or args.height < 1:
         raise ToolkitError(f"--width/--height must be positive, got {args.width}x{args.height}")
@@ -60,6 +83,8 @@ def _check_args(args):
         raise ToolkitError("--spp and --pass-spp must be at least 1")
     if args.max_bounces_full < 3:
         raise ToolkitError("--max-bounces-full must be at least 3")
+    if not (args.environment_scale >= 0.0 and np.isfinite(args.environment_scale)):
+        raise ToolkitError(f"--environment-scale must be a finite number >= 0, got {args.environment_scale}")
     names = [n.strip() for n in args.images.split(",") if n.strip()]
     unknown = [n for n in names if n not in IMAGES]
     if unknown or not names:
@@ -98,11 +123,26 @@ def run_reference(args):
     mi.set_variant(VARIANT)
     scene_dict, summary = build_scene_dict(scene, camera, lights, args.width, args.height,
                                            os.path.join(args.out, "meshes"), warnings)
-    try:
-        mi_scene = mi.load_dict(scene_dict)
-    except Exception as exc:  # Mitsuba reports plugin errors as RuntimeError with long texts
-        first_line = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
-        raise ToolkitError(f"{args.scene}: Mitsuba could not load the converted scene ({first_line})") from None
+    def load(scene_dict):
+        try:
+            return mi.load_dict(scene_dict)
+        except Exception as exc:  # Mitsuba reports plugin errors as RuntimeError with long texts
+            first_line = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
+            raise ToolkitError(f"{args.scene}: Mitsuba could not load the converted scene ({first_line})") from None
+
+    mi_scene = load(scene_dict)
+    mi_scene_with_environment = mi_scene
+    environment = None
+    if args.environment:
+        latlong = exr.read_rgb(args.environment)
+        with tempfile.TemporaryDirectory() as scratch:
+            converted = os.path.join(scratch, "environment.exr")
+            exr.write_rgb(converted, environment_for_mitsuba(latlong))
+            mi_scene_with_environment = load({**scene_dict, "environment": {
+                "type": "envmap", "filename": converted, "scale": float(args.environment_scale)}})
+        environment = {"file": args.environment, "scale": args.environment_scale,
+                       "size": [int(latlong.shape[1]), int(latlong.shape[0])], "images": ["full"],
+                       "note": "direct and one_bounce are the punctual lights only; full adds the environment"}
     load_seconds = time.perf_counter() - t_start
     integrator_type = args.integrator
     if integrator_type == "auto":
@@ -115,7 +155,8 @@ def run_reference(args):
             depth = IMAGES[name] if IMAGES[name] is not None else args.max_bounces_full
             integrator = mi.load_dict({"type": integrator_type, "max_depth": depth})
             t0 = time.perf_counter()
-            image = render_passes(mi, mi_scene, integrator, args.spp, args.pass_spp, args.seed, progress)
+            target = mi_scene_with_environment if name == "full" else mi_scene
+            image = render_passes(mi, target, integrator, args.spp, args.pass_spp, args.seed, progress)
             timings[name] = time.perf_counter() - t0
             depths[name] = depth
             if not np.all(np.isfinite(image)):
@@ -141,6 +182,7 @@ def run_reference(args):
                    "up": up.tolist(), "yfov": camera.yfov, "znear": camera.znear, "zfar": camera.zfar,
                    "worldFromView": np.asarray(camera.world_from_view).T.reshape(-1).tolist()},
         "lights": {"source": source["lights"], "list": [vars(light) for light in lights]},
+        "environment": environment,
         "geometry": summary,
         "timings_s": {"load": load_seconds, **timings, "total": time.perf_counter() - t_start},
         "mitsuba": {"version": mi.__version__, "drjit": drjit.__version__, "variant": VARIANT},

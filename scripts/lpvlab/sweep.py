@@ -170,7 +170,7 @@ def load_sweep(path):
     references = doc.get("references", DEFAULT_REFERENCES)
     if not isinstance(references, str):
         _fail(path, "'references' must be a folder path")
-    reference_dirs = {}
+    reference_dirs, reference_settings = {}, {}
     for name in scenes:
         folder = os.path.join(references, name)
         settings_file = os.path.join(resolve(folder), "reference.json")
@@ -182,6 +182,8 @@ def load_sweep(path):
             _fail(path, f"the reference of '{name}' is {ref.get('width')}x{ref.get('height')}, the sweep renders "
                         f"{width}x{height}: set width/height to the reference's size")
         reference_dirs[name] = folder
+        reference_settings[name] = _environment_settings(path, name, ref, fixed, scene_set, grid, method_grid,
+                                                         extra_points)
     regions = doc.get("regions", {})
     if not isinstance(regions, dict):
         _fail(path, "'regions' must be an object {scene: {name: [x0, y0, x1, y1]}}")
@@ -203,8 +205,31 @@ def load_sweep(path):
             "scene_set": scene_set,
             "extra_points": extra_points, "width": width, "height": height,
             "frames": _int(path, doc, "frames", 3, 1), "warmup": _int(path, doc, "warmup", 1, 0),
-            "config": config, "references": reference_dirs, "regions": regions,
+            "config": config, "references": reference_dirs, "reference_settings": reference_settings,
+            "regions": regions,
             "timeout_s": _int(path, doc, "timeout_s", 600, 1)}
+
+
+AMBIENT_KEYS = ("ambient.enabled", "ambient.environment", "ambient.intensity")
+
+
+def _environment_settings(path, scene, ref, fixed, scene_set, grid, method_grid, extra_points):
+    """The renderer settings a reference's environment light implies (reference.json "environment",
+    written by `reference --environment`): the same map and scale as the SH ambient light, for every
+    point of that scene, so that the renderer and the path tracer light the scene alike. A sweep
+    that sets an ambient key itself for such a scene is refused; a reference without an environment
+    implies nothing (the renderer's ambient light is off by default)."""
+    environment = ref.get("environment")
+    if not environment:
+        return {}
+    given = [k for k in AMBIENT_KEYS if k in fixed or k in scene_set.get(scene, {}) or k in grid
+             or any(k in axes for axes in method_grid.values())
+             or any(k in e["set"] and scene in e["scenes"] for e in extra_points)]
+    if given:
+        _fail(path, f"scene '{scene}': its reference has an environment light, which sets {', '.join(given)}; "
+                    f"do not set them in the sweep")
+    return {"ambient.enabled": True, "ambient.environment": resolve(environment["file"]),
+            "ambient.intensity": environment.get("scale", 1.0)}
 
 
 def expand_points(sweep):
@@ -226,8 +251,8 @@ def expand_points(sweep):
                                "label": ", ".join(f"{k}={_short(v)}" for k, v in extra["set"].items()) or "default"})
     seen = set()
     for point in points:
-        point["settings"] = {**sweep["set"], **sweep["scene_set"].get(point["scene"], {}), **point["grid"],
-                             "gi.method": point["method"]}
+        point["settings"] = {**sweep.get("reference_settings", {}).get(point["scene"], {}), **sweep["set"],
+                             **sweep["scene_set"].get(point["scene"], {}), **point["grid"], "gi.method": point["method"]}
         digest = hashlib.sha256(json.dumps([point["scene"], point["settings"]], sort_keys=True).encode())
         point["id"] = f"{point['scene']}-{point['method']}-{digest.hexdigest()[:8]}"
         if point["id"] in seen:

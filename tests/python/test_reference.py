@@ -158,3 +158,62 @@ def test_srgb_texture_orientation_and_alpha_mask(tmp_path):
     # Why 'auto' picks volpath: Mitsuba's 'path' lets the cut-away half shadow the plane behind it.
     forced = _render(tmp_path, builder, 40, 30, extra=["--integrator", "path"], name="forced_path")
     assert exr.read_rgb(forced / "direct.exr")[8, 25].max() < 0.01
+
+
+def _half_red_half_blue_environment(path, width=16, height=8):
+    """Renderer convention: columns with u < 1/2 (atan2(x, z) in (0, pi): directions with x > 0)
+    red radiance 2, the others blue radiance 2."""
+    image = np.zeros((height, width, 3), np.float32)
+    image[:, : width // 2, 0] = 2.0
+    image[:, width // 2:, 2] = 2.0
+    exr.write_rgb(path, image)
+    return path
+
+
+def test_environment_column_mapping_inverts_mitsubas_longitude():
+    from lpvlab.reference import environment_for_mitsuba
+    from lpvlab.errors import ToolkitError
+    width = 8
+    image = np.zeros((1, width, 3), np.float32)
+    image[0, :, 0] = np.arange(width)
+    mapped = environment_for_mitsuba(image)[0, :, 0]
+    for j_m in range(width):
+        u_m = (j_m + 0.5) / width
+        u_r = (0.5 - u_m) % 1.0  # u_m = 1/2 - u_r (mod 1)
+        assert mapped[j_m] == int(u_r * width)
+    with pytest.raises(ToolkitError, match="even width"):
+        environment_for_mitsuba(np.zeros((2, 7, 3), np.float32))
+
+
+def test_environment_lights_full_only_and_keeps_the_renderers_orientation(tmp_path):
+    # The camera at (0, 0, 2) turned to look along +X sees only the environment: red there in the
+    # renderer's convention (a mirrored mapping would show blue). direct.exr has no environment.
+    builder = GltfBuilder()
+    grey = builder.material([ALBEDO, ALBEDO, ALBEDO, 1.0])
+    p, n, i = quad((0, 0, 0), 2, 2)
+    builder.node(mesh=builder.mesh(p, i, n, material=grey))
+    builder.node(camera=builder.camera(YFOV), translation=[0, 0, CAMERA_Z], rotation=[0, -0.70710678, 0, 0.70710678])
+    builder.node(extensions={"KHR_lights_punctual": {"light": builder.light(type="directional", intensity=1.0)}})
+    environment = _half_red_half_blue_environment(tmp_path / "sky.exr")
+    out = _render(tmp_path, builder, 8, 6, images="direct,full",
+                  extra=["--environment", str(environment), "--environment-scale", "0.5"])
+    full = exr.read_rgb(out / "full.exr")
+    direct = exr.read_rgb(out / "direct.exr")
+    np.testing.assert_allclose(full[..., 0], 1.0, rtol=1e-3)
+    np.testing.assert_allclose(full[..., 2], 0.0, atol=1e-6)
+    np.testing.assert_allclose(direct, 0.0, atol=1e-6)
+    report = json.loads((out / "reference.json").read_text())
+    assert report["environment"]["scale"] == 0.5 and report["environment"]["images"] == ["full"]
+
+
+def test_environment_on_a_plane_adds_its_hemisphere_irradiance(tmp_path):
+    # Uniform environment of radiance 2 x 0.5 = 1: the plane (albedo 0.5) facing +Z receives
+    # E = pi L from its hemisphere, so full - direct = albedo L = 0.5 (up to the plane's own
+    # horizon: the plane is one-sided and the environment below it is hidden from its front).
+    environment = tmp_path / "uniform.exr"
+    exr.write_rgb(environment, np.full((8, 16, 3), 2.0, np.float32))
+    out = _render(tmp_path, _plane_scene(light={"type": "directional", "intensity": 2.0}), 8, 6, images="direct,full",
+                  extra=["--environment", str(environment), "--environment-scale", "0.5"], spp=64)
+    indirect = exr.read_rgb(out / "full.exr") - exr.read_rgb(out / "direct.exr")
+    assert abs(float(indirect.mean()) / (ALBEDO * 1.0) - 1.0) < 0.02, indirect.mean()  # 64 spp: pixels are noisy
+    np.testing.assert_allclose(indirect, ALBEDO * 1.0, rtol=0.3)

@@ -198,3 +198,34 @@ def test_harness_method_list_is_the_renderers(lpv_binary):
     lists = json.loads(done.stdout)
     assert list(GI_METHODS) == lists["gi_methods"]
     assert "indirect" in lists["aovs"] and "final" in lists["debug_views"]
+
+
+def _references_with_environment(tmp_path):
+    """A references folder whose cornell_box reference names an environment light."""
+    folder = tmp_path / "refs" / "cornell_box"
+    folder.mkdir(parents=True)
+    ref = json.loads(open(os.path.join(REPO_ROOT, "tests", "data", "references", "cornell_box", "reference.json")).read())
+    ref["environment"] = {"file": "scenes/environments/sky.exr", "scale": 0.5, "images": ["full"]}
+    (folder / "reference.json").write_text(json.dumps(ref))
+    return str(tmp_path / "refs")
+
+
+def test_a_reference_with_an_environment_lights_every_point_with_the_same_map(tmp_path):
+    refs = _references_with_environment(tmp_path)
+    points = expand_points(load_sweep(_write(tmp_path, {**BASE, "methods": ["none", "ssdo"], "references": refs})))
+    for point in points:
+        assert point["settings"]["ambient.enabled"] is True
+        assert point["settings"]["ambient.intensity"] == 0.5
+        assert point["settings"]["ambient.environment"].endswith(os.path.join("scenes", "environments", "sky.exr"))
+    # Without an environment in the reference, the sweep adds nothing (ambient stays off).
+    plain = expand_points(load_sweep(_write(tmp_path, {**BASE, "methods": ["ssdo"]}, name="plain.json")))
+    assert "ambient.enabled" not in plain[0]["settings"]
+
+
+@pytest.mark.parametrize("change", [{"set": {"ambient.intensity": 1.0}},
+                                    {"grid": {"ambient.enabled": [False, True]}},
+                                    {"extra_points": [{"method": "ssdo", "set": {"ambient.environment": "x.exr"}}]}])
+def test_a_sweep_cannot_change_the_environment_its_reference_was_lit_with(tmp_path, change):
+    refs = _references_with_environment(tmp_path)
+    with pytest.raises(ToolkitError, match="its reference has an environment light"):
+        load_sweep(_write(tmp_path, {**BASE, "references": refs, **change}))
