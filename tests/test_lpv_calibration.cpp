@@ -454,3 +454,33 @@ TEST(LpvCalibration, ParallelSquaresAgainstExactTransport) {
     // The classic kernel's range limit, the other side of the same oracle.
     EXPECT_LT(parallelSquaresRatio(8.0f, 8.0f, 16, kClassic), 0.1);
 }
+
+// A 3-band (9-coefficient) light volume with the directional kernel (re-emitting each face's flux
+// as Y(w_f), now to band 2): its uniform-field gain matrix is the 30-face quadrature
+// G_ij = sum_f omega_f Y_i(w_f) Y_j(w_f). The face set has the cube's symmetry, so G is diagonal;
+// bands 0 and 1 are exact (gain 1), but the quadrature is only of degree 3: band 2's xy, yz, xz
+// components get 0.647 per step and its 3z^2 - 1 and x^2 - y^2 components 1.530 per step, so a
+// 3-band field would blow up (1.53^16 = 900 after 16 steps) while the cross terms died out. The
+// mode is therefore not built (docs/LPV_CALIBRATION.md): it needs another face set or a corrected
+// re-emission, whose stability would have to be shown first.
+TEST(LpvCalibration, ThreeBandDirectionalKernelGainsMeasured) {
+    double gain[9][9] = {};
+    for (int face = 0; face < gpu::LPV_DIRECTION_COUNT * gpu::LPV_FACES_PER_DIRECTION; ++face) {
+        gpu::SH9 y = gpu::shBasis3(gpu::LPV_FACE_EVAL_DIRECTIONS[face]);
+        double omega = gpu::lpvFaceSolidAngle(face % gpu::LPV_FACES_PER_DIRECTION);
+        for (int i = 0; i < 9; ++i)
+            for (int j = 0; j < 9; ++j) gain[i][j] += omega * y.c[i] * y.c[j];
+    }
+    double offDiagonal = 0.0;
+    for (int i = 0; i < 9; ++i)
+        for (int j = 0; j < 9; ++j)
+            if (i != j) offDiagonal = std::max(offDiagonal, std::abs(gain[i][j]));
+    std::printf("3-band directional kernel, uniform-field gains per step: band 0 %.4f, band 1 %.4f %.4f %.4f, band 2 "
+                "xy %.4f yz %.4f (3z^2-1) %.4f xz %.4f (x^2-y^2) %.4f; largest cross term %.1e\n",
+                gain[0][0], gain[1][1], gain[2][2], gain[3][3], gain[4][4], gain[5][5], gain[6][6], gain[7][7],
+                gain[8][8], offDiagonal);
+    EXPECT_LT(offDiagonal, 1e-5);
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(gain[i][i], 1.0, 1e-5) << i;  // the 2-band kernel's exact gains
+    for (int i : {4, 5, 7}) EXPECT_NEAR(gain[i][i], 0.647, 1e-3) << i;
+    for (int i : {6, 8}) EXPECT_NEAR(gain[i][i], 1.530, 1e-3) << i;  // above 1: unstable
+}
