@@ -285,6 +285,21 @@ TEST(GltfLoader, MissingAndUndecodableImagesFallBackToWhite) {
     }
 }
 
+// An image URI that names a folder is a missing image (warning, white), not an allocation of the
+// folder's "size" (it used to end in std::bad_alloc).
+TEST(GltfLoader, ImageUriNamingAFolderFallsBackToWhite) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "lpv_gltf_folder_image";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir / "missing.png");  // the URI missing_texture.gltf names
+    for (const char* file : {"missing_texture.gltf", "missing_texture.bin"})
+        std::filesystem::copy_file(fixture(file), dir / file);
+    const Scene scene = lpv::loadGltfScene((dir / "missing_texture.gltf").string());
+    ASSERT_EQ(scene.textures.size(), 1u);
+    EXPECT_EQ(scene.textures[0].rgba, (std::vector<uint8_t>{255, 255, 255, 255}));
+    EXPECT_EQ(countWarningsContaining(scene, "missing.png"), 1u);
+    std::filesystem::remove_all(dir);
+}
+
 TEST(GltfLoader, BlendIsLoadedAsMask) {
     const Scene scene = lpv::loadGltfScene(fixture("blend.gltf"));
     EXPECT_EQ(scene.materials[0].alphaMode, lpv::AlphaMode::Mask);

@@ -30,6 +30,38 @@ namespace {
 
 // Newest minVersion accepted: this is a glTF 2.0 loader, and the spec asks a loader to refuse
 // an asset whose minVersion is newer than the version it implements. `version` 2.x loads.
+// External files a glTF names (buffers, images) are read up to this size; larger ones are refused
+// (a buffer) or fall back to white (an image) with the reason, instead of an unbounded allocation.
+constexpr uintmax_t kMaxExternalFileBytes = uintmax_t(2) << 30;  // 2 GiB
+
+// tinygltf's file callbacks, bounded: only regular files exist (an image URI naming a folder used
+// to be opened, sized as a huge file and end in std::bad_alloc), and none is read past
+// kMaxExternalFileBytes.
+bool regularFileExists(const std::string& path, void*) {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(path, ec);
+}
+
+bool readBoundedFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+        if (err) *err += "'" + path + "' is not a regular file\n";
+        return false;
+    }
+    const uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec || size > kMaxExternalFileBytes) {
+        if (err) *err += "'" + path + "' is larger than 2 GiB\n";
+        return false;
+    }
+    std::ifstream file(path, std::ios::binary);
+    out->resize(size_t(size));
+    if (size > 0 && !file.read(reinterpret_cast<char*>(out->data()), std::streamsize(size))) {
+        if (err) *err += "'" + path + "' could not be read\n";
+        return false;
+    }
+    return true;
+}
+
 constexpr int kMaxMinVersionMajor = 2;
 constexpr int kMaxMinVersionMinor = 0;
 const std::set<std::string> kSupportedRequiredExtensions = {"KHR_lights_punctual"};
@@ -205,6 +237,7 @@ private:
     void parseModel() {
         tinygltf::TinyGLTF gltf;
         gltf.SetImageLoader(&keepEncodedImage, nullptr);
+        gltf.SetFsCallbacks({&regularFileExists, &tinygltf::ExpandFilePath, &readBoundedFile, &tinygltf::WriteWholeFile, nullptr});
         std::string err, tinyWarn;  // tinygltf's warnings are only about images, reported by us
         const std::string base = baseDir().string();
         bool ok;
