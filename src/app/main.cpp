@@ -10,6 +10,7 @@
 #include "app/stats_json.h"
 #include "core/vk_context.h"
 #include "io/image_io.h"
+#include "io/pending_outputs.h"
 #include "scene/gltf_loader.h"
 #include "scene/scene_defaults.h"
 
@@ -55,25 +56,26 @@ int runRender(const std::vector<std::string>& args) {
         if (counted) cpuFrameMs.push_back(std::chrono::duration<double, std::milli>(end - start).count());
     }
 
-    std::string png = options.outDir + "/frame.png", exr = options.outDir + "/frame.exr";
-    writeDisplayPng(png, renderer.readback("display"));
-    writeImageExr(exr, renderer.readback("hdr"));
-    std::printf("wrote %s\nwrote %s\n", png.c_str(), exr.c_str());
-    for (const std::string& aov : options.aovs) {
-        std::string path = options.outDir + "/" + aov + ".exr";
-        writeImageExr(path, renderer.readback(aov));
-        std::printf("wrote %s\n", path.c_str());
-    }
+    // Every output goes to a temporary name first and is renamed only once all of them are
+    // written and the run has succeeded (no half output: pending_outputs.h).
+    PendingOutputs outputs;
+    outputs.write(options.outDir + "/frame.png", [&](const std::string& path) { writeDisplayPng(path, renderer.readback("display")); });
+    outputs.write(options.outDir + "/frame.exr", [&](const std::string& path) { writeImageExr(path, renderer.readback("hdr")); });
+    for (const std::string& aov : options.aovs)
+        outputs.write(options.outDir + "/" + aov + ".exr", [&](const std::string& path) { writeImageExr(path, renderer.readback(aov)); });
     if (!options.statsPath.empty()) {
-        std::ofstream file(options.statsPath);
-        if (!file) throw InputError(options.statsPath + ": cannot write");
-        file << buildStatsJson(options, ctx, scene, renderer, cpuFrameMs).dump(2) << "\n";
-        std::printf("wrote %s\n", options.statsPath.c_str());
+        outputs.write(options.statsPath, [&](const std::string& path) {
+            std::ofstream file(path);
+            if (!(file << buildStatsJson(options, ctx, scene, renderer, cpuFrameMs).dump(2) << "\n"))
+                throw InputError(options.statsPath + ": cannot write");
+        });
     }
     if (ctx.validationMessageCount() > 0) {
-        std::fprintf(stderr, "error: %u Vulkan validation message(s)\n", ctx.validationMessageCount());
+        std::fprintf(stderr, "error: %u Vulkan validation message(s); no output written\n", ctx.validationMessageCount());
         return 2;
     }
+    outputs.commit();
+    for (const std::string& path : outputs.paths()) std::printf("wrote %s\n", path.c_str());
     return 0;
 }
 
