@@ -480,5 +480,31 @@ TEST_F(Cli, MissingTextureRendersWithOneWarning) {
     EXPECT_TRUE(fs::exists(dir_ / "frame.png"));
 }
 
+TEST_F(Cli, MalformedTimeoutIsOneErrorLine) {
+    for (const char* value : {"abc", "0", "-1", "nan", "1e9", "5s"}) {
+        SCOPED_TRACE(value);
+        EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--timeout", value})), {"--timeout"}));
+    }
+}
+
+// A run past its --timeout stops with one error line naming what it was doing, and leaves no output.
+TEST_F(Cli, TimeoutStopsALongRunWithoutOutput) {
+    const auto start = std::chrono::steady_clock::now();
+    ProcessResult r = runLpv(renderArgs(cornellBox(), dir_, {"--frames", "100000", "--timeout", "1.5", "--stats",
+                                                              (dir_ / "stats.json").string()}));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_TRUE(failsWithOneErrorLine(r, {"--timeout 1.5 s", "rendering frame"}));
+    EXPECT_LT(seconds, 30.0);
+    EXPECT_FALSE(fs::exists(dir_ / "frame.png"));
+    EXPECT_FALSE(fs::exists(dir_ / "stats.json"));
+}
+
+// A run within its --timeout is unaffected.
+TEST_F(Cli, TimeoutLeavesAShortRunAlone) {
+    ProcessResult r = runLpv(renderArgs(cornellBox(), dir_, {"--timeout", "300"}));
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir_ / "frame.png"));
+}
+
 }  // namespace
 }  // namespace lpv::test

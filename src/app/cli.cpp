@@ -1,7 +1,9 @@
 #include "app/cli.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <system_error>
 #include <sstream>
@@ -38,6 +40,7 @@ std::string usageText() {
          "                        with ssao or ssdo in gi.method: ao, bent_normal, ssdo_direct, ssdo_bounce\n"
          "  --device NAME|INDEX   pick a Vulkan device (default: a discrete GPU, else the first one)\n"
          "  --validate            enable the Vulkan validation layer; any message fails the run (exit 2)\n"
+         "  --timeout S           stop a run that takes longer than S seconds (one error line, exit 1, no output)\n"
          "\n"
          "config keys (see configs/default.json, docs/CONVENTIONS.md, docs/LPV.md, docs/SSDO.md):\n";
     for (const std::string& key : configKeys()) s << "  " << key << "\n";
@@ -86,6 +89,14 @@ RenderOptions parseRenderArguments(const std::vector<std::string>& args) {
         else if (a == "--stats") options.statsPath = value(i);
         else if (a == "--device") options.device = value(i);
         else if (a == "--validate") options.validate = true;
+        else if (a == "--timeout") {
+            const std::string& text = value(i);
+            char* end = nullptr;
+            const double seconds = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != '\0' || !std::isfinite(seconds) || seconds <= 0.0 || seconds > 1e6)
+                throw InputError("--timeout expects seconds, a number in (0, 1e6], got '" + text + "'");
+            options.timeoutSeconds = seconds;
+        }
         else if (a == "--aov") {
             std::stringstream list(value(i));
             std::string name;

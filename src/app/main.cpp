@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "app/cli.h"
+#include "app/run_watchdog.h"
 #include "app/stats_json.h"
 #include "core/vk_context.h"
 #include "io/image_io.h"
@@ -37,20 +38,24 @@ void writeImageExr(const std::string& path, const HostImage& image) {
 
 int runRender(const std::vector<std::string>& args) {
     RenderOptions options = parseRenderArguments(args);
+    RunWatchdog watchdog(options.timeoutSeconds);
     prepareOutputPaths(options);
     Config& config = options.config;
+    watchdog.setPhase("loading " + options.scenePath);
     Scene scene = loadGltfScene(options.scenePath);
     addDefaultCameraAndLights(scene, config, float(config.width) / float(config.height));
     if (size_t(config.cameraIndex) >= scene.cameras.size())
         throw InputError("render.camera = " + std::to_string(config.cameraIndex) + " but " + options.scenePath + " has " +
                          std::to_string(scene.cameras.size()) + " camera(s)");
 
+    watchdog.setPhase("creating the renderer");
     VulkanContext ctx(ContextOptions{.validation = options.validate, .device = options.device});
     Renderer renderer(ctx, scene, config, options.aovs);
     std::vector<double> cpuFrameMs;
     for (uint32_t frame = 0; frame < config.warmup + config.frames; ++frame) {
         auto start = std::chrono::steady_clock::now();
         bool counted = frame >= config.warmup;
+        watchdog.setPhase("rendering frame " + std::to_string(frame + 1) + " of " + std::to_string(config.warmup + config.frames));
         renderer.renderFrame(counted);
         auto end = std::chrono::steady_clock::now();
         if (counted) cpuFrameMs.push_back(std::chrono::duration<double, std::milli>(end - start).count());
@@ -58,6 +63,7 @@ int runRender(const std::vector<std::string>& args) {
 
     // Every output goes to a temporary name first and is renamed only once all of them are
     // written and the run has succeeded (no half output: pending_outputs.h).
+    watchdog.setPhase("writing the outputs");
     PendingOutputs outputs;
     outputs.write(options.outDir + "/frame.png", [&](const std::string& path) { writeDisplayPng(path, renderer.readback("display")); });
     outputs.write(options.outDir + "/frame.exr", [&](const std::string& path) { writeImageExr(path, renderer.readback("hdr")); });
