@@ -506,5 +506,43 @@ TEST_F(Cli, TimeoutLeavesAShortRunAlone) {
     EXPECT_TRUE(fs::exists(dir_ / "frame.png"));
 }
 
+// ---- device limits, checked before any allocation (issue: limits up front)
+
+namespace {
+
+TestScene floorWithLights(std::vector<TestLight> lights, std::string textureUri = "") {
+    TestQuad floor{.corners = {glm::vec3(-1, 0, 1), glm::vec3(1, 0, 1), glm::vec3(1, 0, -1), glm::vec3(-1, 0, -1)},
+                   .baseColorTextureUri = std::move(textureUri)};
+    return TestScene{.quads = {floor}, .lights = std::move(lights), .cameras = {TestCamera{.eye = {0.0f, 2.0f, 0.0f}}}};
+}
+
+}  // namespace
+
+// 400 point lights need 2400 cube-map layers; lavapipe (and most GPUs) allow 2048.
+TEST_F(Cli, TooManyPointLightsNameTheShadowMapsAndTheLayerLimit) {
+    std::vector<TestLight> lights(400, TestLight{.type = LightType::Point, .position = {0.0f, 1.0f, 0.0f}});
+    fs::path scene = writeTestScene(dir_, "points", floorWithLights(lights));
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(scene.string(), dir_, {"--set", "shadow.point_resolution=16"})),
+                                      {"point-light shadow cube maps", "2400 array layers", "over the device's limit of"}));
+    EXPECT_FALSE(fs::exists(dir_ / "frame.png"));
+}
+
+// A texture wider than the device's image limit (16384 on lavapipe) is refused by name.
+TEST_F(Cli, TextureWiderThanTheDeviceAllowsIsNamed) {
+    std::vector<uint8_t> row(20000 * 4, 200);
+    writePng((dir_ / "wide.png").string(), 20000, 1, row.data());
+    fs::path scene = writeTestScene(dir_, "wide", floorWithLights({TestLight{}}, "wide.png"));
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(scene.string(), dir_)), {"wide.png", "20000x1", "over the device's limit of"}));
+}
+
+// Shadow maps over the memory the device can give in one allocation: one error line with the
+// need and the limit, not an abort inside vkAllocateMemory.
+TEST_F(Cli, ShadowMapsOverTheAllocationLimitNameTheNeed) {
+    std::vector<TestLight> spots(200, TestLight{.type = LightType::Spot, .position = {0.0f, 1.0f, 0.0f}});
+    fs::path scene = writeTestScene(dir_, "spots", floorWithLights(spots));
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(scene.string(), dir_, {"--set", "shadow.resolution=8192"})),
+                                      {"the shadow maps", "in one allocation, over the device's limit of", "MiB"}));
+}
+
 }  // namespace
 }  // namespace lpv::test

@@ -160,9 +160,11 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
     deviceName = properties.deviceName;
     timestampPeriodNs = properties.limits.timestampPeriod;
 
-    VkPhysicalDeviceDriverProperties driver{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+    VkPhysicalDeviceVulkan11Properties vulkan11{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_PROPERTIES};
+    VkPhysicalDeviceDriverProperties driver{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES, .pNext = &vulkan11};
     VkPhysicalDeviceProperties2 props2{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, .pNext = &driver};
     vkGetPhysicalDeviceProperties2(physicalDevice, &props2);
+    maxMemoryAllocationSize = vulkan11.maxMemoryAllocationSize;
     driverName = std::string(driver.driverName) + " " + driver.driverInfo;
 
     uint32_t familyCount = 0;

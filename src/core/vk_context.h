@@ -40,6 +40,7 @@ public:
     VkCommandPool commandPool = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memoryProperties{};
+    VkDeviceSize maxMemoryAllocationSize = 0;  // Vulkan 1.1: the largest single allocation
     std::string deviceName;
     std::string driverName;  // driver name and info, e.g. "llvmpipe Mesa 22.3.6"
     float timestampPeriodNs = 1.0f;

@@ -2,30 +2,97 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <string>
 
+#include "core/input_error.h"
 #include "core/vk_check.h"
 #include "core/vk_context.h"
 
 namespace lpv {
 
-Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible) {
+namespace {
+
+std::string mebibytes(VkDeviceSize bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / (1024.0 * 1024.0));
+    return text;
+}
+
+bool outOfMemory(VkResult result) {
+    return result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY;
+}
+
+// Memory for one resource: checked against the single-allocation limit and its heap, and a
+// refusal for lack of memory reported as bad input (the resource is too large for this device).
+VkDeviceMemory allocateFor(VulkanContext& ctx, const VkMemoryRequirements& req, VkMemoryPropertyFlags flags,
+                           const std::string& name) {
+    const uint32_t type = ctx.findMemoryType(req.memoryTypeBits, flags);
+    const VkDeviceSize heap = ctx.memoryProperties.memoryHeaps[ctx.memoryProperties.memoryTypes[type].heapIndex].size;
+    if (ctx.maxMemoryAllocationSize > 0 && req.size > ctx.maxMemoryAllocationSize)
+        throw InputError(name + ": " + mebibytes(req.size) + " in one allocation, over the device's limit of " +
+                         mebibytes(ctx.maxMemoryAllocationSize));
+    if (req.size > heap)
+        throw InputError(name + ": " + mebibytes(req.size) + ", more than the device's memory heap of " + mebibytes(heap));
+    VkMemoryAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, .allocationSize = req.size, .memoryTypeIndex = type};
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkResult result = vkAllocateMemory(ctx.device, &alloc, nullptr, &memory);
+    if (outOfMemory(result))
+        throw InputError(name + ": out of memory allocating " + mebibytes(req.size) + " (" + vkResultName(result) + ")");
+    VK_CHECK(result);
+    return memory;
+}
+
+void checkImageLimits(const VulkanContext& ctx, const ImageDesc& desc) {
+    const VkPhysicalDeviceLimits& limits = ctx.properties.limits;
+    const bool cube = (desc.flags & VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT) != 0;
+    const uint32_t largest = std::max({desc.extent.width, desc.extent.height, desc.extent.depth});
+    const uint32_t allowed = desc.type == VK_IMAGE_TYPE_3D ? limits.maxImageDimension3D
+                             : cube                       ? limits.maxImageDimensionCube
+                                                          : limits.maxImageDimension2D;
+    auto size = [&] {
+        std::string text = std::to_string(desc.extent.width);
+        text += 'x';
+        text += std::to_string(desc.extent.height);
+        if (desc.type == VK_IMAGE_TYPE_3D) {
+            text += 'x';
+            text += std::to_string(desc.extent.depth);
+        }
+        return text;
+    };
+    if (largest > allowed)
+        throw InputError(desc.name + ": " + size() + ", over the device's limit of " + std::to_string(allowed) +
+                         (cube ? " per cube face" : " per side"));
+    if (desc.layers > limits.maxImageArrayLayers)
+        throw InputError(desc.name + ": " + std::to_string(desc.layers) + " array layers, over the device's limit of " +
+                         std::to_string(limits.maxImageArrayLayers));
+}
+
+}  // namespace
+
+Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible,
+                    const std::string& name) {
     Buffer result;
     result.size = size;
     VkBufferCreateInfo info{.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO,
                             .size = std::max<VkDeviceSize>(size, 16),
                             .usage = usage,
                             .sharingMode = VK_SHARING_MODE_EXCLUSIVE};
-    VK_CHECK(vkCreateBuffer(ctx.device, &info, nullptr, &result.buffer));
+    VkResult created = vkCreateBuffer(ctx.device, &info, nullptr, &result.buffer);
+    if (outOfMemory(created)) throw InputError(name + ": out of memory creating " + mebibytes(size));
+    VK_CHECK(created);
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(ctx.device, result.buffer, &req);
     VkMemoryPropertyFlags flags = hostVisible
                                       ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
                                       : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
-    VkMemoryAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
-                               .allocationSize = req.size,
-                               .memoryTypeIndex = ctx.findMemoryType(req.memoryTypeBits, flags)};
-    VK_CHECK(vkAllocateMemory(ctx.device, &alloc, nullptr, &result.memory));
+    try {
+        result.memory = allocateFor(ctx, req, flags, name);
+    } catch (...) {
+        vkDestroyBuffer(ctx.device, result.buffer, nullptr);
+        throw;
+    }
     VK_CHECK(vkBindBufferMemory(ctx.device, result.buffer, result.memory, 0));
     if (hostVisible) VK_CHECK(vkMapMemory(ctx.device, result.memory, 0, VK_WHOLE_SIZE, 0, &result.mapped));
     return result;
@@ -67,6 +134,7 @@ VkImageView createImageView(VulkanContext& ctx, const Image& image, VkImageViewT
 }
 
 Image createImage(VulkanContext& ctx, const ImageDesc& desc) {
+    checkImageLimits(ctx, desc);
     Image result;
     result.format = desc.format;
     result.extent = desc.extent;
@@ -85,13 +153,17 @@ Image createImage(VulkanContext& ctx, const ImageDesc& desc) {
                            .usage = desc.usage,
                            .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
                            .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED};
-    VK_CHECK(vkCreateImage(ctx.device, &info, nullptr, &result.image));
+    VkResult created = vkCreateImage(ctx.device, &info, nullptr, &result.image);
+    if (outOfMemory(created)) throw InputError(desc.name + ": out of memory creating the image");
+    VK_CHECK(created);
     VkMemoryRequirements req;
     vkGetImageMemoryRequirements(ctx.device, result.image, &req);
-    VkMemoryAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
-                               .allocationSize = req.size,
-                               .memoryTypeIndex = ctx.findMemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)};
-    VK_CHECK(vkAllocateMemory(ctx.device, &alloc, nullptr, &result.memory));
+    try {
+        result.memory = allocateFor(ctx, req, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, desc.name);
+    } catch (...) {
+        vkDestroyImage(ctx.device, result.image, nullptr);
+        throw;
+    }
     VK_CHECK(vkBindImageMemory(ctx.device, result.image, result.memory, 0));
     result.view = createImageView(ctx, result, desc.viewType, 0, desc.layers, 0, desc.mipLevels);
     return result;

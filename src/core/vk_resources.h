@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -38,9 +39,16 @@ struct ImageDesc {
     VkImageType type = VK_IMAGE_TYPE_2D;
     VkImageViewType viewType = VK_IMAGE_VIEW_TYPE_2D;
     VkImageCreateFlags flags = 0;  // e.g. cube compatible
+    // Named in the error line when the image exceeds a device limit or memory runs out.
+    std::string name = "an image";
 };
 
-Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible);
+// Images and buffers are checked against the device before they are created: dimensions and
+// array layers against its image limits, the memory they need against maxMemoryAllocationSize and
+// the size of the heap they would come from. A resource over a limit, or an allocation the driver
+// refuses for lack of memory, throws InputError naming the resource, what it needs and the limit.
+Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible,
+                    const std::string& name = "a buffer");
 void destroyBuffer(VulkanContext& ctx, Buffer& buffer);
 // A device-local buffer filled from host memory through a staging copy.
 Buffer createDeviceBufferWithData(VulkanContext& ctx, const void* data, VkDeviceSize size, VkBufferUsageFlags usage);

@@ -75,8 +75,10 @@ LpvVolume createLpvVolume(VulkanContext& ctx, int size, int bins) {
     volume.size = size;
     volume.bins = bins;
     const VkDeviceSize cells = volume.cellCount();
-    for (Buffer& b : volume.propagation) b = createBuffer(ctx, bins * cells * 3 * sizeof(glm::vec4), kUsage, false);
-    volume.accumulated = createBuffer(ctx, volume.accumulatedSlots() * cells * 3 * sizeof(glm::vec4), kUsage, false);
+    const std::string what = "an LPV light volume (" + std::to_string(size) + "^3 cells, lpv.cells, x " +
+                             std::to_string(bins) + " normal bins)";
+    for (Buffer& b : volume.propagation) b = createBuffer(ctx, bins * cells * 3 * sizeof(glm::vec4), kUsage, false, what);
+    volume.accumulated = createBuffer(ctx, volume.accumulatedSlots() * cells * 3 * sizeof(glm::vec4), kUsage, false, what);
     volume.geometry = createBuffer(ctx, cells * sizeof(gpu::LpvBlocking), kUsage, false);
     volume.reflectance = createBuffer(ctx, cells * sizeof(glm::vec4), kUsage, false);
     volume.lightInjection = createBuffer(ctx, bins * cells * 3 * 4 * sizeof(int64_t), kUsage, false);

@@ -49,7 +49,10 @@ RsmTargets createRsmTargets(VulkanContext& ctx, uint32_t resolution, uint32_t la
                                                                                  : VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT) |
                                                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                                                 .layers = t.layers,
-                                                .viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY});
+                                                .viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY,
+                                                .name = "the reflective shadow maps (" + std::to_string(t.layers) +
+                                                        " light layers of " + std::to_string(resolution) +
+                                                        "^2, lpv.rsm_resolution)"});
         for (uint32_t layer = 0; layer < t.layers; ++layer)
             t.layerViews[i].push_back(createImageView(ctx, *images[i], VK_IMAGE_VIEW_TYPE_2D, layer, 1));
     }

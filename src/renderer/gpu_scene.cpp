@@ -36,11 +36,13 @@ VkSampler createTextureSampler(VulkanContext& ctx, WrapMode s, WrapMode t, bool 
     return sampler;
 }
 
-Image createTexture(VulkanContext& ctx, const uint8_t* rgba, uint32_t width, uint32_t height, bool srgb) {
+Image createTexture(VulkanContext& ctx, const uint8_t* rgba, uint32_t width, uint32_t height, bool srgb,
+                    const std::string& name) {
     ImageDesc desc{.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM,
                    .extent = {width, height, 1},
                    .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                   .mipLevels = mipCountFor(width, height)};
+                   .mipLevels = mipCountFor(width, height),
+                   .name = name};
     Image image = createImage(ctx, desc);
     uploadTextureWithMips(ctx, image, rgba, width, height);
     return image;
@@ -78,13 +80,14 @@ GpuScene uploadScene(VulkanContext& ctx, const Scene& scene, VkDescriptorPool po
     g.views = createBuffer(ctx, maxViews * sizeof(gpu::ViewUniforms), storage, true);
 
     for (const Texture& t : scene.textures) {
-        g.textures.push_back(createTexture(ctx, t.rgba.data(), t.width, t.height, t.srgb));
+        g.textures.push_back(createTexture(ctx, t.rgba.data(), t.width, t.height, t.srgb,
+                                           scene.sourcePath + ": texture " + t.name));
         g.textureBytes += uint64_t(t.width) * t.height * 4 * 4 / 3;  // with the mip chain
     }
     const uint8_t white[4] = {255, 255, 255, 255};
     const uint8_t flatNormal[4] = {128, 128, 255, 255};
-    g.whiteTexture = createTexture(ctx, white, 1, 1, false);
-    g.flatNormalTexture = createTexture(ctx, flatNormal, 1, 1, false);
+    g.whiteTexture = createTexture(ctx, white, 1, 1, false, "the white texture");
+    g.flatNormalTexture = createTexture(ctx, flatNormal, 1, 1, false, "the flat normal texture");
 
     const VkShaderStageFlags geometryStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     g.sceneSetLayout = createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, geometryStages},

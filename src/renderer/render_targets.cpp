@@ -12,7 +12,9 @@ namespace {
 Image createTarget(VulkanContext& ctx, VkFormat format, uint32_t width, uint32_t height, VkImageUsageFlags usage) {
     return createImage(ctx, ImageDesc{.format = format,
                                       .extent = {width, height, 1},
-                                      .usage = usage | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT});
+                                      .usage = usage | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                      .name = "a " + std::to_string(width) + "x" + std::to_string(height) +
+                                              " render target (render.width x render.height)"});
 }
 
 uint64_t bytesPerTexel(VkFormat format) {
@@ -50,7 +52,10 @@ RenderTargets createRenderTargets(VulkanContext& ctx, uint32_t width, uint32_t h
                                               .extent = {shadowResolution, shadowResolution, 1},
                                               .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
                                               .layers = layers,
-                                              .viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY});
+                                              .viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY,
+                                              .name = "the shadow maps (" + std::to_string(shadowLayers) +
+                                                      " spot and directional light layers of " +
+                                                      std::to_string(shadowResolution) + "^2, shadow.resolution)"});
     for (uint32_t i = 0; i < layers; ++i)
         t.shadowLayerViews.push_back(createImageView(ctx, t.shadowMaps, VK_IMAGE_VIEW_TYPE_2D, i, 1));
     uint32_t cubes = std::max(pointLights, 1u);
@@ -59,7 +64,10 @@ RenderTargets createRenderTargets(VulkanContext& ctx, uint32_t width, uint32_t h
                                                    .usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
                                                    .layers = cubes * 6,
                                                    .viewType = VK_IMAGE_VIEW_TYPE_CUBE_ARRAY,
-                                                   .flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT});
+                                                   .flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT,
+                                                   .name = "the point-light shadow cube maps (" + std::to_string(pointLights) +
+                                                           " point lights x 6 faces of " + std::to_string(pointResolution) +
+                                                           "^2, shadow.point_resolution)"});
     for (uint32_t i = 0; i < cubes * 6; ++i)
         t.pointShadowLayerViews.push_back(createImageView(ctx, t.pointShadowMaps, VK_IMAGE_VIEW_TYPE_2D, i, 1));
     t.pointSampler = createClampSampler(ctx, false);
