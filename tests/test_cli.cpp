@@ -544,5 +544,17 @@ TEST_F(Cli, ShadowMapsOverTheAllocationLimitNameTheNeed) {
                                       {"the shadow maps", "in one allocation, over the device's limit of", "MiB"}));
 }
 
+// Finite but absurd numbers that used to give a black frame with exit 0.
+TEST_F(Cli, HugeCoordinatesAndATinyFieldOfViewAreRefused) {
+    TestQuad far{.corners = {glm::vec3(-1e38f, 0, 1), glm::vec3(1, 0, 1), glm::vec3(1, 0, -1), glm::vec3(-1, 0, -1)}};
+    fs::path huge = writeTestScene(dir_, "huge", TestScene{.quads = {far}, .lights = {TestLight{}},
+                                                           .cameras = {TestCamera{.eye = {0.0f, 2.0f, 0.0f}}}});
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(huge.string(), dir_)), {"huge.gltf", "1e+38", "1e15"}));
+    TestScene narrow = floorWithLights({TestLight{}});
+    narrow.cameras[0].yfov = 1e-6f;
+    fs::path tiny = writeTestScene(dir_, "tiny_fov", narrow);
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(tiny.string(), dir_)), {"tiny_fov.gltf", "yfov"}));
+}
+
 }  // namespace
 }  // namespace lpv::test

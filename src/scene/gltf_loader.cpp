@@ -15,6 +15,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/gtx/component_wise.hpp>
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
@@ -60,6 +61,17 @@ bool readBoundedFile(std::vector<unsigned char>* out, std::string* err, const st
         return false;
     }
     return true;
+}
+
+// World coordinates beyond this overflow float products downstream; fields of view below this
+// make a projection whose scale is not a finite float.
+constexpr float kMaxWorldCoordinate = 1e15f;
+constexpr double kMinYfov = 1e-4;
+
+std::string shortNumber(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", value);
+    return text;
 }
 
 constexpr int kMaxMinVersionMajor = 2;
@@ -359,6 +371,12 @@ private:
                 radiusSquared = std::max(radiusSquared, glm::dot(d, d));
             }
             sphere.radius = std::sqrt(radiusSquared);
+            // Finite but huge coordinates (1e38) overflow the float arithmetic downstream (squared
+            // distances, projections) into a black frame; refuse them with the node's name.
+            const float largest = std::max(glm::compMax(glm::abs(box.min)), glm::compMax(glm::abs(box.max)));
+            if (!(largest <= kMaxWorldCoordinate) || !std::isfinite(sphere.radius))
+                fail("mesh " + std::to_string(meshIndex) + ": a vertex lies at " + shortNumber(largest) +
+                     " in world space, beyond +-1e15 (the renderer computes in 32-bit float; scale the scene down)");
             scene_.drawAabbs.push_back(box);
             scene_.drawBounds.push_back(sphere);
             scene_.bounds.extend(box);
@@ -378,7 +396,7 @@ private:
         }
         const tinygltf::PerspectiveCamera& p = camera.perspective;
         const std::string name = "camera " + std::to_string(cameraIndex);
-        if (!(p.yfov > 0.0 && p.yfov < 3.14159)) fail(name + " yfov must be in (0, pi)");
+        if (!(p.yfov >= kMinYfov && p.yfov < 3.14159)) fail(name + " yfov must be in [1e-4, pi) radians");
         if (!(p.znear > 0.0)) fail(name + " znear must be > 0");
         if (!(p.zfar == 0.0 || p.zfar > p.znear)) fail(name + " zfar must be 0 (infinite) or greater than znear");
         if (!(p.aspectRatio >= 0.0) || !std::isfinite(p.aspectRatio)) fail(name + " aspectRatio must be > 0");
