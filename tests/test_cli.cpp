@@ -556,5 +556,36 @@ TEST_F(Cli, HugeCoordinatesAndATinyFieldOfViewAreRefused) {
     EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(tiny.string(), dir_)), {"tiny_fov.gltf", "yfov"}));
 }
 
+// A run with an animated camera and light keeps its device allocations and resident memory flat
+// (the stats JSON "run"); docs/RELIABILITY.md has the 2000-frame numbers. The default GI (the
+// LPV) is checked here; the SSAO/SSDO chain still grows by about 0.54 MB per frame on lavapipe
+// (found by this check, cause open: docs/RELIABILITY.md), so it is measured there, not asserted.
+TEST_F(Cli, AnimatedRunKeepsMemoryAndAllocationsFlat) {
+    const fs::path stats = dir_ / "stats.json";
+    ProcessResult r = runLpv({"render", "--scene", cornellBox(), "--width", "32", "--height", "24", "--frames", "40",
+                              "--set", "gi.method=lpv", "--set", "lpv.cells=8", "--set", "shadow.resolution=256",
+                              "--set", "render.animate_camera_deg=9", "--set", "render.animate_light_deg=4.5", "--out",
+                              dir_.string(), "--stats", stats.string()});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    nlohmann::json s = nlohmann::json::parse(std::ifstream(stats));
+    const nlohmann::json& run = s["run"];
+    EXPECT_EQ(run["device_allocations_after_last_frame"], run["device_allocations_after_first_frame"]);
+    EXPECT_GT(run["device_allocations_after_first_frame"].get<int>(), 10);
+    const double growth = run["resident_mb_after_last_frame"].get<double>() - run["resident_mb_after_first_frame"].get<double>();
+    EXPECT_LT(growth, 4.0) << run.dump();
+    // The camera turned 39 x 9 = 351 degrees about the vertical axis: its view direction (-Z of
+    // worldFromView, column 2 of the column-major matrix) is 9 degrees short of where it started.
+    const nlohmann::json& m = s["camera"]["worldFromView"];
+    ProcessResult still = runLpv({"render", "--scene", cornellBox(), "--width", "32", "--height", "24", "--frames", "1",
+                                  "--set", "gi.method=none", "--out", (dir_ / "still").string(), "--stats",
+                                  (dir_ / "still.json").string()});
+    ASSERT_EQ(still.exitCode, 0) << still.err;
+    const nlohmann::json stillStats = nlohmann::json::parse(std::ifstream(dir_ / "still.json"));
+    const nlohmann::json& m0 = stillStats["camera"]["worldFromView"];
+    const glm::vec3 forward(-m[8].get<float>(), 0.0f, -m[10].get<float>()), forward0(-m0[8].get<float>(), 0.0f, -m0[10].get<float>());
+    const float degrees = glm::degrees(std::acos(glm::clamp(glm::dot(glm::normalize(forward), glm::normalize(forward0)), -1.0f, 1.0f)));
+    EXPECT_NEAR(degrees, 9.0f, 0.1f);
+}
+
 }  // namespace
 }  // namespace lpv::test

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <iostream>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "app/cli.h"
 #include "app/run_watchdog.h"
 #include "app/stats_json.h"
@@ -18,6 +20,28 @@
 namespace {
 
 using namespace lpv;
+
+// render.animate_camera_deg / render.animate_light_deg: turns the camera (about the scene's
+// vertical axis through the bounds centre) and every light (its direction, and its position about
+// the same axis) by the given angle once per frame, for long runs and stability studies.
+void animateScene(Scene& scene, const Config& config) {
+    const glm::vec3 centre = scene.bounds.center();
+    auto turn = [&](float degrees) {
+        return glm::translate(glm::mat4(1.0f), centre) * glm::rotate(glm::mat4(1.0f), glm::radians(degrees), glm::vec3(0, 1, 0)) *
+               glm::translate(glm::mat4(1.0f), -centre);
+    };
+    if (config.animateCameraDeg != 0.0f) {
+        Camera& camera = scene.cameras.at(size_t(config.cameraIndex));
+        camera.worldFromView = turn(config.animateCameraDeg) * camera.worldFromView;
+    }
+    if (config.animateLightDeg != 0.0f) {
+        const glm::mat4 m = turn(config.animateLightDeg);
+        for (Light& light : scene.lights) {
+            light.position = glm::vec3(m * glm::vec4(light.position, 1.0f));
+            light.direction = glm::normalize(glm::vec3(m * glm::vec4(light.direction, 0.0f)));
+        }
+    }
+}
 
 void writeDisplayPng(const std::string& path, const HostImage& display) {
     std::vector<uint8_t> rgba(display.pixels.size());
@@ -52,14 +76,20 @@ int runRender(const std::vector<std::string>& args) {
     VulkanContext ctx(ContextOptions{.validation = options.validate, .device = options.device});
     Renderer renderer(ctx, scene, config, options.aovs);
     std::vector<double> cpuFrameMs;
-    for (uint32_t frame = 0; frame < config.warmup + config.frames; ++frame) {
+    RunFootprint run;
+    const uint32_t frames = config.warmup + config.frames;
+    for (uint32_t frame = 0; frame < frames; ++frame) {
+        if (frame > 0) animateScene(scene, config);
         auto start = std::chrono::steady_clock::now();
         bool counted = frame >= config.warmup;
-        watchdog.setPhase("rendering frame " + std::to_string(frame + 1) + " of " + std::to_string(config.warmup + config.frames));
+        watchdog.setPhase("rendering frame " + std::to_string(frame + 1) + " of " + std::to_string(frames));
         renderer.renderFrame(counted);
         auto end = std::chrono::steady_clock::now();
         if (counted) cpuFrameMs.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+        if (frame == 0) run.residentMbFirst = residentMegabytes(), run.allocationsFirst = liveDeviceAllocations();
     }
+    run.residentMbLast = residentMegabytes();
+    run.allocationsLast = liveDeviceAllocations();
 
     // Every output goes to a temporary name first and is renamed only once all of them are
     // written and the run has succeeded (no half output: pending_outputs.h).
@@ -72,7 +102,7 @@ int runRender(const std::vector<std::string>& args) {
     if (!options.statsPath.empty()) {
         outputs.write(options.statsPath, [&](const std::string& path) {
             std::ofstream file(path);
-            if (!(file << buildStatsJson(options, ctx, scene, renderer, cpuFrameMs).dump(2) << "\n"))
+            if (!(file << buildStatsJson(options, ctx, scene, renderer, cpuFrameMs, run).dump(2) << "\n"))
                 throw InputError(options.statsPath + ": cannot write");
         });
     }

@@ -1,5 +1,9 @@
 #include "app/stats_json.h"
 
+#include <unistd.h>
+
+#include <fstream>
+
 #include "core/vk_context.h"
 
 namespace lpv {
@@ -72,8 +76,15 @@ nlohmann::json lightsJson(const Scene& scene) {
     return lights;
 }
 
+double residentMegabytes() {
+    std::ifstream statm("/proc/self/statm");
+    unsigned long long sizePages = 0, residentPages = 0;
+    if (!(statm >> sizePages >> residentPages)) return 0.0;
+    return double(residentPages) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
 nlohmann::json buildStatsJson(const RenderOptions& options, const VulkanContext& ctx, const Scene& scene,
-                              const Renderer& renderer, const std::vector<double>& cpuFrameMs) {
+                              const Renderer& renderer, const std::vector<double>& cpuFrameMs, const RunFootprint& run) {
     nlohmann::json passes = nlohmann::json::array();
     double frameGpuMs = 0.0;
     for (const TimingSummary& t : renderer.timer().summaries()) {
@@ -122,6 +133,11 @@ nlohmann::json buildStatsJson(const RenderOptions& options, const VulkanContext&
         {"vpl_gather", vplGatherJson(c, renderer.vplGather())},
         {"gpu_memory_bytes", renderer.gpuMemoryBytes()},
         {"validation_messages", ctx.validationMessageCount()},
+        {"run",
+         {{"resident_mb_after_first_frame", run.residentMbFirst},
+          {"resident_mb_after_last_frame", run.residentMbLast},
+          {"device_allocations_after_first_frame", run.allocationsFirst},
+          {"device_allocations_after_last_frame", run.allocationsLast}}},
     };
 }
 

@@ -45,6 +45,8 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "render.warmup", .member = &Config::warmup, .minValue = 0, .maxValue = 100000},
         {.name = "render.camera", .member = &Config::cameraIndex, .minValue = 0, .maxValue = 1023},
         {.name = "render.frustum_culling", .member = &Config::frustumCulling},
+        {.name = "render.animate_camera_deg", .member = &Config::animateCameraDeg, .minValue = -45, .maxValue = 45},
+        {.name = "render.animate_light_deg", .member = &Config::animateLightDeg, .minValue = -45, .maxValue = 45},
         {.name = "render.debug_view",
          .member = &Config::debugView,
          .allowed = {"final", "albedo", "normal", "depth", "diffuse_light", "specular_light", "indirect_light", "rsm_flux",

@@ -22,6 +22,8 @@ struct Config {
     uint32_t warmup = 0;         // render.warmup  [0, 100000] frames rendered before counting
     int32_t cameraIndex = 0;     // render.camera  [0, 1023] which glTF camera
     bool frustumCulling = true;  // render.frustum_culling
+    float animateCameraDeg = 0.0f;  // render.animate_camera_deg: orbit the camera about the scene's vertical axis, degrees per frame
+    float animateLightDeg = 0.0f;   // render.animate_light_deg: turn every light about the scene's vertical axis, degrees per frame
     // render.debug_view: final, albedo, normal, depth, diffuse_light, specular_light, indirect_light;
     // with the LPV: rsm_flux, rsm_normal, rsm_position, lpv_slice, geometry_slice (docs/LPV.md);
     // with SSAO or SSDO: ao, bent_normal (docs/SSDO.md)

@@ -1,6 +1,7 @@
 #include "core/vk_resources.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +14,8 @@
 namespace lpv {
 
 namespace {
+
+std::atomic<uint64_t> liveAllocations{0};
 
 std::string mebibytes(VkDeviceSize bytes) {
     char text[32];
@@ -41,6 +44,7 @@ VkDeviceMemory allocateFor(VulkanContext& ctx, const VkMemoryRequirements& req, 
     if (outOfMemory(result))
         throw InputError(name + ": out of memory allocating " + mebibytes(req.size) + " (" + vkResultName(result) + ")");
     VK_CHECK(result);
+    ++liveAllocations;
     return memory;
 }
 
@@ -98,9 +102,14 @@ Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags us
     return result;
 }
 
+uint64_t liveDeviceAllocations() { return liveAllocations.load(); }
+
 void destroyBuffer(VulkanContext& ctx, Buffer& buffer) {
     if (buffer.buffer) vkDestroyBuffer(ctx.device, buffer.buffer, nullptr);
-    if (buffer.memory) vkFreeMemory(ctx.device, buffer.memory, nullptr);
+    if (buffer.memory) {
+        vkFreeMemory(ctx.device, buffer.memory, nullptr);
+        --liveAllocations;
+    }
     buffer = {};
 }
 
@@ -172,7 +181,10 @@ Image createImage(VulkanContext& ctx, const ImageDesc& desc) {
 void destroyImage(VulkanContext& ctx, Image& image) {
     if (image.view) vkDestroyImageView(ctx.device, image.view, nullptr);
     if (image.image) vkDestroyImage(ctx.device, image.image, nullptr);
-    if (image.memory) vkFreeMemory(ctx.device, image.memory, nullptr);
+    if (image.memory) {
+        vkFreeMemory(ctx.device, image.memory, nullptr);
+        --liveAllocations;
+    }
     image = {};
 }
 

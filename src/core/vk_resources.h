@@ -49,6 +49,10 @@ struct ImageDesc {
 // refuses for lack of memory, throws InputError naming the resource, what it needs and the limit.
 Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible,
                     const std::string& name = "a buffer");
+
+// Device memory allocations made through createBuffer / createImage and not yet freed, process
+// wide: the long-run check (stats JSON "run") watches it stay flat.
+uint64_t liveDeviceAllocations();
 void destroyBuffer(VulkanContext& ctx, Buffer& buffer);
 // A device-local buffer filled from host memory through a staging copy.
 Buffer createDeviceBufferWithData(VulkanContext& ctx, const void* data, VkDeviceSize size, VkBufferUsageFlags usage);
