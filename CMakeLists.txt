@@ -24,6 +24,17 @@ include(cmake/Shaders.cmake)
 file(GLOB LPV_SHADER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.glsl)
 lpv_compile_shaders(lpv_shaders ${CMAKE_BINARY_DIR}/shaders ${LPV_SHADER_SOURCES})
 
+# ---- sanitizers and fuzzing (docs/RELIABILITY.md; scripts/test_sanitized.sh, scripts/fuzz.sh)
+option(LPV_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LPV_FUZZ "Build the libFuzzer targets in tests/fuzz (needs clang; implies LPV_SANITIZE)" OFF)
+if(LPV_SANITIZE OR LPV_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(LPV_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage feedback from the code under test
+endif()
+
 # ---- core library: everything in src/ except the executable's entry point
 file(GLOB LPV_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.cpp)
 list(FILTER LPV_CORE_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
@@ -42,6 +53,10 @@ add_dependencies(lpv_core lpv_shaders)
 add_executable(lpv src/app/main.cpp)
 target_compile_options(lpv PRIVATE ${LPV_WARNINGS})
 target_link_libraries(lpv PRIVATE lpv_core)
+
+if(LPV_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 option(LPV_BUILD_TESTS "Build the test suite" ON)
 if(LPV_BUILD_TESTS)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the build, the renderer and the tests need. Idempotent and
 # quiet: packages already installed are skipped, and apt runs only when something is missing.
+# Extra package names given as arguments are installed too (scripts/fuzz.sh asks for clang).
 set -euo pipefail
 
 packages=(
@@ -11,6 +12,7 @@ packages=(
     nlohmann-json3-dev libstb-dev libgtest-dev
     python3 python3-venv python3-pip
 )
+packages+=("$@")
 
 missing=()
 for p in "${packages[@]}"; do

@@ -322,3 +322,21 @@ TEST_F(ConfigFileTest, MultipleBouncesTakesAutoOrABoolean) {
     std::string message = errorOf([&] { lpv::applyConfigFile(config, write("number.json", R"({"lpv.multiple_bounces": 1})")); });
     EXPECT_TRUE(contains(message, "a string or a boolean")) << message;
 }
+
+// Found by fuzzing (scripts/fuzz.sh config): a --set value with invalid UTF-8 ended in
+// std::terminate when the error message showed it; it is shown with replacement characters.
+TEST(ConfigOverride, InvalidUtf8ValueIsAnInputError) {
+    const std::string value = "gi.method=lpv+ssdo\xdd";
+    std::string message = overrideError(value);
+    EXPECT_TRUE(contains(message, "gi.method")) << message;
+    EXPECT_TRUE(contains(message, "is not one of")) << message;
+}
+
+TEST_F(ConfigFileTest, InvalidUtf8StringAndHugeNumberNameTheFile) {
+    lpv::Config config;
+    std::string utf8 = errorOf([&] { lpv::applyConfigFile(config, write("utf8.json", "{\"gi.method\": \"lpv\xdd\"}")); });
+    EXPECT_TRUE(contains(utf8, "utf8.json")) << utf8;
+    std::string huge = errorOf([&] { lpv::applyConfigFile(config, write("huge.json", R"({"render.width": 1e400})")); });
+    EXPECT_TRUE(contains(huge, "huge.json")) << huge;
+    EXPECT_TRUE(contains(huge, "out of range")) << huge;
+}

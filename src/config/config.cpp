@@ -165,7 +165,9 @@ std::string formatBound(double value) {
 
 // A value as the user wrote it, shortened so that the error stays one readable line.
 std::string shown(const json& value) {
-    std::string text = value.dump();
+    // Invalid UTF-8 (a --set value or a file's string) is shown replaced, not thrown on: the
+    // serializer's default is to throw, which a fuzzed --set value turned into std::terminate.
+    std::string text = value.dump(-1, ' ', false, json::error_handler_t::replace);
     return text.size() > 60 ? text.substr(0, 57) + "..." : text;
 }
 
@@ -421,6 +423,8 @@ void applyConfigFile(Config& config, const std::string& path) {
         size_t errorOffset = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
         auto line = 1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(errorOffset), '\n');
         throw InputError(path + ": malformed JSON at line " + std::to_string(line) + ": " + parseErrorDetail(e.what()));
+    } catch (const json::out_of_range&) {
+        throw InputError(path + ": a number is out of range for a 64-bit float (like 1e400)");
     }
     if (!document.is_object()) {
         throw InputError(path + ": expected a flat JSON object of config keys, got " +
