@@ -5,8 +5,10 @@
 set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$repo_root"
+echo "run: checking the Debian packages" >&2
 ./scripts/setup_deps.sh
 ./scripts/build.sh > /dev/null
 source scripts/env.sh
+echo "run: rendering the default scene" >&2
 ./build/lpv render --scene scenes/cornell_box.gltf --config configs/default.json --out out \
     --stats out/stats.json --warmup 1 --frames 3 "$@"

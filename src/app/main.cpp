@@ -1,5 +1,7 @@
 // lpv: command-line entry point. `lpv render` renders a glTF scene headless and writes the
 // tone-mapped PNG, the linear EXR, optional AOVs and a stats JSON.
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -66,6 +68,7 @@ int runRender(const std::vector<std::string>& args) {
     prepareOutputPaths(options);
     Config& config = options.config;
     watchdog.setPhase("loading " + options.scenePath);
+    if (isatty(STDERR_FILENO)) std::fprintf(stderr, "lpv: loading %s\r", escapeControlCharacters(options.scenePath).c_str());
     Scene scene = loadGltfScene(options.scenePath);
     addDefaultCameraAndLights(scene, config, float(config.width) / float(config.height));
     if (size_t(config.cameraIndex) >= scene.cameras.size())
@@ -78,7 +81,11 @@ int runRender(const std::vector<std::string>& args) {
     std::vector<double> cpuFrameMs;
     RunFootprint run;
     const uint32_t frames = config.warmup + config.frames;
+    // Progress on stderr when it is a terminal (never in logs or pipes, where one line per
+    // message is the contract): the frame count, rewritten in place.
+    const bool progress = isatty(STDERR_FILENO) && frames > 1;
     for (uint32_t frame = 0; frame < frames; ++frame) {
+        if (progress) std::fprintf(stderr, "\rlpv: frame %u of %u", frame + 1, frames);
         if (frame > 0) animateScene(scene, config);
         auto start = std::chrono::steady_clock::now();
         bool counted = frame >= config.warmup;
@@ -88,6 +95,7 @@ int runRender(const std::vector<std::string>& args) {
         if (counted) cpuFrameMs.push_back(std::chrono::duration<double, std::milli>(end - start).count());
         if (frame == 0) run.residentMbFirst = residentMegabytes(), run.allocationsFirst = liveDeviceAllocations();
     }
+    if (progress) std::fprintf(stderr, "\r\033[K");  // clear the progress line
     run.residentMbLast = residentMegabytes();
     run.allocationsLast = liveDeviceAllocations();
 
