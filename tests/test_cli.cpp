@@ -587,5 +587,21 @@ TEST_F(Cli, AnimatedRunKeepsMemoryAndAllocationsFlat) {
     EXPECT_NEAR(degrees, 9.0f, 0.1f);
 }
 
+// Where the GI adds nothing (a lit plane alone: the path tracer gives no indirect light, and the
+// LPV with self-exclusion none), the stats JSON says that gi.method=none gives the same image.
+TEST_F(Cli, StatsSayWhenTheGiAddsNothing) {
+    auto giStats = [&](const std::string& scene, const std::string& name) {
+        const fs::path stats = dir_ / (name + ".json");
+        ProcessResult r = runLpv(renderArgs(std::string(LPV_SCENES_DIR) + "/" + scene, dir_ / name, {"--stats", stats.string()}));
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return nlohmann::json::parse(std::ifstream(stats))["gi"];
+    };
+    const nlohmann::json plane = giStats("open_plane.gltf", "plane"), box = giStats("cornell_box.gltf", "box");
+    EXPECT_LT(plane["indirect_of_direct"].get<double>(), 0.005);
+    EXPECT_NE(plane["note"].get<std::string>().find("gi.method=none gives the same image"), std::string::npos);
+    EXPECT_GT(box["indirect_of_direct"].get<double>(), 0.3);
+    EXPECT_TRUE(box["note"].is_null());
+}
+
 }  // namespace
 }  // namespace lpv::test

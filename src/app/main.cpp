@@ -98,6 +98,8 @@ int runRender(const std::vector<std::string>& args) {
     }
     if (progress) std::fprintf(stderr, "\r\033[K");  // clear the progress line
     run.residentMbLast = residentMegabytes();
+    if (!options.statsPath.empty() && config.giMethod != "none")
+        run.indirectOfDirect = indirectOfDirect(renderer.readback("hdr"), renderer.readback("indirect"));
     run.allocationsLast = liveDeviceAllocations();
 
     // Every output goes to a temporary name first and is renamed only once all of them are

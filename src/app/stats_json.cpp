@@ -76,6 +76,21 @@ nlohmann::json lightsJson(const Scene& scene) {
     return lights;
 }
 
+double indirectOfDirect(const HostImage& hdr, const HostImage& indirect) {
+    double direct = 0.0, added = 0.0;
+    const size_t pixels = size_t(hdr.width) * hdr.height;
+    auto luminance = [](const HostImage& image, size_t i) {
+        const float* p = &image.pixels[i * image.channels];
+        return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+    };
+    for (size_t i = 0; i < pixels; ++i) {
+        const double a = luminance(indirect, i);
+        added += a;
+        direct += luminance(hdr, i) - a;
+    }
+    return direct > 0.0 ? added / direct : 0.0;
+}
+
 double residentMegabytes() {
     std::ifstream statm("/proc/self/statm");
     unsigned long long sizePages = 0, residentPages = 0;
@@ -130,6 +145,12 @@ nlohmann::json buildStatsJson(const RenderOptions& options, const VulkanContext&
           {"scale", lum.exposureScale}}},
         {"gi_method", c.giMethod},
         {"lpv", lpvJson(c, renderer.lpv())},
+        {"gi",
+         {{"indirect_of_direct", run.indirectOfDirect >= 0.0 ? nlohmann::json(run.indirectOfDirect) : nlohmann::json(nullptr)},
+          {"note", run.indirectOfDirect >= 0.0 && run.indirectOfDirect < kNegligibleIndirectOfDirect && c.giMethod != "none"
+                       ? nlohmann::json("the GI adds under 0.5 % of the direct light here: gi.method=none gives the same "
+                                        "image at a fraction of the cost")
+                       : nlohmann::json(nullptr)}}},
         {"vpl_gather", vplGatherJson(c, renderer.vplGather())},
         {"gpu_memory_bytes", renderer.gpuMemoryBytes()},
         {"validation_messages", ctx.validationMessageCount()},

@@ -21,7 +21,17 @@ class VulkanContext;
 struct RunFootprint {
     double residentMbFirst = 0.0, residentMbLast = 0.0;
     uint64_t allocationsFirst = 0, allocationsLast = 0;
+    // Mean luminance of the last frame's indirect light (the GI's part) over its direct light;
+    // negative when not measured.
+    double indirectOfDirect = -1.0;
 };
+
+// Below this share of the direct light the GI adds nothing a viewer or a metric can see, and
+// the stats JSON says that gi.method=none gives the same image (docs/LPV_CALIBRATION.md).
+inline constexpr double kNegligibleIndirectOfDirect = 0.005;
+
+// Mean luminance of the indirect image over that of hdr minus indirect (both linear RGB).
+double indirectOfDirect(const HostImage& hdr, const HostImage& indirect);
 
 // The process's resident set in MiB (0 where /proc is not available).
 double residentMegabytes();
