@@ -572,7 +572,13 @@ TEST_F(Cli, AnimatedRunKeepsMemoryAndAllocationsFlat) {
     EXPECT_EQ(run["device_allocations_after_last_frame"], run["device_allocations_after_first_frame"]);
     EXPECT_GT(run["device_allocations_after_first_frame"].get<int>(), 10);
     const double growth = run["resident_mb_after_last_frame"].get<double>() - run["resident_mb_after_first_frame"].get<double>();
+#ifndef __SANITIZE_ADDRESS__
     EXPECT_LT(growth, 4.0) << run.dump();
+#else
+    // Under AddressSanitizer resident memory measures its quarantine and shadow memory (over a GB
+    // in 40 frames), not the renderer: only the allocation count is checked there.
+    (void)growth;
+#endif
     // The camera turned 39 x 9 = 351 degrees about the vertical axis: its view direction (-Z of
     // worldFromView, column 2 of the column-major matrix) is 9 degrees short of where it started.
     const nlohmann::json& m = s["camera"]["worldFromView"];
