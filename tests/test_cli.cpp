@@ -4,6 +4,7 @@
 // the test instead of hanging the suite.
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -47,8 +48,9 @@ std::string lpvBinary() { return std::string(LPV_BINARY_DIR) + "/lpv"; }
 // Runs build/lpv with `args`, the current environment plus `env` overrides, stdout and stderr
 // captured through files. Everything the child needs is prepared before fork(): the test
 // process may have driver threads, so the child only calls async-signal-safe functions.
+// addressSpaceBytes > 0: the child runs under that RLIMIT_AS (a machine with little memory).
 ProcessResult runLpv(const std::vector<std::string>& args, const std::vector<std::pair<std::string, std::string>>& env = {},
-                     std::chrono::seconds timeout = std::chrono::seconds(60)) {
+                     std::chrono::seconds timeout = std::chrono::seconds(60), rlim_t addressSpaceBytes = 0) {
     static int runCounter = 0;
     fs::path dir = fs::path(LPV_BINARY_DIR) / "test_output" / "cli_runs";
     fs::create_directories(dir);
@@ -81,6 +83,10 @@ ProcessResult runLpv(const std::vector<std::string>& args, const std::vector<std
     }
     pid_t pid = fork();
     if (pid == 0) {
+        if (addressSpaceBytes > 0) {
+            struct rlimit limit = {addressSpaceBytes, addressSpaceBytes};
+            setrlimit(RLIMIT_AS, &limit);
+        }
         dup2(outFd, STDOUT_FILENO);
         dup2(errFd, STDERR_FILENO);
         execve(argv[0], argv.data(), envp.data());
@@ -607,6 +613,22 @@ TEST_F(Cli, StatsSayWhenTheGiAddsNothing) {
     EXPECT_NE(plane["note"].get<std::string>().find("gi.method=none gives the same image"), std::string::npos);
     EXPECT_GT(box["indirect_of_direct"].get<double>(), 0.3);
     EXPECT_TRUE(box["note"].is_null());
+}
+
+// The case: a large frame with the largest LPV and shadow settings under an 800 MB
+// address-space limit aborted in vkAllocateMemory; it is one error line naming the resource.
+// (Not under AddressSanitizer, which needs terabytes of address space for its shadow memory.)
+TEST_F(Cli, OutOfMemoryUnderAnAddressSpaceLimitIsOneErrorLine) {
+#ifndef __SANITIZE_ADDRESS__
+    ProcessResult r = runLpv({"render", "--scene", cornellBox(), "--width", "1920", "--height", "1080", "--set", "lpv.cells=64",
+                              "--set", "lpv.cascades=6", "--set", "lpv.mode=manual", "--set", "lpv.rsm_resolution=2048",
+                              "--set", "shadow.resolution=8192", "--out", dir_.string()},
+                             {}, std::chrono::seconds(60), rlim_t(800) << 20);
+    EXPECT_TRUE(failsWithOneErrorLine(r, {"out of memory", "MiB"}));
+    EXPECT_FALSE(fs::exists(dir_ / "frame.png"));
+#else
+    GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit";
+#endif
 }
 
 }  // namespace
