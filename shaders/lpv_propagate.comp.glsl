@@ -153,9 +153,14 @@ void main() {
         FaceFluxes blocked = faceOcclusion(d, face);
         transmittance[d].far = 1.0 - blocked.far;
         transmittance[d].sides = 1.0 - blocked.sides;
-        returned[d] = faceOcclusion(d ^ 1, face);  // LPV_DIRECTIONS alternates +axis, -axis
-        float meanBlocking = lpvBlockingMean(face);
-        faceAlbedo[d] = meanBlocking > 0.0 ? 0.25 * faceReflectance / meanBlocking : vec3(0.0);
+        returned[d].far = 0.0;
+        returned[d].sides = vec4(0.0);
+        faceAlbedo[d] = vec3(0.0);
+        if (bounces) {  // only the bounce term reads these
+            returned[d] = faceOcclusion(d ^ 1, face);  // LPV_DIRECTIONS alternates +axis, -axis
+            float meanBlocking = lpvBlockingMean(face);
+            if (meanBlocking > 0.0) faceAlbedo[d] = 0.25 * faceReflectance / meanBlocking;
+        }
     }
 
     vec4 reemit = lpvReemitCoefficients(int(params.propagation));

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -98,18 +99,27 @@ int runRender(const std::vector<std::string>& args) {
     }
     if (progress) std::fprintf(stderr, "\r\033[K");  // clear the progress line
     run.residentMbLast = residentMegabytes();
-    if (!options.statsPath.empty() && config.giMethod != "none")
-        run.indirectOfDirect = indirectOfDirect(renderer.readback("hdr"), renderer.readback("indirect"));
     run.allocationsLast = liveDeviceAllocations();
+    // Each image is read back once: the HDR frame serves frame.exr and the stats, the indirect
+    // light the stats and its AOV.
+    const HostImage hdr = renderer.readback("hdr");
+    std::optional<HostImage> indirect;
+    auto indirectImage = [&]() -> const HostImage& {
+        if (!indirect) indirect = renderer.readback("indirect");
+        return *indirect;
+    };
+    if (!options.statsPath.empty() && config.giMethod != "none") run.indirectOfDirect = indirectOfDirect(hdr, indirectImage());
 
     // Every output goes to a temporary name first and is renamed only once all of them are
     // written and the run has succeeded (no half output: pending_outputs.h).
     watchdog.setPhase("writing the outputs");
     PendingOutputs outputs;
     outputs.write(options.outDir + "/frame.png", [&](const std::string& path) { writeDisplayPng(path, renderer.readback("display")); });
-    outputs.write(options.outDir + "/frame.exr", [&](const std::string& path) { writeImageExr(path, renderer.readback("hdr")); });
+    outputs.write(options.outDir + "/frame.exr", [&](const std::string& path) { writeImageExr(path, hdr); });
     for (const std::string& aov : options.aovs)
-        outputs.write(options.outDir + "/" + aov + ".exr", [&](const std::string& path) { writeImageExr(path, renderer.readback(aov)); });
+        outputs.write(options.outDir + "/" + aov + ".exr", [&](const std::string& path) {
+            writeImageExr(path, aov == "indirect" ? indirectImage() : renderer.readback(aov));
+        });
     if (!options.statsPath.empty()) {
         outputs.write(options.statsPath, [&](const std::string& path) {
             std::ofstream file(path);

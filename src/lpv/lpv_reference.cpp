@@ -17,11 +17,10 @@ bool isInRange(glm::ivec3 cell, int size) {
     return cell.x >= 0 && cell.y >= 0 && cell.z >= 0 && cell.x < size && cell.y < size && cell.z < size;
 }
 
-// The occlusion a face transfer sees: the geometry volume sampled at the centre of the face
-// shared by the two cells, evaluated in the transfer's direction, kept in [0, 1] against rounding.
-float occlusionAt(const GeometryGrid& geometry, glm::vec3 sharedFaceCentre, glm::vec3 direction) {
-    float occlusion = gpu::lpvBlockingAt(sampleGeometry(geometry, sharedFaceCentre), direction);
-    return glm::clamp(occlusion, 0.0f, 1.0f);
+// The occlusion a face transfer sees: the geometry volume's blocking at the centre of the face
+// shared by the two cells, evaluated in the transfer's direction, kept in [0, 1].
+float occlusionAt(const gpu::LpvBlocking& faceBlocking, glm::vec3 direction) {
+    return glm::clamp(gpu::lpvBlockingAt(faceBlocking, direction), 0.0f, 1.0f);
 }
 
 }  // namespace
@@ -173,9 +172,12 @@ StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool
                     // Multiple bounces: of the light the shared face blocks, the fraction `albedo`
                     // goes back into the source cell, facing where it came from. The face's albedo
                     // is its reflectance (albedo * mean blocking) over its mean blocking.
+                    // The geometry at the shared face, sampled once for its 5 face transfers.
+                    const gpu::LpvBlocking faceBlocking =
+                        geometry ? sampleGeometry(*geometry, sharedFaceCentre) : gpu::lpvBlockingZero();
                     glm::vec3 albedo(0.0f);
                     if (bounces && geometry) {
-                        float meanBlocking = gpu::lpvBlockingMean(sampleGeometry(*geometry, sharedFaceCentre));
+                        float meanBlocking = gpu::lpvBlockingMean(faceBlocking);
                         if (meanBlocking > 0.0f) albedo = sampleReflectance(*geometry, sharedFaceCentre) / meanBlocking;
                     }
                     glm::vec4 bounceLobe = gpu::shClampedCosine2(-glm::vec3(direction)) / gpu::SH_PI;
@@ -186,7 +188,7 @@ StepResult propagateStep(const ShGrid& input, const GeometryGrid* geometry, bool
                         glm::vec3 evalDirection = gpu::LPV_FACE_EVAL_DIRECTIONS[face];
                         float solidAngle = gpu::lpvFaceSolidAngle(f);
                         float occlusion =
-                            geometry ? occlusionAt(*geometry, sharedFaceCentre, evalDirection) : 0.0f;
+                            geometry ? occlusionAt(faceBlocking, evalDirection) : 0.0f;
                         glm::vec4 reemitLobe = gpu::lpvReemitLobe(kernel, face);
                         for (int c = 0; c < 3; ++c) {
                             float incoming = solidAngle * gpu::shEvaluate2(input.at(c, source), evalDirection);
