@@ -27,7 +27,7 @@ def summarise(runs):
     gi_total = [sum(pass_ms(r, n) for n in names if n not in DIRECT_PASSES) for r in runs]
     frame = [r["frame_gpu_ms_median"] for r in runs]
     lpv = runs[0].get("lpv") or {}
-    steps = sum(c["iterations"] for c in lpv.get("cascades", []))
+    steps = sum(c["iterations"] or 0 for c in lpv.get("cascades", []))  # None: radiance hints gather, no steps
     prop = [sum(pass_ms(r, n) for n in propagate) for r in runs]
     return {
         "passes": per_pass,

@@ -8,6 +8,9 @@
 // next to a VPL gets a bounded value instead of a 1 / r^2 spike. Written as E / pi to the indirect
 // light buffer (the compose pass multiplies by the albedo), like the LPV resolve.
 //
+// The VPLs are split over dispatches of at most VPL_GATHER_VPLS_PER_DISPATCH (lavapipe's loop
+// limit), each adding to the image.
+//
 // It is the exact one-bounce transport of the LPV's own VPLs: what it gets wrong is what the RSMs
 // leave out (surfaces no light sees, light that a surface the RSM does see would block); what the
 // LPV gets wrong on top of it is injection, propagation and lookup.
@@ -22,7 +25,7 @@ layout(set = 0, binding = 1) uniform sampler2D gbufferNormalSpecPower;
 layout(set = 0, binding = 2, std430) readonly buffer Views { ViewUniforms views[]; };
 layout(set = 0, binding = 3, std430) readonly buffer Vpls { LpvVpl vpls[]; };
 layout(set = 0, binding = 4, std430) readonly buffer Surfels { LpvSurfel surfels[]; };
-layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D indirectLight;
+layout(set = 0, binding = 5, rgba16f) uniform image2D indirectLight;
 
 layout(push_constant) uniform Push { VplGatherParams params; };
 
@@ -43,7 +46,7 @@ void main() {
 
     vec3 irradiance = vec3(0.0);
     if (surface) {
-        for (uint j = 0; j < params.vplCount; ++j) {
+        for (uint j = params.firstVpl; j < params.firstVpl + params.vplCount; ++j) {
             vec4 positionArea = vec4(vpls[j].position, surfels[j].area);
             if (positionArea.w <= 0.0) continue;  // an empty RSM texel
             vec3 toReceiver = position - positionArea.xyz;
@@ -55,5 +58,10 @@ void main() {
             irradiance += vpls[j].flux * weight;
         }
     }
-    if (inside) imageStore(indirectLight, pixel, vec4(surface ? irradiance / PI : vec3(0.0), 0.0));
+    if (!inside) return;
+    // Later dispatches (VPL_GATHER_VPLS_PER_DISPATCH) add to the first one's sum: one RGBA16F
+    // rounding, about 5e-4 relative, per dispatch.
+    vec3 sum = surface ? irradiance / PI : vec3(0.0);
+    if (params.accumulate != 0u) sum += imageLoad(indirectLight, pixel).rgb;
+    imageStore(indirectLight, pixel, vec4(sum, 0.0));
 }

@@ -210,7 +210,10 @@ TEST_F(Cli, OutOfRangeLpvKeysAreRejected) {
     for (const char* bad : {"lpv.cells=65", "lpv.cells=4", "lpv.cascades=0", "lpv.cascades=7", "lpv.iterations=0",
                             "lpv.rsm_resolution=32", "lpv.rsm_resolution=4096", "lpv.injection_offset=-1",
                             "lpv.blend=0.9", "lpv.intensity=-2", "lpv.self_exclusion=maybe",
-                            "vpl_gather.rsm_resolution=8", "vpl_gather.rsm_resolution=1024"}) {
+                            "vpl_gather.rsm_resolution=8", "vpl_gather.rsm_resolution=1024",
+                            "radiance_hints.rsm_resolution=4", "radiance_hints.rsm_resolution=512",
+                            "radiance_hints.sample_offset=-0.5", "radiance_hints.sample_offset=3",
+                            "radiance_hints.occlusion=sometimes"}) {
         std::string key = std::string(bad).substr(0, std::string(bad).find('='));
         EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", bad})), {key})) << bad;
     }
@@ -220,6 +223,11 @@ TEST_F(Cli, OutOfRangeLpvKeysAreRejected) {
                                                         {"--set", "gi.method=vpl_gather", "--set", "vpl_gather.rsm_resolution=512",
                                                          "--width", "1920", "--height", "1080"})),
                                       {"vpl_gather", "VPL-pixel pairs", "vpl_gather.rsm_resolution"}));
+    EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_,
+                                                        {"--set", "gi.method=radiance_hints", "--set",
+                                                         "radiance_hints.rsm_resolution=256", "--set", "lpv.mode=manual",
+                                                         "--set", "lpv.cells=64", "--set", "lpv.cascades=6"})),
+                                      {"radiance_hints", "VPL-probe pairs", "radiance_hints.rsm_resolution"}));
     EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "lpv.propagation=sideways"})),
                                       {"lpv.propagation", "classic, directional"}));
     EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "gi.method=magic"})), {"gi.method"}));
@@ -398,6 +406,7 @@ TEST_F(Cli, MethodsListsTheGiMethodsDebugViewsAndAovs) {
     EXPECT_EQ(json.exitCode, 0) << json.err;
     EXPECT_NE(json.out.find("\"gi_methods\""), std::string::npos);
     EXPECT_NE(json.out.find("\"vpl_gather\""), std::string::npos);
+    EXPECT_NE(json.out.find("\"radiance_hints\""), std::string::npos);
     EXPECT_TRUE(failsWithOneErrorLine(runLpv({"methods", "--yaml"}), {"methods", "--yaml"}));
 }
 

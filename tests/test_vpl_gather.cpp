@@ -212,3 +212,27 @@ TEST_F(VplGatherFrame, ParallelSquaresMatchTheExactFormFactor) {
 }
 
 }  // namespace lpv::test
+
+namespace lpv::test {
+
+// More VPLs than lavapipe lets one invocation loop over (65535 loop iterations in all, after which
+// every loop ends silently): before the gather was split over dispatches, 384^2 VPLs in the
+// Cornell box gave a quarter of the indirect light. The mean indirect light with 300^2 VPLs
+// (90000, two dispatches) against 128^2 (one): the same within the RSM sampling difference.
+TEST_F(VplGatherFrame, MoreVplsThanOneDispatchTakes) {
+    const std::filesystem::path scene = std::filesystem::path(LPV_SCENES_DIR) / "cornell_box.gltf";
+    double mean[2] = {0.0, 0.0};
+    const uint32_t resolutions[2] = {128, 300};
+    for (int i = 0; i < 2; ++i) {
+        GatherFrame frame = render(scene, {"gi.method=vpl_gather", "vpl_gather.rsm_resolution=" + std::to_string(resolutions[i])});
+        const HostImage& indirect = frame.images.indirect;
+        for (size_t p = 0; p < indirect.pixels.size(); p += indirect.channels) mean[i] += indirect.pixels[p + 1];
+        mean[i] /= double(indirect.pixels.size() / indirect.channels);
+    }
+    std::printf("vpl_gather, Cornell box: mean indirect %.5f with 128^2 VPLs, %.5f with 300^2 (ratio %.4f)\n", mean[0], mean[1],
+                mean[1] / mean[0]);
+    ASSERT_GT(uint64_t(300) * 300, uint64_t(VPL_GATHER_VPLS_PER_DISPATCH));
+    EXPECT_NEAR(mean[1] / mean[0], 1.0, 0.03);
+}
+
+}  // namespace lpv::test

@@ -41,7 +41,7 @@ from .render_job import METRICS, repo_relative, resolve, run_point
 # The GI methods the toolkit knows, in chart order: the values of the renderer's gi.method, as
 # `lpv methods --json` prints them (tests/python/test_sweep.py fails when the two differ). A method a given renderer build lacks still runs: its points fail
 # with the renderer's error and are reported as pending.
-GI_METHODS = ("none", "ambient", "ssao", "ssdo", "lpv", "lpv+ssao", "lpv+ssdo", "lpv+ssdo+bentcone", "vpl_gather")
+GI_METHODS = ("none", "ambient", "ssao", "ssdo", "lpv", "lpv+ssao", "lpv+ssdo", "lpv+ssdo+bentcone", "vpl_gather", "radiance_hints")
 TOP_LEVEL_KEYS = ("name", "description", "scenes", "methods", "grid", "method_grid", "set", "scene_set", "extra_points",
                   "width", "height", "frames", "warmup", "config", "references", "regions", "timeout_s")
 RESERVED_KEYS = {"gi.method": "use \"methods\"", "render.width": "use \"width\"", "render.height": "use \"height\"",

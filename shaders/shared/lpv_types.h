@@ -104,11 +104,19 @@ struct LpvExtractParams {
 
 // Brute-force VPL gather (vpl_gather.comp), push constants.
 struct VplGatherParams {
-    uint vplCount;  // records in the VPL and surfel buffers (RSM texels; empty ones have zero flux)
-    uint width;     // output size in pixels
+    uint firstVpl;    // this dispatch gathers VPLs firstVpl .. firstVpl + vplCount - 1 of the buffers
+    uint vplCount;    // (RSM texels; empty ones have zero flux)
+    uint width;       // output size in pixels
     uint height;
+    uint accumulate;  // 0: the first dispatch writes the output; 1: later ones add to it
     uint pad0;
+    uint pad1;
+    uint pad2;
 };
+
+// VPLs one vpl_gather dispatch takes: lavapipe ends all loops of an invocation silently after
+// 65535 iterations in total (see RADIANCE_HINTS_LOOP_BUDGET), so the gather splits its VPLs.
+#define VPL_GATHER_VPLS_PER_DISPATCH 60000
 
 // Resolve (lpv_resolve.comp): LPV irradiance / pi into the indirect light buffer.
 #define LPV_MAX_CASCADES 6

@@ -23,12 +23,27 @@ nlohmann::json lpvJson(const Config& config, const LpvGi* lpv) {
     if (!lpv) return nullptr;
     const LpvFrameInfo& info = lpv->info();
     nlohmann::json cascades = nlohmann::json::array();
+    // Radiance hints gather instead of propagating: no iterations, kernel or bounces.
+    const bool rh = info.radianceHints;
     for (const LpvCascade& c : info.plan.cascades)
         cascades.push_back({{"origin", vec3Json(c.placement.origin)},
                             {"cell_size", c.placement.cellSize},
                             {"extent", c.placement.cellSize * float(c.placement.size)},
-                            {"iterations", c.iterations}});
-    return {{"mode", config.lpvMode},
+                            {"iterations", rh ? nlohmann::json(nullptr) : nlohmann::json(c.iterations)}});
+    if (rh)
+        return {{"transport", "radiance_hints"},
+                {"mode", config.lpvMode},
+                {"scene_centred", info.plan.sceneCentred},
+                {"cells", config.lpvCells},
+                {"cascades", cascades},
+                {"rsm_resolution", config.radianceHintsRsmResolution},
+                {"occlusion", config.radianceHintsOcclusion},
+                {"oriented_blocking", config.lpvOrientedBlocking},
+                {"vpls", info.vplCount},
+                {"surfels", info.surfelCount},
+                {"memory_bytes", info.memoryBytes}};
+    return {{"transport", "propagation"},
+            {"mode", config.lpvMode},
             {"scene_centred", info.plan.sceneCentred},
             {"cells", config.lpvCells},
             {"cascades", cascades},

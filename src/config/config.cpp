@@ -75,8 +75,18 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "tonemap.saturation", .member = &Config::saturation, .minValue = 0, .maxValue = 1},
         {.name = "gi.method",
          .member = &Config::giMethod,
-         .allowed = {"none", "ambient", "ssao", "ssdo", "lpv", "lpv+ssao", "lpv+ssdo", "lpv+ssdo+bentcone", "vpl_gather"}},
+         .allowed = {"none", "ambient", "ssao", "ssdo", "lpv", "lpv+ssao", "lpv+ssdo", "lpv+ssdo+bentcone", "vpl_gather",
+                     "radiance_hints"}},
         {.name = "vpl_gather.rsm_resolution", .member = &Config::vplGatherRsmResolution, .minValue = 16, .maxValue = 512},
+        {.name = "radiance_hints.rsm_resolution",
+         .member = &Config::radianceHintsRsmResolution,
+         .minValue = 8,
+         .maxValue = 256},
+        {.name = "radiance_hints.occlusion", .member = &Config::radianceHintsOcclusion},
+        {.name = "radiance_hints.sample_offset",
+         .member = &Config::radianceHintsSampleOffset,
+         .minValue = 0,
+         .maxValue = 2},
         {.name = "ambient.enabled", .member = &Config::ambientEnabled},
         {.name = "ambient.environment", .member = &Config::ambientEnvironment},
         {.name = "ambient.intensity", .member = &Config::ambientIntensity, .minValue = 0, .maxValue = 100},
@@ -514,6 +524,7 @@ GiMethod parseGiMethod(const std::string& name) {
     if (name == "lpv+ssdo+bentcone")
         return {.lpv = true, .ambient = true, .occlusion = GiOcclusion::Ssdo, .bentCone = true};
     if (name == "vpl_gather") return {.vplGather = true};
+    if (name == "radiance_hints") return {.lpv = true, .radianceHints = true};
     throw InputError("gi.method = \"" + name + "\" is not a known method");
 }
 

@@ -58,12 +58,25 @@ struct Config {
 
     // gi.*
     // gi.method: none, ambient, ssao, ssdo, lpv, lpv+ssao, lpv+ssdo, lpv+ssdo+bentcone (docs/SSDO.md
-    // gives the composition of each), vpl_gather (the brute-force reference, docs/VPL_GATHER.md)
+    // gives the composition of each), vpl_gather (the brute-force reference, docs/VPL_GATHER.md),
+    // radiance_hints (the LPV's grid filled by gathering instead of propagating, docs/RADIANCE_HINTS.md)
     std::string giMethod = "lpv";
     // vpl_gather.rsm_resolution [16, 512] RSM texels per side per light of the gather: its cost is
     // VPLs x pixels, so it defaults far below lpv.rsm_resolution; set both equal to gather the
     // LPV's own VPLs.
     uint32_t vplGatherRsmResolution = 64;
+    // radiance_hints.* (docs/RADIANCE_HINTS.md); the grid itself follows the lpv.* keys (cells,
+    // cascades, mode, blend, intensity, occlusion surfels, self-exclusion).
+    // radiance_hints.rsm_resolution [8, 256] RSM texels per side per light: the VPLs every probe
+    // gathers (cost: VPLs x probes).
+    uint32_t radianceHintsRsmResolution = 32;
+    // radiance_hints.occlusion: attenuate each VPL's light by the geometry volume on its way to
+    // the probe (else light reaches through walls).
+    bool radianceHintsOcclusion = true;
+    // radiance_hints.sample_offset [0, 2] cells along the normal the probes are looked up at (in
+    // place of lpv.sample_offset): one cell keeps every probe the trilinear lookup reads in front of
+    // an axis-aligned surface, since a probe just behind a lit surface sees all of its light.
+    float radianceHintsSampleOffset = 1.0f;
 
     // ambient.* (SH ambient light, docs/SSDO.md): used by every method but none and lpv.
     bool ambientEnabled = false;     // ambient.enabled: off unless a config turns it on (a glTF scene names no environment)
@@ -113,6 +126,7 @@ enum class GiOcclusion { None, Ssao, Ssdo };
 struct GiMethod {
     bool lpv = false;      // the LPV's irradiance
     bool vplGather = false;  // every VPL to every pixel (the reference of the LPV's transport)
+    bool radianceHints = false;  // with lpv: the grid gathered at its cell centres, not propagated
     bool ambient = false;  // the SH ambient light (unless ambient.enabled is false)
     GiOcclusion occlusion = GiOcclusion::None;
     bool bentCone = false;  // LPV and ambient looked up through the SSDO bent cone

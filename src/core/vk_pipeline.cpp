@@ -182,11 +182,36 @@ void dispatchCompute2D(VkCommandBuffer cmd, const ComputeProgram& program, VkDes
     vkCmdDispatch(cmd, (width + groupSize - 1) / groupSize, (height + groupSize - 1) / groupSize, 1);
 }
 
+void dispatchCompute1D(VkCommandBuffer cmd, const ComputeProgram& program, VkDescriptorSet set, uint32_t count,
+                       uint32_t groupSize, const void* push, uint32_t pushBytes) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
+    if (pushBytes > 0) vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes, push);
+    vkCmdDispatch(cmd, (count + groupSize - 1) / groupSize, 1, 1);
+}
+
 void destroyComputeProgram(VulkanContext& ctx, ComputeProgram& program) {
     vkDestroyPipeline(ctx.device, program.pipeline, nullptr);
     vkDestroyPipelineLayout(ctx.device, program.layout, nullptr);
     vkDestroyDescriptorSetLayout(ctx.device, program.setLayout, nullptr);
     program = {};
+}
+
+VkDescriptorPool createDescriptorPoolFor(VulkanContext& ctx, const std::vector<BindingDesc>& bindings, uint32_t sets) {
+    std::vector<VkDescriptorPoolSize> sizes;
+    for (const BindingDesc& b : bindings) {
+        auto same = std::find_if(sizes.begin(), sizes.end(), [&](const VkDescriptorPoolSize& s) { return s.type == b.type; });
+        if (same == sizes.end()) sizes.push_back({b.type, 0});
+        same = std::find_if(sizes.begin(), sizes.end(), [&](const VkDescriptorPoolSize& s) { return s.type == b.type; });
+        same->descriptorCount += b.count * sets;
+    }
+    VkDescriptorPoolCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                    .maxSets = sets,
+                                    .poolSizeCount = uint32_t(sizes.size()),
+                                    .pPoolSizes = sizes.data()};
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorPool(ctx.device, &info, nullptr, &pool));
+    return pool;
 }
 
 VkDescriptorPool createDescriptorPool(VulkanContext& ctx, uint32_t maxSets) {

@@ -59,10 +59,16 @@ ComputeProgram createComputeProgram(VulkanContext& ctx, const std::string& shade
 // groupSize x groupSize groups to cover width x height.
 void dispatchCompute2D(VkCommandBuffer cmd, const ComputeProgram& program, VkDescriptorSet set, uint32_t width,
                        uint32_t height, uint32_t groupSize = 8, const void* push = nullptr, uint32_t pushBytes = 0);
+// The same for a 1-D grid of `count` invocations in groups of groupSize.
+void dispatchCompute1D(VkCommandBuffer cmd, const ComputeProgram& program, VkDescriptorSet set, uint32_t count,
+                       uint32_t groupSize, const void* push = nullptr, uint32_t pushBytes = 0);
 void destroyComputeProgram(VulkanContext& ctx, ComputeProgram& program);
 
 // One pool big enough for the whole renderer; sets are freed with the pool.
 VkDescriptorPool createDescriptorPool(VulkanContext& ctx, uint32_t maxSets);
+// A pool that holds exactly `sets` sets of the layout `bindings` describes (a pass that owns its
+// sets sizes its pool from its binding list).
+VkDescriptorPool createDescriptorPoolFor(VulkanContext& ctx, const std::vector<BindingDesc>& bindings, uint32_t sets);
 VkDescriptorSet allocateSet(VulkanContext& ctx, VkDescriptorPool pool, VkDescriptorSetLayout layout);
 
 void writeBufferDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,

@@ -1,12 +1,14 @@
 #include "passes/vpl_gather_pass.h"
 
+#include <algorithm>
+
 #include "core/gpu_timer.h"
 #include "core/vk_context.h"
 #include "lpv_types.h"
 
 namespace lpv {
 
-static_assert(sizeof(gpu::VplGatherParams) == 16);
+static_assert(sizeof(gpu::VplGatherParams) == 32);
 
 void VplGatherPass::create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& t, const Buffer& views,
                            const Buffer& vpls, const Buffer& surfels, const Image& output) {
@@ -35,8 +37,18 @@ void VplGatherPass::record(VkCommandBuffer cmd, const RenderTargets& t, uint32_t
     // The compose pass of the previous frame may still read the indirect light.
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    const gpu::VplGatherParams params{.vplCount = vplCount, .width = t.width, .height = t.height, .pad0 = 0};
-    dispatchCompute2D(cmd, program, set, t.width, t.height, 8, &params, sizeof(params));
+    gpu::VplGatherParams params{.width = t.width, .height = t.height};
+    uint32_t first = 0;
+    do {  // at least once: no VPLs still clear the image
+        params.firstVpl = first;
+        params.vplCount = std::min<uint32_t>(VPL_GATHER_VPLS_PER_DISPATCH, vplCount - first);
+        params.accumulate = first > 0 ? 1u : 0u;
+        if (first > 0)
+            memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+        dispatchCompute2D(cmd, program, set, t.width, t.height, 8, &params, sizeof(params));
+        first += params.vplCount;
+    } while (first < vplCount);
     memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
     timer.end(cmd);

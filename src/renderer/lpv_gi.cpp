@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/gpu_timer.h"
+#include "core/input_error.h"
 #include "core/vk_context.h"
 #include "lpv_constants.h"
 #include "renderer/light_setup.h"
@@ -26,15 +27,31 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
              const RenderTargets& targets, const Buffer& views, const Buffer& lights, const glm::vec3& eye,
              const glm::vec3& viewDirection, const Image& resolveOutput, VkImageView bentCone)
     : ctx_(ctx), scene_(scene), config_(config) {
+    info_.radianceHints = parseGiMethod(config.giMethod).radianceHints;
     // The cascade count is fixed here; prepare() re-places the cascades every frame.
     info_.plan = planLpvCascades(config, scene.bounds, eye, viewDirection);
-    if (config.lpvMultipleBounces == "auto") info_.enclosure = sceneEnclosure(scene);
-    info_.multipleBounces = lpvMultipleBounces(config, info_.enclosure);
+    if (config.lpvMultipleBounces == "auto" && !info_.radianceHints) info_.enclosure = sceneEnclosure(scene);
+    info_.multipleBounces = !info_.radianceHints && lpvMultipleBounces(config, info_.enclosure);
     rsmLayers_ = countRsmLayers(scene);
-    const uint32_t res = config.lpvRsmResolution;
-    rsm_ = createRsmTargets(ctx, res, rsmLayers_);
+    const uint32_t res = rsmResolution();
     info_.vplCount = rsmLayers_ * res * res;
-    uint32_t gbufferSurfels = config.lpvGbufferOcclusion ? gbufferSurfelCount(targets.width, targets.height, config.lpvGbufferStride) : 0;
+    const uint32_t cascades = uint32_t(info_.plan.cascades.size());
+    if (info_.radianceHints) {
+        // Every VPL goes to every probe: past this a frame takes minutes on a CPU device.
+        const uint64_t probes = uint64_t(cascades) * config.lpvCells * config.lpvCells * config.lpvCells;
+        const uint64_t pairs = probes * info_.vplCount;
+        if (pairs > kMaxRadianceHintsPairs)
+            throw InputError("radiance_hints: " + std::to_string(info_.vplCount) + " VPLs x " + std::to_string(probes) +
+                             " probes = " + std::to_string(pairs) + " VPL-probe pairs per frame, more than " +
+                             std::to_string(kMaxRadianceHintsPairs) +
+                             "; lower radiance_hints.rsm_resolution, lpv.cells or lpv.cascades");
+    }
+    rsm_ = createRsmTargets(ctx, res, rsmLayers_);
+    // Radiance hints need the geometry volume only for their occlusion.
+    const bool geometry = !info_.radianceHints || config.radianceHintsOcclusion;
+    uint32_t gbufferSurfels = geometry && config.lpvGbufferOcclusion
+                                  ? gbufferSurfelCount(targets.width, targets.height, config.lpvGbufferStride)
+                                  : 0;
     info_.surfelCount = info_.vplCount + gbufferSurfels;
     const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
     vpls_ = createBuffer(ctx, std::max(info_.vplCount, 1u) * sizeof(gpu::LpvVpl), usage, false);
@@ -42,13 +59,19 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
 
     rsmPass_.create(ctx, pool, gpuScene, lights, rsmLayers_);
     extractPass_.create(ctx, pool, rsm_, targets, views, vpls_, surfels_);
-    const uint32_t cascades = uint32_t(info_.plan.cascades.size());
     injectPass_.create(ctx, cascades);
-    propagatePass_.create(ctx, cascades);
+    if (info_.radianceHints)
+        radianceHintsPass_.create(ctx, cascades);
+    else
+        propagatePass_.create(ctx, cascades);
+    const int bins = config.lpvSelfExclusion ? LPV_NORMAL_BINS : 1;
     for (uint32_t i = 0; i < cascades; ++i) {
-        volumes_.push_back(createLpvVolume(ctx, int(config.lpvCells), config.lpvSelfExclusion ? LPV_NORMAL_BINS : 1));
+        volumes_.push_back(createLpvVolume(ctx, int(config.lpvCells), bins));
         injectBindings_.push_back(injectPass_.bind(ctx, volumes_.back(), vpls_.buffer, surfels_.buffer));
-        propagateBindings_.push_back(propagatePass_.bind(ctx, volumes_.back()));
+        if (info_.radianceHints)
+            radianceHintsBindings_.push_back(radianceHintsPass_.bind(ctx, volumes_.back(), vpls_, surfels_));
+        else
+            propagateBindings_.push_back(propagatePass_.bind(ctx, volumes_.back()));
     }
     resolvePass_.create(ctx, pool, targets, views, volumes_, resolveOutput, bentCone);
     debugPass_.create(ctx, pool, rsm_, volumes_[std::min<size_t>(config.lpvDebugCascade, volumes_.size() - 1)], targets);
@@ -69,6 +92,7 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
 LpvGi::~LpvGi() {
     debugPass_.destroy(ctx_);
     resolvePass_.destroy(ctx_);
+    radianceHintsPass_.destroy(ctx_);
     propagatePass_.destroy(ctx_);
     injectPass_.destroy(ctx_);
     for (LpvVolume& v : volumes_) destroyLpvVolume(ctx_, v);
@@ -87,12 +111,12 @@ void LpvGi::prepare(const glm::vec3& eye, const glm::vec3& viewDirection, std::v
     plan.cascades.resize(volumes_.size(), plan.cascades.back());
     info_.plan = plan;
 
-    rsmPass_.prepare(scene_, config_.lpvRsmResolution, config_.lpvRsmSnap, views, frame);
+    rsmPass_.prepare(scene_, rsmResolution(), config_.lpvRsmSnap, views, frame);
 
     gpu::LpvResolveParams params{};
     params.cascadeCount = int(plan.cascades.size());
     params.gridSize = int(config_.lpvCells);
-    params.sampleOffsetCells = config_.lpvSampleOffset;
+    params.sampleOffsetCells = info_.radianceHints ? config_.radianceHintsSampleOffset : config_.lpvSampleOffset;
     params.blendBand = config_.lpvBlend * float(config_.lpvCells);
     params.intensity = config_.lpvIntensity;
     params.width = frame.targets->width;
@@ -111,15 +135,12 @@ void LpvGi::recordRsm(VkCommandBuffer cmd, const FrameData& frame) {
     rsmPass_.record(cmd, frame, rsm_);
 }
 
-void LpvGi::recordVolumes(VkCommandBuffer cmd, const FrameData& frame) {
-    GpuTimer& timer = *frame.timer;
-    timer.begin(cmd, "lpv_inject");
-    extractPass_.recordRsm(cmd, rsm_, rsmLayers_);
-    for (size_t i = 0; i < volumes_.size(); ++i)
-        injectPass_.recordVpls(cmd, volumes_[i], injectBindings_[i], info_.plan.cascades[i].placement, info_.vplCount,
-                               fluxBound_, config_.lpvInjectionOffset);
-    timer.end(cmd);
+uint32_t LpvGi::rsmResolution() const {
+    return info_.radianceHints ? config_.radianceHintsRsmResolution : config_.lpvRsmResolution;
+}
 
+void LpvGi::recordGeometry(VkCommandBuffer cmd, const FrameData& frame) {
+    GpuTimer& timer = *frame.timer;
     timer.begin(cmd, "lpv_geometry");
     uint32_t surfels = info_.vplCount;
     if (config_.lpvGbufferOcclusion)
@@ -128,6 +149,36 @@ void LpvGi::recordVolumes(VkCommandBuffer cmd, const FrameData& frame) {
         injectPass_.recordSurfels(cmd, volumes_[i], injectBindings_[i], info_.plan.cascades[i].placement, surfels,
                                   config_.lpvOrientedBlocking);
     timer.end(cmd);
+}
+
+void LpvGi::recordRadianceHints(VkCommandBuffer cmd, const FrameData& frame) {
+    GpuTimer& timer = *frame.timer;
+    timer.begin(cmd, "rh_vpls");
+    extractPass_.recordRsm(cmd, rsm_, rsmLayers_);
+    timer.end(cmd);
+    if (config_.radianceHintsOcclusion) recordGeometry(cmd, frame);
+    for (size_t i = 0; i < volumes_.size(); ++i) {
+        timer.begin(cmd, "rh_gather_c" + std::to_string(i));
+        radianceHintsPass_.record(cmd, volumes_[i], radianceHintsBindings_[i], info_.plan.cascades[i].placement,
+                                  rsmLayers_ == 0 ? 0u : info_.vplCount, config_.radianceHintsOcclusion);
+        timer.end(cmd);
+    }
+}
+
+void LpvGi::recordVolumes(VkCommandBuffer cmd, const FrameData& frame) {
+    if (info_.radianceHints) {
+        recordRadianceHints(cmd, frame);
+        return;
+    }
+    GpuTimer& timer = *frame.timer;
+    timer.begin(cmd, "lpv_inject");
+    extractPass_.recordRsm(cmd, rsm_, rsmLayers_);
+    for (size_t i = 0; i < volumes_.size(); ++i)
+        injectPass_.recordVpls(cmd, volumes_[i], injectBindings_[i], info_.plan.cascades[i].placement, info_.vplCount,
+                               fluxBound_, config_.lpvInjectionOffset);
+    timer.end(cmd);
+
+    recordGeometry(cmd, frame);
 
     // Without occlusion the geometry volume is still filled (debug views show it) but not applied.
     const int occlusionFromStep = config_.lpvOcclusion ? 2 : INT32_MAX;

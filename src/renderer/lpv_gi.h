@@ -8,6 +8,10 @@
 //     the bent cone): lpv_resolve, into RenderTargets::indirectLight or, combined with other GI,
 //     into the image the GI combine pass reads (renderer/screen_space_gi.h)
 //   recordDebugView (after the tone map): the LPV debug views, when one is selected.
+// With gi.method = radiance_hints (Papaioannou 2011; docs/RADIANCE_HINTS.md) the same grid is filled
+// another way: recordVolumes runs rh_vpls (the RSM texels as VPLs), lpv_geometry (only with
+// radiance_hints.occlusion) and rh_gather_c<i> (every VPL gathered at every cell centre) instead
+// of injection and propagation; the RSMs, cascades, resolve and debug views are the LPV's.
 #pragma once
 
 #include <memory>
@@ -21,6 +25,7 @@
 #include "passes/lpv_inject_pass.h"
 #include "passes/lpv_propagate_pass.h"
 #include "passes/lpv_resolve_pass.h"
+#include "passes/radiance_hints_pass.h"
 #include "passes/rsm_pass.h"
 #include "renderer/frame_data.h"
 
@@ -36,7 +41,12 @@ struct LpvFrameInfo {
     uint64_t memoryBytes = 0;  // volumes, RSMs, VPL and surfel buffers
     float enclosure = 0.0f;    // sceneEnclosure (computed only when lpv.multiple_bounces is auto)
     bool multipleBounces = false;  // lpv.multiple_bounces, resolved (lpvMultipleBounces)
+    bool radianceHints = false;    // the grid is gathered (radiance hints), not propagated
 };
+
+// The most VPL-probe pairs one frame of radiance hints may gather (2^34, as for the VPL gather:
+// minutes on lavapipe). Above it the constructor throws InputError.
+inline constexpr uint64_t kMaxRadianceHintsPairs = uint64_t(1) << 34;
 
 class LpvGi {
 public:
@@ -74,6 +84,10 @@ public:
     void setResolveEnabled(bool enabled) { resolveEnabled_ = enabled; }
 
 private:
+    uint32_t rsmResolution() const;
+    void recordGeometry(VkCommandBuffer cmd, const FrameData& frame);
+    void recordRadianceHints(VkCommandBuffer cmd, const FrameData& frame);
+
     VulkanContext& ctx_;
     const Scene& scene_;
     Config config_;
@@ -87,6 +101,8 @@ private:
     std::vector<LpvInjectPass::Bindings> injectBindings_;
     LpvPropagatePass propagatePass_;
     std::vector<LpvPropagatePass::Bindings> propagateBindings_;
+    RadianceHintsPass radianceHintsPass_;
+    std::vector<RadianceHintsPass::Bindings> radianceHintsBindings_;
     LpvResolvePass resolvePass_;
     LpvDebugPass debugPass_;
     LpvFrameInfo info_;
