@@ -418,6 +418,11 @@ TEST_F(Cli, HelpListsTheOptions) {
                                "--out", "--stats", "--aov", "--device", "--validate", "methods"})
         EXPECT_NE(r.out.find(option), std::string::npos) << option;
     for (const std::string& key : configKeys()) EXPECT_NE(r.out.find(key), std::string::npos) << key;
+    // Every GI method of the registry, with its line of help.
+    for (const GiMethodInfo& method : giMethods())
+        EXPECT_NE(r.out.find("  " + std::string(method.name) + " "), std::string::npos) << method.name;
+    for (const GiMethodInfo& method : giMethods())
+        EXPECT_NE(r.out.find(std::string(method.summary)), std::string::npos) << method.name;
     // Without arguments the usage goes to stderr and the exit status says it did not run.
     ProcessResult bare = runLpv({});
     EXPECT_EQ(bare.exitCode, 1);

@@ -122,7 +122,7 @@ TEST_P(GiMethodGolden, MatchesGolden) {
 INSTANTIATE_TEST_SUITE_P(RenderImages, GiMethodGolden,
                          ::testing::Combine(::testing::Values("cornell_box", "courtyard"),
                                             ::testing::Values("none", "ambient", "ssao", "ssdo", "lpv", "lpv+ssao",
-                                                              "lpv+ssdo", "lpv+ssdo+bentcone")),
+                                                              "lpv+ssdo", "lpv+ssdo+bentcone", "radiance_hints")),
                          [](const auto& info) {
                              std::string name = std::get<0>(info.param) + "_" + std::get<1>(info.param);
                              std::replace(name.begin(), name.end(), '+', '_');

@@ -15,7 +15,7 @@ import time
 
 from .errors import ToolkitError
 from .pick import is_auto, pick_scene, point_error, point_time
-from .sweep import GI_METHODS, load_results
+from .sweep import load_results
 
 FAILURE_SCENES = {
     "leak_wall": "thin wall (2 cm) between a lit and a dark room: light leaking",
@@ -60,8 +60,8 @@ def _md(header, rows):
 
 
 def _methods(points):
-    present = {p["method"] for p in points}
-    return [m for m in GI_METHODS if m in present] + sorted(present - set(GI_METHODS))
+    """The methods of the points in the order they first appear: the sweep file's order."""
+    return list(dict.fromkeys(p["method"] for p in points))
 
 
 def _best(points, metric):

@@ -19,7 +19,7 @@ from . import exr
 from .errors import ToolkitError
 from .pick import METRIC_CHOICES, pick_scene, point_error, point_time
 from .render_job import resolve
-from .sweep import GI_METHODS, load_results
+from .sweep import load_results
 from .tonemap import auto_exposure_scale, ldr_display
 
 
@@ -49,11 +49,11 @@ def _numbers(text, what):
 
 
 def method_colours(methods):
+    """One colour per method, in the order given (the sweep file's)."""
     import matplotlib
 
     palette = matplotlib.colormaps["tab10"]
-    order = [m for m in GI_METHODS if m in methods] + sorted(m for m in methods if m not in GI_METHODS)
-    return {m: palette(i % 10) for i, m in enumerate(order)}
+    return {m: palette(i % 10) for i, m in enumerate(dict.fromkeys(methods))}
 
 
 def pareto_front(pairs):
@@ -101,8 +101,8 @@ def equal_error(points, metric, targets):
 
 
 def _methods(points):
-    present = {p["method"] for p in points}
-    return [m for m in GI_METHODS if m in present] + sorted(present - set(GI_METHODS))
+    """The methods of the points in the order they first appear: the sweep file's order."""
+    return list(dict.fromkeys(p["method"] for p in points))
 
 
 def _usable(points, metric):
@@ -330,7 +330,7 @@ def run_report(args):
         floors.update(doc.get("noise_floor", {}))
     if not by_scene:
         raise ToolkitError(f"{args.results[0]}: the results hold no points")
-    colours = method_colours({p["method"] for ps in by_scene.values() for p in ps})
+    colours = method_colours([p["method"] for ps in by_scene.values() for p in ps])
     chart_pareto(by_scene, args.metric, colours, floors, os.path.join(out, "pareto.png"))
     chart_passes(by_scene, os.path.join(out, "passes.png"))
     written = ["pareto.png", "passes.png"]

@@ -38,10 +38,6 @@ import time
 from .errors import ToolkitError, load_json_file
 from .render_job import METRICS, repo_relative, resolve, run_point
 
-# The GI methods the toolkit knows, in chart order: the values of the renderer's gi.method, as
-# `lpv methods --json` prints them (tests/python/test_sweep.py fails when the two differ). A method a given renderer build lacks still runs: its points fail
-# with the renderer's error and are reported as pending.
-GI_METHODS = ("none", "ambient", "ssao", "ssdo", "lpv", "lpv+ssao", "lpv+ssdo", "lpv+ssdo+bentcone", "vpl_gather", "radiance_hints")
 TOP_LEVEL_KEYS = ("name", "description", "scenes", "methods", "grid", "method_grid", "set", "scene_set", "extra_points",
                   "width", "height", "frames", "warmup", "config", "references", "regions", "timeout_s")
 RESERVED_KEYS = {"gi.method": "use \"methods\"", "render.width": "use \"width\"", "render.height": "use \"height\"",
@@ -104,9 +100,12 @@ def _scene_entry(path, where, entry):
     return name, scene_path
 
 
-def _method(path, where, method):
-    if method not in GI_METHODS:
-        _fail(path, f"{where}: unknown GI method '{method}' (known: {', '.join(GI_METHODS)})")
+def _method(path, where, method, gi_methods):
+    """A value of gi.method: checked against the renderer's list (`lpv methods --json`) when known."""
+    if not isinstance(method, str) or not method:
+        _fail(path, f"{where}: a GI method must be a non-empty string")
+    if gi_methods is not None and method not in gi_methods:
+        _fail(path, f"{where}: unknown GI method '{method}' (the renderer knows: {', '.join(gi_methods)})")
     return method
 
 
@@ -117,8 +116,10 @@ def _int(path, doc, key, default, low):
     return value
 
 
-def load_sweep(path):
-    """Reads and validates a sweep file; returns a dict with scenes resolved and defaults filled."""
+def load_sweep(path, gi_methods=None):
+    """Reads and validates a sweep file; returns a dict with scenes resolved and defaults filled.
+    gi_methods: the renderer's GI methods (renderer_capabilities), to check the methods against;
+    None checks only their form."""
     path = os.fspath(path)
     doc = load_json_file(path)
     if not isinstance(doc, dict):
@@ -132,14 +133,14 @@ def load_sweep(path):
         if not isinstance(doc[key], list) or not doc[key]:
             _fail(path, f"'{key}' must be a non-empty list")
     scenes = dict(_scene_entry(path, f"scenes[{i}]", s) for i, s in enumerate(doc["scenes"]))
-    methods = [_method(path, f"methods[{i}]", m) for i, m in enumerate(doc["methods"])]
+    methods = [_method(path, f"methods[{i}]", m, gi_methods) for i, m in enumerate(doc["methods"])]
     grid = doc.get("grid", {})
     _check_settings(path, "grid", grid, lists=True)
     method_grid = doc.get("method_grid", {})
     if not isinstance(method_grid, dict):
         _fail(path, "'method_grid' must be an object {method: {key: [values]}}")
     for method, axes in method_grid.items():
-        _method(path, f"method_grid.{method}", method)
+        _method(path, f"method_grid.{method}", method, gi_methods)
         _check_settings(path, f"method_grid.{method}", axes, lists=True)
     fixed = doc.get("set", {})
     _check_settings(path, "set", fixed, lists=False)
@@ -163,7 +164,7 @@ def load_sweep(path):
         for j, s in enumerate(point_scenes):
             if _scene_entry(path, f"{where}.scenes[{j}]", s)[0] not in scenes:
                 _fail(path, f"{where}.scenes[{j}]: '{s}' is not one of the sweep's scenes")
-        extra_points.append({"method": _method(path, f"{where}.method", point["method"]),
+        extra_points.append({"method": _method(path, f"{where}.method", point["method"], gi_methods),
                              "set": point.get("set", {}),
                              "scenes": [_scene_entry(path, "", s)[0] for s in point_scenes]})
     width, height = _int(path, doc, "width", 320, 1), _int(path, doc, "height", 240, 1)
@@ -293,7 +294,9 @@ def _scene_digest(scene_path):
 
 
 def renderer_capabilities(binary):
-    """The AOV names `lpv render --help` lists (the sweep asks for 'indirect' only if it is there)."""
+    """What the renderer offers: the AOV names `lpv render --help` lists (the sweep asks for
+    'indirect' only if it is there), its config keys, and its GI methods in chart order from
+    `lpv methods --json` (the renderer's one registry; the toolkit keeps no copy)."""
     import subprocess
 
     from .render_job import renderer_env
@@ -308,7 +311,15 @@ def renderer_capabilities(binary):
         if line.strip().startswith("--aov"):
             aovs = [a.strip() for a in line.split(":", 1)[-1].split(",") if a.strip()]
     keys = [line.strip() for line in done.stdout.splitlines() if re.fullmatch(r"\s+[a-z0-9_]+\.[a-z0-9_.]+", line)]
-    return {"aovs": aovs, "config_keys": keys}
+    try:
+        listed = subprocess.run([resolve(binary), "methods", "--json"], capture_output=True, text=True, timeout=60,
+                                env=renderer_env())
+        methods = json.loads(listed.stdout)["gi_methods"] if listed.returncode == 0 else None
+    except (OSError, subprocess.TimeoutExpired, ValueError, KeyError, TypeError):
+        methods = None
+    if not isinstance(methods, list) or not all(isinstance(m, str) for m in methods):
+        raise ToolkitError(f"{binary}: 'lpv methods --json' gave no list of GI methods")
+    return {"aovs": aovs, "config_keys": keys, "gi_methods": methods}
 
 
 def make_job(sweep, point, binary, aovs):
@@ -423,7 +434,7 @@ ROW_FIELDS = ["sweep", "id", "scene", "method", "label", "status", "message", "c
 def run_sweep(args):
     from tqdm import tqdm
 
-    sweep = load_sweep(args.sweep)
+    load_sweep(args.sweep)  # the file's own errors first, before the renderer runs
     if args.scheduler and not re.fullmatch(r"(tcp|tls)://[^\s/]+:\d+", args.scheduler):
         raise ToolkitError(f"--scheduler: '{args.scheduler}' is not an address like tcp://HOST:PORT")
     if args.jobs < 1:
@@ -431,8 +442,9 @@ def run_sweep(args):
     binary = repo_relative(args.binary)
     if not os.path.isfile(resolve(binary)) or not os.access(resolve(binary), os.X_OK):
         raise ToolkitError(f"{args.binary}: renderer not found or not executable (build it: ninja -C build lpv)")
-    out = args.out or os.path.join("out", "sweeps", sweep["name"])
     capabilities = renderer_capabilities(binary)
+    sweep = load_sweep(args.sweep, capabilities["gi_methods"])
+    out = args.out or os.path.join("out", "sweeps", sweep["name"])
     # Ask for the indirect AOV only when this renderer has one: without it only the full image is scored.
     aovs = [a for a in ("direct", "indirect") if a in capabilities["aovs"]]
     points = expand_points(sweep)

@@ -42,6 +42,13 @@ std::string usageText() {
          "  --validate            enable the Vulkan validation layer; any message fails the run (exit 2)\n"
          "  --timeout S           stop a run that takes longer than S seconds (one error line, exit 1, no output)\n"
          "\n"
+         "GI methods (--set gi.method=NAME):\n";
+    for (const GiMethodInfo& method : giMethods()) {
+        s << "  " << method.name;
+        for (size_t pad = method.name.size(); pad < 20; ++pad) s << ' ';
+        s << method.summary << "\n";
+    }
+    s << "\n"
          "config keys (see configs/default.json, docs/CONVENTIONS.md, docs/LPV.md, docs/SSDO.md):\n";
     for (const std::string& key : configKeys()) s << "  " << key << "\n";
     s << "\nexit status: 0 success, 1 bad input (one 'error:' line), 2 validation-layer messages\n";

@@ -151,7 +151,11 @@ int runMethods(const std::vector<std::string>& args) {
                                   {"debug_views", allowedValues("render.debug_view")},
                                   {"aovs", knownAovs()}};
     if (json) {
-        std::printf("%s\n", lists.dump(2).c_str());
+        nlohmann::json document = lists;
+        document["gi_method_summaries"] = nlohmann::json::object();
+        for (const GiMethodInfo& method : giMethods())
+            document["gi_method_summaries"][std::string(method.name)] = std::string(method.summary);
+        std::printf("%s\n", document.dump(2).c_str());
         return 0;
     }
     for (const auto& [name, values] : lists.items()) {

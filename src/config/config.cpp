@@ -37,6 +37,13 @@ struct KeyDescriptor {
     std::vector<std::string_view> allowed = {};
 };
 
+// The gi.method values, for the key table.
+std::vector<std::string_view> giMethodNames() {
+    std::vector<std::string_view> names;
+    for (const GiMethodInfo& method : giMethods()) names.push_back(method.name);
+    return names;
+}
+
 const std::vector<KeyDescriptor>& keyTable() {
     static const std::vector<KeyDescriptor> table = {
         {.name = "render.width", .member = &Config::width, .minValue = 1, .maxValue = 16384},
@@ -73,10 +80,7 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "tonemap.key", .member = &Config::exposureKey, .minValue = 0.001, .maxValue = 10},
         {.name = "tonemap.white_point", .member = &Config::whitePoint, .minValue = 0.01, .maxValue = 1e6},
         {.name = "tonemap.saturation", .member = &Config::saturation, .minValue = 0, .maxValue = 1},
-        {.name = "gi.method",
-         .member = &Config::giMethod,
-         .allowed = {"none", "ambient", "ssao", "ssdo", "lpv", "lpv+ssao", "lpv+ssdo", "lpv+ssdo+bentcone", "vpl_gather",
-                     "radiance_hints"}},
+        {.name = "gi.method", .member = &Config::giMethod, .allowed = giMethodNames()},
         {.name = "vpl_gather.rsm_resolution", .member = &Config::vplGatherRsmResolution, .minValue = 16, .maxValue = 512},
         {.name = "radiance_hints.rsm_resolution",
          .member = &Config::radianceHintsRsmResolution,
@@ -513,18 +517,31 @@ void validateConfig(const Config& config) {
     }
 }
 
+const std::vector<GiMethodInfo>& giMethods() {
+    using O = GiOcclusion;
+    static const std::vector<GiMethodInfo> methods = {
+        {"none", {}, "direct light only"},
+        {"ambient", {.ambient = true}, "the SH ambient light (ambient.*; none unless ambient.enabled)"},
+        {"ssao", {.ambient = true, .occlusion = O::Ssao}, "the ambient light with screen-space ambient occlusion (ssdo.*)"},
+        {"ssdo", {.ambient = true, .occlusion = O::Ssdo},
+         "the ambient light with screen-space directional occlusion and its one-bounce term (ssdo.*, docs/SSDO.md)"},
+        {"lpv", {.lpv = true}, "the cascaded light propagation volume (lpv.*, docs/LPV.md)"},
+        {"lpv+ssao", {.lpv = true, .ambient = true, .occlusion = O::Ssao}, "the LPV and the ambient light, times SSAO"},
+        {"lpv+ssdo", {.lpv = true, .ambient = true, .occlusion = O::Ssdo},
+         "the LPV gathered per SSDO sample, the ambient light and the SSDO bounce"},
+        {"lpv+ssdo+bentcone", {.lpv = true, .ambient = true, .occlusion = O::Ssdo, .bentCone = true},
+         "lpv+ssdo with the LPV and the ambient light looked up through the bent cone"},
+        {"vpl_gather", {.vplGather = true},
+         "every VPL to every pixel: the exact transport of the LPV's VPLs, seconds per frame (docs/VPL_GATHER.md)"},
+        {"radiance_hints", {.lpv = true, .radianceHints = true},
+         "the LPV's grid gathered at its cell centres, no propagation (radiance_hints.*, docs/RADIANCE_HINTS.md)"},
+    };
+    return methods;
+}
+
 GiMethod parseGiMethod(const std::string& name) {
-    if (name == "none") return {};
-    if (name == "ambient") return {.ambient = true};
-    if (name == "ssao") return {.ambient = true, .occlusion = GiOcclusion::Ssao};
-    if (name == "ssdo") return {.ambient = true, .occlusion = GiOcclusion::Ssdo};
-    if (name == "lpv") return {.lpv = true};
-    if (name == "lpv+ssao") return {.lpv = true, .ambient = true, .occlusion = GiOcclusion::Ssao};
-    if (name == "lpv+ssdo") return {.lpv = true, .ambient = true, .occlusion = GiOcclusion::Ssdo};
-    if (name == "lpv+ssdo+bentcone")
-        return {.lpv = true, .ambient = true, .occlusion = GiOcclusion::Ssdo, .bentCone = true};
-    if (name == "vpl_gather") return {.vplGather = true};
-    if (name == "radiance_hints") return {.lpv = true, .radianceHints = true};
+    for (const GiMethodInfo& method : giMethods())
+        if (method.name == name) return method.parts;
     throw InputError("gi.method = \"" + name + "\" is not a known method");
 }
 

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -131,6 +132,17 @@ struct GiMethod {
     GiOcclusion occlusion = GiOcclusion::None;
     bool bentCone = false;  // LPV and ambient looked up through the SSDO bent cone
 };
+// One value of gi.method: its name, what it turns on, one line of help.
+struct GiMethodInfo {
+    std::string_view name;
+    GiMethod parts;
+    std::string_view summary;
+};
+// The registry of GI methods, in chart order: the gi.method key's allowed values, parseGiMethod,
+// --help, the stats JSON and `lpv methods` (which the toolkit's sweeps read) all come from it.
+// Adding a method is one entry here plus its module (docs/OVERVIEW.md).
+const std::vector<GiMethodInfo>& giMethods();
+
 // Throws InputError for a name the gi.method key does not allow.
 GiMethod parseGiMethod(const std::string& name);
 

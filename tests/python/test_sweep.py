@@ -22,6 +22,9 @@ def _write(tmp_path, doc, name="s.json"):
 
 
 BASE = {"scenes": ["cornell_box"], "methods": ["none"]}
+# The validation tests check methods against a list given as the renderer's (run_sweep passes
+# the real one, `lpv methods --json`; see the tests at the end).
+METHODS = ["none", "ssdo", "lpv"]
 
 
 @pytest.mark.parametrize("change,needle", [
@@ -39,7 +42,7 @@ BASE = {"scenes": ["cornell_box"], "methods": ["none"]}
 ])
 def test_bad_sweep_files_name_the_problem(tmp_path, change, needle):
     with pytest.raises(ToolkitError) as info:
-        load_sweep(_write(tmp_path, {**BASE, **change}))
+        load_sweep(_write(tmp_path, {**BASE, **change}), METHODS)
     assert needle in str(info.value) and "s.json" in str(info.value)
 
 
@@ -174,30 +177,29 @@ def test_accuracy_regenerates_its_document(tmp_path, lpv_binary):
     assert "This run took" in text and "from an empty cache" in text
 
 
-def test_toolkit_knows_exactly_the_renderers_gi_methods(lpv_binary):
-    import subprocess
-
+def test_toolkit_takes_the_gi_methods_from_the_renderer(lpv_binary):
+    """The toolkit keeps no list of GI methods: it reads `lpv methods --json`, which must be the
+    gi.method key's allowed values (what the renderer's error line names), in the same order."""
     from lpvlab.render_job import renderer_env
-    from lpvlab.sweep import GI_METHODS
+    from lpvlab.sweep import renderer_capabilities
 
     done = subprocess.run([lpv_binary, "render", "--scene", os.path.join(REPO_ROOT, "scenes", "cornell_box.gltf"),
                            "--set", "gi.method=no_such_method"], capture_output=True, text=True, env=renderer_env(),
                           timeout=60)
     assert done.returncode == 1 and "is not one of:" in done.stderr, done.stderr
-    allowed = done.stderr.strip().splitlines()[-1].split("is not one of:")[1]
-    assert sorted(m.strip() for m in allowed.split(",")) == sorted(GI_METHODS)
+    allowed = [m.strip() for m in done.stderr.strip().splitlines()[-1].split("is not one of:")[1].split(",")]
+    methods = renderer_capabilities(lpv_binary)["gi_methods"]
+    assert methods == allowed
+    assert "radiance_hints" in methods and "vpl_gather" in methods
+    listed = json.loads(subprocess.run([lpv_binary, "methods", "--json"], capture_output=True, text=True, timeout=60).stdout)
+    assert sorted(listed["gi_method_summaries"]) == sorted(methods)
+    assert "indirect" in listed["aovs"] and "final" in listed["debug_views"]
 
 
-def test_harness_method_list_is_the_renderers(lpv_binary):
-    """The toolkit's GI_METHODS must be the renderer's gi.method values, in the same order (the
-    chart order): `lpv methods --json` prints the renderer's one list."""
-    from lpvlab.sweep import GI_METHODS
-
-    done = subprocess.run([lpv_binary, "methods", "--json"], capture_output=True, text=True, timeout=60)
-    assert done.returncode == 0, done.stderr
-    lists = json.loads(done.stdout)
-    assert list(GI_METHODS) == lists["gi_methods"]
-    assert "indirect" in lists["aovs"] and "final" in lists["debug_views"]
+def test_sweep_rejects_a_method_the_renderer_lacks(tmp_path, lpv_binary):
+    result = run_lpvlab("sweep", _write(tmp_path, {**BASE, "methods": ["none", "radiosity"]}), "--binary", lpv_binary,
+                        "--out", str(tmp_path / "out"))
+    assert_one_line_error(result, "unknown GI method 'radiosity' (the renderer knows: none, ambient")
 
 
 def _references_with_environment(tmp_path):
