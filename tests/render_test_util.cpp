@@ -373,4 +373,24 @@ fs::path copySceneWithExtraCamera(const fs::path& scenePath, const fs::path& dir
     return copy;
 }
 
+RenderedFrame renderSmallFrame(VulkanContext& ctx, const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                               const std::function<void(const Renderer&)>& inspect) {
+    Config config;
+    applyOverride(config, "render.width=64");
+    applyOverride(config, "render.height=48");
+    for (const std::string& o : overrides) applyOverride(config, o);
+    validateConfig(config);
+    Scene scene = loadGltfScene(file.string());
+    addDefaultCameraAndLights(scene, config, float(config.width) / float(config.height));
+    Renderer renderer(ctx, scene, config);
+    renderer.renderFrame(true);
+    RenderedFrame frame;
+    frame.indirect = renderer.readback("indirect");
+    frame.direct = renderer.readback("direct");
+    frame.display = Rgba8Image{config.width, config.height, {}};
+    frame.camera = renderer.camera();
+    if (inspect) inspect(renderer);
+    return frame;
+}
+
 }  // namespace lpv::test

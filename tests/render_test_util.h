@@ -9,6 +9,7 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,6 +46,13 @@ struct RenderedFrame {
 // render.warmup + render.frames frames and reads every image back.
 RenderedFrame renderSceneForTest(const std::string& scenePath, uint32_t width, uint32_t height,
                                  const std::vector<std::string>& overrides = {});
+
+// A 64x48 frame on the shared test device `ctx` (GpuSuite): the scene with the CLI's default
+// camera and lights, the overrides over the default config, one frame; returns the indirect and
+// direct images and the camera. `inspect`, when given, sees the renderer before it is destroyed
+// (to read buffers such as the VPLs).
+RenderedFrame renderSmallFrame(VulkanContext& ctx, const std::filesystem::path& file, const std::vector<std::string>& overrides,
+                               const std::function<void(const Renderer&)>& inspect = {});
 
 // Continuous pixel coordinates of a world point (pixel (x, y) covers [x, x+1) x [y, y+1), row
 // 0 at the top) and its view depth along -Z, using the frame's own camera.

@@ -344,24 +344,11 @@ namespace {
 
 class RadianceHintsFrame : public GpuSuite {
 protected:
-    static RenderedFrame render(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-        Config config;
-        applyOverride(config, "render.width=64");
-        applyOverride(config, "render.height=48");
-        applyOverride(config, "gi.method=radiance_hints");
-        for (const std::string& o : overrides) applyOverride(config, o);
-        validateConfig(config);
-        Scene scene = loadGltfScene(file.string());
-        addDefaultCameraAndLights(scene, config, 64.0f / 48.0f);
-        Renderer renderer(*ctx_, scene, config);
-        renderer.renderFrame(true);
-        RenderedFrame frame;
-        frame.indirect = renderer.readback("indirect");
-        frame.direct = renderer.readback("direct");
-        frame.display = Rgba8Image{config.width, config.height, {}};
-        frame.camera = renderer.camera();
-        EXPECT_TRUE(renderer.lpv() && renderer.lpv()->info().radianceHints);
-        return frame;
+    static RenderedFrame render(const std::filesystem::path& file, std::vector<std::string> overrides) {
+        overrides.insert(overrides.begin(), "gi.method=radiance_hints");
+        return renderSmallFrame(*ctx_, file, overrides, [](const Renderer& renderer) {
+            EXPECT_TRUE(renderer.lpv() && renderer.lpv()->info().radianceHints);
+        });
     }
 };
 

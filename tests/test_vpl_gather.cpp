@@ -60,28 +60,16 @@ struct GatherFrame {
 
 class VplGatherFrame : public GpuSuite {
 protected:
-
     static GatherFrame render(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-        Config config;
-        applyOverride(config, "render.width=64");
-        applyOverride(config, "render.height=48");
-        for (const std::string& o : overrides) applyOverride(config, o);
-        validateConfig(config);
-        Scene scene = loadGltfScene(file.string());
-        addDefaultCameraAndLights(scene, config, 64.0f / 48.0f);
-        Renderer renderer(*ctx_, scene, config);
-        renderer.renderFrame(true);
         GatherFrame frame;
-        if (renderer.vplGather()) {
-            frame.vpls = readVpls(*ctx_, renderer.vplGather()->vplBuffer(), renderer.vplGather()->vplCount());
-        } else {
-            EXPECT_NE(renderer.lpv(), nullptr);
-            if (renderer.lpv()) frame.vpls = readVpls(*ctx_, renderer.lpv()->vplBuffer(), renderer.lpv()->info().vplCount);
-        }
-        frame.images.indirect = renderer.readback("indirect");
-        frame.images.direct = renderer.readback("direct");
-        frame.images.display = Rgba8Image{config.width, config.height, {}};
-        frame.images.camera = renderer.camera();
+        frame.images = renderSmallFrame(*ctx_, file, overrides, [&](const Renderer& renderer) {
+            if (renderer.vplGather()) {
+                frame.vpls = readVpls(*ctx_, renderer.vplGather()->vplBuffer(), renderer.vplGather()->vplCount());
+            } else {
+                EXPECT_NE(renderer.lpv(), nullptr);
+                if (renderer.lpv()) frame.vpls = readVpls(*ctx_, renderer.lpv()->vplBuffer(), renderer.lpv()->info().vplCount);
+            }
+        });
         return frame;
     }
 };
