@@ -1,7 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Downsampling of the G-buffer for half- and quarter-resolution SSDO: each low-resolution texel
-// takes the pixel of its factor x factor block with the FARTHEST depth (as the thesis recommends:
+// takes the pixel of its factor x factor block with the FARTHEST depth (as Schneider 2013 recommends:
 // the background behind an edge is kept, so occluders do not grow), and that same pixel's normal,
 // direct light and albedo, so the four values always describe one surface point; normal.w holds
 // that pixel's index in the block (ssdo_filter.glsl ssdoPixelCentre) so that later passes

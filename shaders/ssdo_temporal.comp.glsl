@@ -6,7 +6,7 @@
 // planeTolerance * viewDistance of this pixel's tangent plane), and blended as
 //     out = mix(history, current, blend)   (an exponential moving average over ~1/blend frames),
 // else the pixel restarts from the current value. Trades noise for lag (docs/SSDO.md,
-// thesis 6.2.2). This frame's depth is copied into the history depth for the next frame.
+// Schneider 2013, section 6.2.2). This frame's depth is copied into the history depth for the next frame.
 #include "gpu_types.h"
 #include "include/ssdo_filter.glsl"
 

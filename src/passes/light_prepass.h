@@ -1,4 +1,4 @@
-// Light pre-pass (deferred lighting, thesis chapter 7): one full-screen triangle per light,
+// Light pre-pass (deferred lighting, Schneider 2013, chapter 7): one full-screen triangle per light,
 // scissored to the light's screen bounds, additively accumulating diffuse (E/pi) and
 // normalised Blinn-Phong specular light into two RGBA16F buffers.
 // Inputs: depth, normalSpecPower, shadow maps, the lights buffer. Outputs: diffuseLight and

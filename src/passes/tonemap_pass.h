@@ -1,4 +1,4 @@
-// Exposure and tone mapping (thesis chapter 5), two compute dispatches:
+// Exposure and tone mapping (Schneider 2013, chapter 5), two compute dispatches:
 //   exposure: log-average luminance of the HDR image -> LuminanceStats (exposure scale);
 //   tonemap:  scale, operator and display encode into the 8-bit display image (or a debug view).
 // Inputs: hdr, depth, G-buffer and light buffers (debug views). Output: display (GENERAL).

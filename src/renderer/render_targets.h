@@ -14,7 +14,7 @@ class VulkanContext;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16B16A16_SFLOAT;  // world normal xyz, specular power w
 constexpr VkFormat kAlbedoFormat = VK_FORMAT_R8G8B8A8_SRGB;        // diffuse albedo (sRGB storage, linear reads)
-constexpr VkFormat kLightFormat = VK_FORMAT_R16G16B16A16_SFLOAT;   // HDR light buffers (thesis: two RGBA16F)
+constexpr VkFormat kLightFormat = VK_FORMAT_R16G16B16A16_SFLOAT;   // HDR light buffers (Schneider 2013: two RGBA16F)
 constexpr VkFormat kHdrFormat = VK_FORMAT_R16G16B16A16_SFLOAT;     // linear scene radiance
 constexpr VkFormat kDisplayFormat = VK_FORMAT_R8G8B8A8_UNORM;      // display-encoded output
 

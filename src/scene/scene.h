@@ -1,4 +1,4 @@
-// Scene data as the renderer consumes it: flat, contiguous arrays (data-oriented, thesis appendix A).
+// Scene data as the renderer consumes it: flat, contiguous arrays (data-oriented, as in Schneider 2013, appendix A).
 // Filled by the glTF loader (gltf_loader.h); everything is in world units (metres, +Y up, right-handed).
 #pragma once
 
