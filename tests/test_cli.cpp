@@ -647,3 +647,36 @@ TEST_F(Cli, OutOfMemoryUnderAnAddressSpaceLimitIsOneErrorLine) {
 
 }  // namespace
 }  // namespace lpv::test
+
+namespace lpv::test {
+
+// The exposure of a frame larger than one invocation may loop over on lavapipe (65535 iterations
+// in all; before the two-level reduction the single workgroup of 256 averaged only the first
+// 16,776,960 pixels). A lit quad covers only the bottom 3 % of the view, uniformly lit, so the
+// log-average luminance is that quad's luminance at any size: 512x544 and 4096x4352 (17.8 million
+// pixels, the lit rows past the old limit) must agree.
+TEST_F(Cli, ExposureCountsEveryPixelOfALargeFrame) {
+    TestQuad strip{.corners = {glm::vec3(-2, -1.5f, -2), glm::vec3(2, -1.5f, -2), glm::vec3(2, -0.79f, -2),
+                               glm::vec3(-2, -0.79f, -2)},
+                   .baseColor = glm::vec3(0.5f)};
+    TestLight sun{.type = LightType::Directional, .direction = {0, 0, -1}, .intensity = 2.0f};
+    TestCamera camera{.eye = {0, 0, 0}, .forward = {0, 0, -1}, .up = {0, 1, 0}, .yfov = 0.8f};
+    const fs::path scene = writeTestScene(dir_, "strip", TestScene{.quads = {strip}, .lights = {sun}, .cameras = {camera}});
+    double logAverage[2] = {0.0, 0.0};
+    const char* sizes[2][2] = {{"512", "544"}, {"4096", "4352"}};
+    for (int i = 0; i < 2; ++i) {
+        const fs::path stats = dir_ / ("stats" + std::to_string(i) + ".json");
+        ProcessResult r = runLpv({"render", "--scene", scene.string(), "--width", sizes[i][0], "--height", sizes[i][1], "--set",
+                                  "gi.method=none", "--set", "shadow.resolution=256", "--out", (dir_ / "out").string(),
+                                  "--stats", stats.string()});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        logAverage[i] = nlohmann::json::parse(std::ifstream(stats))["exposure"]["log_average_luminance"].get<double>();
+    }
+    std::printf("exposure of a lit strip: log-average luminance %.5f at 512x544, %.5f at 4096x4352\n", logAverage[0],
+                logAverage[1]);
+    EXPECT_GT(logAverage[0], 0.05);
+    EXPECT_LT(logAverage[0], 0.9);  // not the 1.0 an average over no lit pixel falls back to
+    EXPECT_NEAR(logAverage[1], logAverage[0], 0.01 * logAverage[0]);
+}
+
+}  // namespace lpv::test

@@ -152,6 +152,12 @@ struct TonemapParams {
 #define DEBUG_VIEW_BENT_NORMAL 13u  // bent normal xyz * 0.5 + 0.5 (background black)
 
 // Result of the luminance reduction (written by exposure.comp, read by tonemap.frag).
+// The exposure reduction (exposure.comp, exposure_reduce.comp): each workgroup of the first
+// dispatch sums one block of this many pixels into a partial (log sum, count, min, max), the
+// second dispatch reduces the partials. Keeps every invocation's loops far below lavapipe's
+// 65535-iteration limit at any render size (16384^2 pixels: 4096 blocks).
+#define EXPOSURE_BLOCK_PIXELS 65536u
+
 struct LuminanceStats {
     float logAverage;  // exp(mean(log(delta + Y)))
     float minLum;

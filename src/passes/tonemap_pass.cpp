@@ -12,15 +12,23 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     stats = createBuffer(ctx, sizeof(gpu::LuminanceStats), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    exposureBlocks = uint32_t((uint64_t(t.width) * t.height + EXPOSURE_BLOCK_PIXELS - 1) / EXPOSURE_BLOCK_PIXELS);
+    partials = createBuffer(ctx, uint64_t(exposureBlocks) * 4 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false,
+                            "exposure partial sums");
 
-    exposureSetLayout = createSetLayout(ctx, {{0, sampled, comp}, {1, sampled, comp}, {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, comp}});
-    exposureSet = allocateSet(ctx, pool, exposureSetLayout);
+    exposureProgram = createComputeProgram(ctx, "exposure.comp", {{0, sampled, comp}, {1, sampled, comp}, {2, storage, comp}},
+                                           sizeof(gpu::TonemapParams));
+    exposureSet = allocateSet(ctx, pool, exposureProgram.setLayout);
     writeImageDescriptor(ctx, exposureSet, 0, sampled, t.hdr.view, t.pointSampler, read);
     writeImageDescriptor(ctx, exposureSet, 1, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
-    writeBufferDescriptor(ctx, exposureSet, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, stats.buffer);
-    exposureLayout = createPipelineLayout(ctx, {exposureSetLayout}, sizeof(gpu::TonemapParams), comp);
-    exposurePipeline = createComputePipeline(ctx, "exposure.comp", exposureLayout);
+    writeBufferDescriptor(ctx, exposureSet, 2, storage, partials.buffer);
+    exposureReduceProgram = createComputeProgram(ctx, "exposure_reduce.comp", {{0, storage, comp}, {1, storage, comp}},
+                                                 sizeof(gpu::TonemapParams));
+    exposureReduceSet = allocateSet(ctx, pool, exposureReduceProgram.setLayout);
+    writeBufferDescriptor(ctx, exposureReduceSet, 0, storage, partials.buffer);
+    writeBufferDescriptor(ctx, exposureReduceSet, 1, storage, stats.buffer);
 
     tonemapSetLayout = createSetLayout(ctx, {{0, sampled, comp},
                                              {1, sampled, comp},
@@ -49,10 +57,10 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
 void TonemapPass::record(VkCommandBuffer cmd, const FrameData& frame, const gpu::TonemapParams& params) const {
     RenderTargets& t = *frame.targets;
     frame.timer->begin(cmd, "exposure");
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, exposurePipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, exposureLayout, 0, 1, &exposureSet, 0, nullptr);
-    vkCmdPushConstants(cmd, exposureLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-    vkCmdDispatch(cmd, 1, 1, 1);
+    dispatchCompute1D(cmd, exposureProgram, exposureSet, exposureBlocks, 1, &params, sizeof(params));
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    dispatchCompute1D(cmd, exposureReduceProgram, exposureReduceSet, 1, 1, &params, sizeof(params));
     frame.timer->end(cmd);
 
     frame.timer->begin(cmd, "tonemap");
@@ -74,13 +82,13 @@ gpu::LuminanceStats TonemapPass::lastStats() const {
 }
 
 void TonemapPass::destroy(VulkanContext& ctx) {
-    vkDestroyPipeline(ctx.device, exposurePipeline, nullptr);
+    destroyComputeProgram(ctx, exposureProgram);
+    destroyComputeProgram(ctx, exposureReduceProgram);
     vkDestroyPipeline(ctx.device, tonemapPipeline, nullptr);
-    vkDestroyPipelineLayout(ctx.device, exposureLayout, nullptr);
     vkDestroyPipelineLayout(ctx.device, tonemapLayout, nullptr);
-    vkDestroyDescriptorSetLayout(ctx.device, exposureSetLayout, nullptr);
     vkDestroyDescriptorSetLayout(ctx.device, tonemapSetLayout, nullptr);
     destroyBuffer(ctx, stats);
+    destroyBuffer(ctx, partials);
 }
 
 }  // namespace lpv

@@ -1,9 +1,12 @@
-// Exposure and tone mapping (Schneider 2013, chapter 5), two compute dispatches:
-//   exposure: log-average luminance of the HDR image -> LuminanceStats (exposure scale);
+// Exposure and tone mapping (Schneider 2013, chapter 5), three compute dispatches:
+//   exposure: log-average luminance of the HDR image, per block of EXPOSURE_BLOCK_PIXELS pixels
+//             (exposure.comp), then over the blocks (exposure_reduce.comp) -> LuminanceStats
+//             (exposure scale); timer scope "exposure";
 //   tonemap:  scale, operator and display encode into the 8-bit display image (or a debug view).
 // Inputs: hdr, depth, G-buffer and light buffers (debug views). Output: display (GENERAL).
 #pragma once
 
+#include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "renderer/frame_data.h"
 
@@ -12,11 +15,15 @@ namespace lpv {
 class VulkanContext;
 
 struct TonemapPass {
-    Buffer stats;  // gpu::LuminanceStats, host-visible so the stats JSON can report it
-    VkDescriptorSetLayout exposureSetLayout = VK_NULL_HANDLE, tonemapSetLayout = VK_NULL_HANDLE;
-    VkDescriptorSet exposureSet = VK_NULL_HANDLE, tonemapSet = VK_NULL_HANDLE;
-    VkPipelineLayout exposureLayout = VK_NULL_HANDLE, tonemapLayout = VK_NULL_HANDLE;
-    VkPipeline exposurePipeline = VK_NULL_HANDLE, tonemapPipeline = VK_NULL_HANDLE;
+    Buffer stats;     // gpu::LuminanceStats, host-visible so the stats JSON can report it
+    Buffer partials;  // one vec4 per exposure block: log sum, count, min, max
+    uint32_t exposureBlocks = 0;
+    ComputeProgram exposureProgram, exposureReduceProgram;
+    VkDescriptorSet exposureSet = VK_NULL_HANDLE, exposureReduceSet = VK_NULL_HANDLE;
+    VkDescriptorSetLayout tonemapSetLayout = VK_NULL_HANDLE;
+    VkDescriptorSet tonemapSet = VK_NULL_HANDLE;
+    VkPipelineLayout tonemapLayout = VK_NULL_HANDLE;
+    VkPipeline tonemapPipeline = VK_NULL_HANDLE;
 
     void create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& targets);
     void record(VkCommandBuffer cmd, const FrameData& frame, const gpu::TonemapParams& params) const;
