@@ -32,8 +32,8 @@ void LpvExtractPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Rsm
     std::vector<BindingDesc> bindings;
     for (uint32_t b = 0; b < 7; ++b) bindings.push_back({b, sampled, comp});
     for (uint32_t b = 7; b < 10; ++b) bindings.push_back({b, storage, comp});
-    setLayout = createSetLayout(ctx, bindings);
-    set = allocateSet(ctx, pool, setLayout);
+    program = createComputeProgram(ctx, "lpv_vpls.comp", bindings, sizeof(gpu::LpvExtractParams));
+    set = allocateSet(ctx, pool, program.setLayout);
     const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     const Image* rsmImages[4] = {&rsm.positionArea, &rsm.normal, &rsm.flux, &rsm.albedo};
     for (uint32_t b = 0; b < 4; ++b) writeImageDescriptor(ctx, set, b, sampled, rsmImages[b]->view, t.pointSampler, read);
@@ -43,13 +43,11 @@ void LpvExtractPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Rsm
     writeBufferDescriptor(ctx, set, 7, storage, views.buffer);
     writeBufferDescriptor(ctx, set, 8, storage, vpls.buffer);
     writeBufferDescriptor(ctx, set, 9, storage, surfels.buffer);
-    layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::LpvExtractParams), comp);
-    pipeline = createComputePipeline(ctx, "lpv_vpls.comp", layout);
 }
 
 void LpvExtractPass::recordRsm(VkCommandBuffer cmd, const RsmTargets& rsm, uint32_t layers) const {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
     const uint32_t res = rsm.resolution;
     for (uint32_t layer = 0; layer < layers; ++layer) {
         gpu::LpvExtractParams params{.mode = LPV_EXTRACT_RSM,
@@ -60,7 +58,7 @@ void LpvExtractPass::recordRsm(VkCommandBuffer cmd, const RsmTargets& rsm, uint3
                                      .stride = 1,
                                      .texelMeasure = 0.0f,
                                      .pad0 = 0};
-        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+        vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
         vkCmdDispatch(cmd, groups(res), groups(res), 1);
     }
     afterWrites(cmd);
@@ -69,8 +67,8 @@ void LpvExtractPass::recordRsm(VkCommandBuffer cmd, const RsmTargets& rsm, uint3
 uint32_t LpvExtractPass::recordGbuffer(VkCommandBuffer cmd, const RenderTargets& t, uint32_t stride, float pixelAngle,
                                        uint32_t firstRecord) const {
     const uint32_t w = (t.width + stride - 1) / stride, h = (t.height + stride - 1) / stride;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
     gpu::LpvExtractParams params{.mode = LPV_EXTRACT_GBUFFER,
                                  .layer = 0,
                                  .firstRecord = firstRecord,
@@ -79,16 +77,14 @@ uint32_t LpvExtractPass::recordGbuffer(VkCommandBuffer cmd, const RenderTargets&
                                  .stride = stride,
                                  .texelMeasure = pixelAngle,
                                  .pad0 = 0};
-    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+    vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
     vkCmdDispatch(cmd, groups(w), groups(h), 1);
     afterWrites(cmd);
     return w * h;
 }
 
 void LpvExtractPass::destroy(VulkanContext& ctx) {
-    vkDestroyPipeline(ctx.device, pipeline, nullptr);
-    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
-    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    destroyComputeProgram(ctx, program);
     *this = {};
 }
 

@@ -4,6 +4,7 @@
 // the G-buffer (depth DEPTH_READ_ONLY, normal and albedo SHADER_READ_ONLY), the views buffer.
 #pragma once
 
+#include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "passes/rsm_pass.h"
 #include "renderer/render_targets.h"
@@ -14,10 +15,8 @@ class VulkanContext;
 class GpuTimer;
 
 struct LpvExtractPass {
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    ComputeProgram program;
     VkDescriptorSet set = VK_NULL_HANDLE;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline pipeline = VK_NULL_HANDLE;
 
     void create(VulkanContext& ctx, VkDescriptorPool pool, const RsmTargets& rsm, const RenderTargets& targets,
                 const Buffer& views, const Buffer& vpls, const Buffer& surfels);

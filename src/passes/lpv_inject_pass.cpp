@@ -64,29 +64,23 @@ void LpvInjectPass::create(VulkanContext& ctx, uint32_t maxBindings) {
                          "' lacks shaderInt64 / shaderBufferInt64Atomics, needed for LPV injection");
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType storageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    std::vector<VkDescriptorPoolSize> sizes = {{storageBuffer, 8 * maxBindings}};
-    VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                        .maxSets = maxBindings,
-                                        .poolSizeCount = uint32_t(sizes.size()),
-                                        .pPoolSizes = sizes.data()};
-    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
-    setLayout = createSetLayout(ctx, {{kVpls, storageBuffer, comp},
-                                      {kSurfels, storageBuffer, comp},
-                                      {kLightSum, storageBuffer, comp},
-                                      {kGeometrySum, storageBuffer, comp},
-                                      {kGeometry, storageBuffer, comp},
-                                      {kReflectance, storageBuffer, comp},
-                                      {kInjected, storageBuffer, comp},
-                                      {kAccumulated, storageBuffer, comp}});
-    layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::LpvInjectParams), comp);
-    pipeline = createComputePipeline(ctx, "lpv_inject.comp", layout);
+    const std::vector<BindingDesc> bindings = {{kVpls, storageBuffer, comp},
+                                               {kSurfels, storageBuffer, comp},
+                                               {kLightSum, storageBuffer, comp},
+                                               {kGeometrySum, storageBuffer, comp},
+                                               {kGeometry, storageBuffer, comp},
+                                               {kReflectance, storageBuffer, comp},
+                                               {kInjected, storageBuffer, comp},
+                                               {kAccumulated, storageBuffer, comp}};
+    program = createComputeProgram(ctx, "lpv_inject.comp", bindings, sizeof(gpu::LpvInjectParams));
+    pool = createDescriptorPoolFor(ctx, bindings, maxBindings);
     emptyInput = createBuffer(ctx, 64, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
 }
 
 LpvInjectPass::Bindings LpvInjectPass::bind(VulkanContext& ctx, const LpvVolume& volume, VkBuffer vpls,
                                             VkBuffer surfels) const {
     Bindings bindings;
-    bindings.set = allocateSet(ctx, pool, setLayout);
+    bindings.set = allocateSet(ctx, pool, program.setLayout);
     const VkDescriptorType storageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writeBufferDescriptor(ctx, bindings.set, kVpls, storageBuffer, vpls ? vpls : emptyInput.buffer);
     writeBufferDescriptor(ctx, bindings.set, kSurfels, storageBuffer, surfels ? surfels : emptyInput.buffer);
@@ -112,10 +106,10 @@ void clearBeforeAdding(VkCommandBuffer cmd, const Buffer& sum) {
 
 void dispatch(VkCommandBuffer cmd, const LpvInjectPass& pass, const LpvInjectPass::Bindings& bindings,
               gpu::LpvInjectParams params, uint32_t mode, uint32_t invocations) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass.pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass.layout, 0, 1, &bindings.set, 0, nullptr);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass.program.pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass.program.layout, 0, 1, &bindings.set, 0, nullptr);
     params.mode = mode;
-    vkCmdPushConstants(cmd, pass.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+    vkCmdPushConstants(cmd, pass.program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
     vkCmdDispatch(cmd, groupsFor(invocations), 1, 1);
 }
 
@@ -164,9 +158,7 @@ void LpvInjectPass::recordSurfels(VkCommandBuffer cmd, const LpvVolume& volume, 
 }
 
 void LpvInjectPass::destroy(VulkanContext& ctx) {
-    vkDestroyPipeline(ctx.device, pipeline, nullptr);
-    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
-    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    destroyComputeProgram(ctx, program);
     vkDestroyDescriptorPool(ctx.device, pool, nullptr);
     destroyBuffer(ctx, emptyInput);
     *this = {};

@@ -7,6 +7,7 @@
 // which VulkanContext enables where the device has them.
 #pragma once
 
+#include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "lpv/lpv_reference.h"
 #include "lpv/lpv_volume.h"
@@ -28,9 +29,7 @@ struct LpvInjectPass {
     };
 
     VkDescriptorPool pool = VK_NULL_HANDLE;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline pipeline = VK_NULL_HANDLE;
+    ComputeProgram program;
     Buffer emptyInput;  // bound in place of an input buffer the caller does not have
 
     // Throws InputError when the device lacks float atomics. maxBindings: how many bind() calls.

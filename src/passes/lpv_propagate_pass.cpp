@@ -30,26 +30,20 @@ void LpvPropagatePass::create(VulkanContext& ctx, uint32_t maxVolumes) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     const uint32_t sets = 2 * maxVolumes;
-    std::vector<VkDescriptorPoolSize> sizes = {{storage, 5 * sets}};
-    VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                        .maxSets = sets,
-                                        .poolSizeCount = uint32_t(sizes.size()),
-                                        .pPoolSizes = sizes.data()};
-    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
-    setLayout = createSetLayout(ctx, {{kSource, storage, comp},
-                                      {kDestination, storage, comp},
-                                      {kAccumulated, storage, comp},
-                                      {kGeometry, storage, comp},
-                                      {kReflectance, storage, comp}});
-    layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::LpvPropagateParams), comp);
-    pipeline = createComputePipeline(ctx, "lpv_propagate.comp", layout);
+    const std::vector<BindingDesc> bindings = {{kSource, storage, comp},
+                                               {kDestination, storage, comp},
+                                               {kAccumulated, storage, comp},
+                                               {kGeometry, storage, comp},
+                                               {kReflectance, storage, comp}};
+    program = createComputeProgram(ctx, "lpv_propagate.comp", bindings, sizeof(gpu::LpvPropagateParams));
+    pool = createDescriptorPoolFor(ctx, bindings, sets);
 }
 
 LpvPropagatePass::Bindings LpvPropagatePass::bind(VulkanContext& ctx, const LpvVolume& volume) const {
     const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     Bindings bindings;
     for (int i = 0; i < 2; ++i) {
-        VkDescriptorSet set = allocateSet(ctx, pool, setLayout);
+        VkDescriptorSet set = allocateSet(ctx, pool, program.setLayout);
         writeBufferDescriptor(ctx, set, kSource, storage, volume.propagation[i].buffer);
         writeBufferDescriptor(ctx, set, kDestination, storage, volume.propagation[1 - i].buffer);
         writeBufferDescriptor(ctx, set, kAccumulated, storage, volume.accumulated.buffer);
@@ -73,19 +67,19 @@ void LpvPropagatePass::record(VkCommandBuffer cmd, const LpvVolume& volume, cons
                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     };
     if (timer && !timeEachStep) timer->begin(cmd, "lpv_propagate");
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
     for (int step = 1; step <= steps; ++step) {
         stepBarrier();
         if (timer && timeEachStep) timer->begin(cmd, "lpv_propagate");
         const VkDescriptorSet set = bindings.sets[(step - 1) % 2];
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
         gpu::LpvPropagateParams params{};
         params.gridSize = volume.size;
         params.applyOcclusion = step >= occlusionFromStep ? 1u : 0u;
         params.applyBounces = bounces ? 1u : 0u;
         params.propagation = uint32_t(propagation);
         params.bins = uint32_t(volume.bins);
-        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+        vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
         vkCmdDispatch(cmd, (n + kGroupX - 1) / kGroupX, (n + kGroupY - 1) / kGroupY, (n + kGroupZ - 1) / kGroupZ);
         if (timer && timeEachStep) timer->end(cmd);
     }
@@ -95,9 +89,7 @@ void LpvPropagatePass::record(VkCommandBuffer cmd, const LpvVolume& volume, cons
 }
 
 void LpvPropagatePass::destroy(VulkanContext& ctx) {
-    vkDestroyPipeline(ctx.device, pipeline, nullptr);
-    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
-    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    destroyComputeProgram(ctx, program);
     vkDestroyDescriptorPool(ctx.device, pool, nullptr);
     *this = {};
 }

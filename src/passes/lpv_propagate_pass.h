@@ -9,6 +9,7 @@
 
 #include <array>
 
+#include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "lpv/lpv_reference.h"
 #include "lpv/lpv_volume.h"
@@ -25,9 +26,7 @@ struct LpvPropagatePass {
     };
 
     VkDescriptorPool pool = VK_NULL_HANDLE;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline pipeline = VK_NULL_HANDLE;
+    ComputeProgram program;
 
     // maxVolumes: how many bind() calls (one per cascade).
     void create(VulkanContext& ctx, uint32_t maxVolumes = 8);

@@ -30,17 +30,10 @@ gpu::SsdoFilterParams ssdoFilterParamsFor(const gpu::ViewUniforms& view, float r
 void SsdoBlurPass::create(VulkanContext& ctx, uint32_t maxJobs) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    std::vector<VkDescriptorPoolSize> sizes = {{sampled, 2 * (2 + kMaxImages) * maxJobs},
-                                               {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 2 * kMaxImages * maxJobs}};
-    VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                        .maxSets = 2 * maxJobs,
-                                        .poolSizeCount = uint32_t(sizes.size()),
-                                        .pPoolSizes = sizes.data()};
-    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
-    setLayout = createSetLayout(ctx, {{0, sampled, comp}, {1, sampled, comp}, {2, sampled, comp, kMaxImages},
-                                      {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp, kMaxImages}});
-    layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::SsdoFilterParams), comp);
-    pipeline = createComputePipeline(ctx, "ssdo_blur.comp", layout);
+    const std::vector<BindingDesc> bindings = {{0, sampled, comp}, {1, sampled, comp}, {2, sampled, comp, kMaxImages},
+                                               {3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp, kMaxImages}};
+    program = createComputeProgram(ctx, "ssdo_blur.comp", bindings, sizeof(gpu::SsdoFilterParams));
+    pool = createDescriptorPoolFor(ctx, bindings, 2 * maxJobs);
     sampler = createClampSampler(ctx, false);
 }
 
@@ -50,7 +43,7 @@ SsdoBlurPass::Job SsdoBlurPass::bind(VulkanContext& ctx, VkImageView depth, VkIm
                                      const std::vector<const Image*>& destinations) const {
     assert(!sources.empty() && sources.size() <= kMaxImages);
     assert(sources.size() == destinations.size() && sources.size() == scratch.size());
-    Job job{allocateSet(ctx, pool, setLayout), allocateSet(ctx, pool, setLayout), scratch, destinations};
+    Job job{allocateSet(ctx, pool, program.setLayout), allocateSet(ctx, pool, program.setLayout), scratch, destinations};
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     for (VkDescriptorSet set : {job.horizontal, job.vertical}) {
         writeImageDescriptor(ctx, set, 0, sampled, depth, sampler, depthLayout);
@@ -67,14 +60,14 @@ void SsdoBlurPass::record(VkCommandBuffer cmd, const Job& job, const gpu::SsdoFi
     gpu::SsdoFilterParams p = params;
     p.imageCount = uint32_t(job.destinations.size());
     const VkExtent3D e = job.destinations[0]->extent;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
     for (uint32_t direction = 0; direction < 2; ++direction) {
         const std::vector<const Image*>& written = direction == 0 ? job.scratch : job.destinations;
         VkDescriptorSet set = direction == 0 ? job.horizontal : job.vertical;
         p.direction = direction;
         for (const Image* image : written) beginComputeWrites(cmd, {image});
-        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+        vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
         vkCmdDispatch(cmd, (e.width + kGroupSize - 1) / kGroupSize, (e.height + kGroupSize - 1) / kGroupSize, 1);
         for (const Image* image : written) endComputeWrites(cmd, {image});
     }
@@ -83,9 +76,7 @@ void SsdoBlurPass::record(VkCommandBuffer cmd, const Job& job, const gpu::SsdoFi
 
 void SsdoBlurPass::destroy(VulkanContext& ctx) {
     vkDestroySampler(ctx.device, sampler, nullptr);
-    vkDestroyPipeline(ctx.device, pipeline, nullptr);
-    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
-    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    destroyComputeProgram(ctx, program);
     vkDestroyDescriptorPool(ctx.device, pool, nullptr);
     *this = {};
 }

@@ -13,6 +13,7 @@
 
 #include "ssdo/ssdo_targets.h"
 
+#include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "gpu_types.h"
 
@@ -36,9 +37,7 @@ struct SsdoBlurPass {
     };
 
     VkDescriptorPool pool = VK_NULL_HANDLE;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline pipeline = VK_NULL_HANDLE;
+    ComputeProgram program;
     VkSampler sampler = VK_NULL_HANDLE;
 
     void create(VulkanContext& ctx, uint32_t maxJobs = 2);

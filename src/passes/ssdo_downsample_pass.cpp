@@ -17,22 +17,16 @@ void SsdoDownsamplePass::create(VulkanContext& ctx, uint32_t maxBindings) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    std::vector<VkDescriptorPoolSize> sizes = {{sampled, 4 * maxBindings}, {storage, 4 * maxBindings}};
-    VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                        .maxSets = maxBindings,
-                                        .poolSizeCount = uint32_t(sizes.size()),
-                                        .pPoolSizes = sizes.data()};
-    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
-    setLayout = createSetLayout(ctx, {{0, sampled, comp}, {1, sampled, comp}, {2, sampled, comp}, {3, sampled, comp},
-                                      {4, storage, comp}, {5, storage, comp}, {6, storage, comp}, {7, storage, comp}});
-    layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::SsdoFilterParams), comp);
-    pipeline = createComputePipeline(ctx, "ssdo_downsample.comp", layout);
+    const std::vector<BindingDesc> bindings = {{0, sampled, comp}, {1, sampled, comp}, {2, sampled, comp}, {3, sampled, comp},
+                                               {4, storage, comp}, {5, storage, comp}, {6, storage, comp}, {7, storage, comp}};
+    program = createComputeProgram(ctx, "ssdo_downsample.comp", bindings, sizeof(gpu::SsdoFilterParams));
+    pool = createDescriptorPoolFor(ctx, bindings, maxBindings);
     sampler = createClampSampler(ctx, false);
 }
 
 VkDescriptorSet SsdoDownsamplePass::bind(VulkanContext& ctx, const SsdoSources& sources, const SsdoTargets& t) const {
     assert(t.factor > 1);
-    VkDescriptorSet set = allocateSet(ctx, pool, setLayout);
+    VkDescriptorSet set = allocateSet(ctx, pool, program.setLayout);
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkImageLayout readOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     writeImageDescriptor(ctx, set, 0, sampled, sources.depth, sampler, sources.depthLayout);
@@ -49,11 +43,11 @@ VkDescriptorSet SsdoDownsamplePass::bind(VulkanContext& ctx, const SsdoSources& 
 void SsdoDownsamplePass::record(VkCommandBuffer cmd, VkDescriptorSet set, const SsdoTargets& t, GpuTimer* timer) const {
     if (timer) timer->begin(cmd, "ssdo_downsample");
     beginComputeWrites(cmd, {&t.depth, &t.normal, &t.light, &t.albedo});
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
     gpu::SsdoFilterParams params{};
     params.factor = t.factor;
-    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
+    vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
     vkCmdDispatch(cmd, (t.lowWidth + kGroupSize - 1) / kGroupSize, (t.lowHeight + kGroupSize - 1) / kGroupSize, 1);
     endComputeWrites(cmd, {&t.depth, &t.normal, &t.light, &t.albedo});
     if (timer) timer->end(cmd);
@@ -61,9 +55,7 @@ void SsdoDownsamplePass::record(VkCommandBuffer cmd, VkDescriptorSet set, const 
 
 void SsdoDownsamplePass::destroy(VulkanContext& ctx) {
     vkDestroySampler(ctx.device, sampler, nullptr);
-    vkDestroyPipeline(ctx.device, pipeline, nullptr);
-    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
-    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    destroyComputeProgram(ctx, program);
     vkDestroyDescriptorPool(ctx.device, pool, nullptr);
     *this = {};
 }

@@ -6,6 +6,7 @@
 // albedo (RGBA16F, albedo linear), any layout at entry, SHADER_READ_ONLY_OPTIMAL at exit.
 #pragma once
 
+#include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "passes/ssdo_pass.h"
 #include "ssdo/ssdo_targets.h"
@@ -17,9 +18,7 @@ class VulkanContext;
 
 struct SsdoDownsamplePass {
     VkDescriptorPool pool = VK_NULL_HANDLE;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline pipeline = VK_NULL_HANDLE;
+    ComputeProgram program;
     VkSampler sampler = VK_NULL_HANDLE;
 
     void create(VulkanContext& ctx, uint32_t maxBindings = 2);

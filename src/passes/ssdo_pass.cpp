@@ -50,15 +50,6 @@ gpu::SsdoUniforms ssdoUniformsFor(const gpu::ViewUniforms& view, const SsdoSetti
 
 void SsdoPass::create(VulkanContext& ctx, uint32_t maxBindings) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
-    std::vector<VkDescriptorPoolSize> sizes = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, maxBindings},
-                                               {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4 * maxBindings},
-                                               {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kSsdoOutputCount * maxBindings},
-                                               {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, (1 + LPV_MAX_CASCADES) * maxBindings}};
-    VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                        .maxSets = maxBindings,
-                                        .poolSizeCount = uint32_t(sizes.size()),
-                                        .pPoolSizes = sizes.data()};
-    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
     std::vector<BindingDesc> bindings = {{kParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, comp},
                                          {kDepth, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, comp},
                                          {kNormal, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, comp},
@@ -68,17 +59,16 @@ void SsdoPass::create(VulkanContext& ctx, uint32_t maxBindings) {
         bindings.push_back({kFirstOutput + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp});
     bindings.push_back({kLpvParams, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, comp});
     bindings.push_back({kLpvAccumulated, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, comp, LPV_MAX_CASCADES});
-    setLayout = createSetLayout(ctx, bindings);
     placeholder = createBuffer(ctx, sizeof(gpu::LpvResolveParams), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
-    layout = createPipelineLayout(ctx, {setLayout}, 0, comp);
-    pipeline = createComputePipeline(ctx, "ssdo.comp", layout);
+    program = createComputeProgram(ctx, "ssdo.comp", bindings, 0);
+    pool = createDescriptorPoolFor(ctx, bindings, maxBindings);
     sampler = createClampSampler(ctx, false);
 }
 
 SsdoPass::Bindings SsdoPass::bind(VulkanContext& ctx, const SsdoSources& sources,
                                   const std::array<Image, kSsdoOutputCount>& outputs) const {
     Bindings b;
-    b.set = allocateSet(ctx, pool, setLayout);
+    b.set = allocateSet(ctx, pool, program.setLayout);
     b.uniforms = createBuffer(ctx, sizeof(gpu::SsdoUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
     writeBufferDescriptor(ctx, b.set, kParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, b.uniforms.buffer);
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
@@ -109,8 +99,8 @@ void SsdoPass::record(VkCommandBuffer cmd, const Bindings& b, const gpu::SsdoUni
     std::memcpy(b.uniforms.mapped, &uniforms, sizeof(uniforms));
     if (timer) timer->begin(cmd, uniforms.mode == SSDO_MODE_AO ? "ssao" : "ssdo");
     beginComputeWrites(cmd, {b.outputs[0], b.outputs[1], b.outputs[2], b.outputs[3]});
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &b.set, 0, nullptr);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &b.set, 0, nullptr);
     const VkExtent3D extent = b.outputs[0]->extent;
     vkCmdDispatch(cmd, (extent.width + kGroupSize - 1) / kGroupSize, (extent.height + kGroupSize - 1) / kGroupSize, 1);
     endComputeWrites(cmd, {b.outputs[0], b.outputs[1], b.outputs[2], b.outputs[3]});
@@ -125,9 +115,7 @@ void SsdoPass::destroyBindings(VulkanContext& ctx, Bindings& b) const {
 void SsdoPass::destroy(VulkanContext& ctx) {
     destroyBuffer(ctx, placeholder);
     vkDestroySampler(ctx.device, sampler, nullptr);
-    vkDestroyPipeline(ctx.device, pipeline, nullptr);
-    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
-    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    destroyComputeProgram(ctx, program);
     vkDestroyDescriptorPool(ctx.device, pool, nullptr);
     *this = {};
 }

@@ -18,6 +18,7 @@
 #include <array>
 #include <vector>
 
+#include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "gpu_types.h"
 #include "sh.h"
@@ -52,9 +53,7 @@ struct SsdoPass {
     };
 
     VkDescriptorPool pool = VK_NULL_HANDLE;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline pipeline = VK_NULL_HANDLE;
+    ComputeProgram program;
     VkSampler sampler = VK_NULL_HANDLE;  // nearest, clamp (texelFetch ignores it)
     Buffer placeholder;                  // bound in place of absent LPV buffers
 

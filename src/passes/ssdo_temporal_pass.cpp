@@ -25,24 +25,16 @@ void SsdoTemporalPass::create(VulkanContext& ctx, uint32_t width, uint32_t heigh
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    std::vector<VkDescriptorPoolSize> sizes = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
-                                               {sampled, 2 * (3 + 2 * kMaxImages)},
-                                               {storage, 2 * (kMaxImages + 1)}};
-    VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                        .maxSets = 2,
-                                        .poolSizeCount = uint32_t(sizes.size()),
-                                        .pPoolSizes = sizes.data()};
-    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
-    setLayout = createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, comp},
-                                      {1, sampled, comp},
-                                      {2, sampled, comp},
-                                      {3, sampled, comp},
-                                      {4, sampled, comp, kMaxImages},
-                                      {5, sampled, comp, kMaxImages},
-                                      {6, storage, comp, kMaxImages},
-                                      {7, storage, comp}});
-    layout = createPipelineLayout(ctx, {setLayout}, 0, comp);
-    pipeline = createComputePipeline(ctx, "ssdo_temporal.comp", layout);
+    const std::vector<BindingDesc> bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, comp},
+                                               {1, sampled, comp},
+                                               {2, sampled, comp},
+                                               {3, sampled, comp},
+                                               {4, sampled, comp, kMaxImages},
+                                               {5, sampled, comp, kMaxImages},
+                                               {6, storage, comp, kMaxImages},
+                                               {7, storage, comp}};
+    program = createComputeProgram(ctx, "ssdo_temporal.comp", bindings, 0);
+    pool = createDescriptorPoolFor(ctx, bindings, 2);
     sampler = createClampSampler(ctx, false);
     for (uint32_t p = 0; p < 2; ++p) {
         for (uint32_t i = 0; i < images; ++i)
@@ -50,7 +42,7 @@ void SsdoTemporalPass::create(VulkanContext& ctx, uint32_t width, uint32_t heigh
                 createImage(ctx, {.format = kSsdoFormat, .extent = {width, height, 1}, .usage = kUsage}));
         depth[p] = createImage(ctx, {.format = kSsdoDepthFormat, .extent = {width, height, 1}, .usage = kUsage});
         uniforms[p] = createBuffer(ctx, sizeof(gpu::SsdoTemporalUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
-        sets[p] = allocateSet(ctx, pool, setLayout);
+        sets[p] = allocateSet(ctx, pool, program.setLayout);
     }
     // The history starts in SHADER_READ_ONLY_OPTIMAL like every result, so the first frame's
     // descriptors are valid (its contents are ignored: historyValid is false).
@@ -114,8 +106,8 @@ void SsdoTemporalPass::record(VkCommandBuffer cmd, const gpu::ViewUniforms& view
     if (timer) timer->begin(cmd, "ssdo_temporal");
     for (const Image& image : accumulated[current]) beginComputeWrites(cmd, {&image});
     beginComputeWrites(cmd, {&depth[current]});
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &sets[current], 0, nullptr);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &sets[current], 0, nullptr);
     const VkExtent3D e = depth[current].extent;
     vkCmdDispatch(cmd, (e.width + kGroupSize - 1) / kGroupSize, (e.height + kGroupSize - 1) / kGroupSize, 1);
     for (const Image& image : accumulated[current]) endComputeWrites(cmd, {&image});
@@ -132,9 +124,7 @@ void SsdoTemporalPass::destroy(VulkanContext& ctx) {
         destroyBuffer(ctx, uniforms[p]);
     }
     vkDestroySampler(ctx.device, sampler, nullptr);
-    vkDestroyPipeline(ctx.device, pipeline, nullptr);
-    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
-    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    destroyComputeProgram(ctx, program);
     vkDestroyDescriptorPool(ctx.device, pool, nullptr);
     *this = {};
 }

@@ -9,6 +9,7 @@
 #include <array>
 #include <vector>
 
+#include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "gpu_types.h"
 
@@ -21,9 +22,7 @@ struct SsdoTemporalPass {
     static constexpr uint32_t kMaxImages = 4;
 
     VkDescriptorPool pool = VK_NULL_HANDLE;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline pipeline = VK_NULL_HANDLE;
+    ComputeProgram program;
     VkSampler sampler = VK_NULL_HANDLE;
     std::array<std::vector<Image>, 2> accumulated;  // [parity][image]
     std::array<Image, 2> depth;                     // [parity] R32F

@@ -18,20 +18,12 @@ constexpr uint32_t kSampledInputs = 4;  // depth, normal, low depth, low normal;
 void SsdoUpsamplePass::create(VulkanContext& ctx, uint32_t maxJobs) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    std::vector<VkDescriptorPoolSize> sizes = {{sampled, (kSampledInputs + kMaxImages) * maxJobs},
-                                               {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, kMaxImages * maxJobs}};
-    VkDescriptorPoolCreateInfo poolInfo{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                        .maxSets = maxJobs,
-                                        .poolSizeCount = uint32_t(sizes.size()),
-                                        .pPoolSizes = sizes.data()};
-    VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &pool));
     std::vector<BindingDesc> bindings;
     for (uint32_t i = 0; i < kSampledInputs; ++i) bindings.push_back({i, sampled, comp});
     bindings.push_back({kSampledInputs, sampled, comp, kMaxImages});
     bindings.push_back({kSampledInputs + 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp, kMaxImages});
-    setLayout = createSetLayout(ctx, bindings);
-    layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::SsdoFilterParams), comp);
-    pipeline = createComputePipeline(ctx, "ssdo_upsample.comp", layout);
+    program = createComputeProgram(ctx, "ssdo_upsample.comp", bindings, sizeof(gpu::SsdoFilterParams));
+    pool = createDescriptorPoolFor(ctx, bindings, maxJobs);
     sampler = createClampSampler(ctx, false);
 }
 
@@ -40,7 +32,7 @@ SsdoUpsamplePass::Job SsdoUpsamplePass::bind(VulkanContext& ctx, VkImageView dep
                                              const std::vector<const Image*>& sources,
                                              const std::vector<const Image*>& destinations) const {
     assert(!sources.empty() && sources.size() == destinations.size() && sources.size() <= kMaxImages);
-    Job job{allocateSet(ctx, pool, setLayout), destinations};
+    Job job{allocateSet(ctx, pool, program.setLayout), destinations};
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkImageLayout readOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     writeImageDescriptor(ctx, job.set, 0, sampled, depth, sampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
@@ -57,9 +49,9 @@ void SsdoUpsamplePass::record(VkCommandBuffer cmd, const Job& job, const gpu::Ss
     gpu::SsdoFilterParams p = params;
     p.imageCount = uint32_t(job.destinations.size());
     for (const Image* image : job.destinations) beginComputeWrites(cmd, {image});
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &job.set, 0, nullptr);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
+    vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &job.set, 0, nullptr);
     const VkExtent3D e = job.destinations[0]->extent;
     vkCmdDispatch(cmd, (e.width + kGroupSize - 1) / kGroupSize, (e.height + kGroupSize - 1) / kGroupSize, 1);
     for (const Image* image : job.destinations) endComputeWrites(cmd, {image});
@@ -68,9 +60,7 @@ void SsdoUpsamplePass::record(VkCommandBuffer cmd, const Job& job, const gpu::Ss
 
 void SsdoUpsamplePass::destroy(VulkanContext& ctx) {
     vkDestroySampler(ctx.device, sampler, nullptr);
-    vkDestroyPipeline(ctx.device, pipeline, nullptr);
-    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
-    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    destroyComputeProgram(ctx, program);
     vkDestroyDescriptorPool(ctx.device, pool, nullptr);
     *this = {};
 }

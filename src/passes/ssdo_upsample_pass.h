@@ -10,6 +10,7 @@
 
 #include <vector>
 
+#include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "gpu_types.h"
 
@@ -26,9 +27,7 @@ struct SsdoUpsamplePass {
     };
 
     VkDescriptorPool pool = VK_NULL_HANDLE;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    VkPipeline pipeline = VK_NULL_HANDLE;
+    ComputeProgram program;
     VkSampler sampler = VK_NULL_HANDLE;
 
     void create(VulkanContext& ctx, uint32_t maxJobs = 4);

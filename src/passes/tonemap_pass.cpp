@@ -30,16 +30,18 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
     writeBufferDescriptor(ctx, exposureReduceSet, 0, storage, partials.buffer);
     writeBufferDescriptor(ctx, exposureReduceSet, 1, storage, stats.buffer);
 
-    tonemapSetLayout = createSetLayout(ctx, {{0, sampled, comp},
-                                             {1, sampled, comp},
-                                             {2, sampled, comp},
-                                             {3, sampled, comp},
-                                             {4, sampled, comp},
-                                             {5, sampled, comp},
-                                             {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, comp},
-                                             {7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp},
-                                             {8, sampled, comp}});
-    tonemapSet = allocateSet(ctx, pool, tonemapSetLayout);
+    tonemapProgram = createComputeProgram(ctx, "tonemap.comp",
+                                          {{0, sampled, comp},
+                                           {1, sampled, comp},
+                                           {2, sampled, comp},
+                                           {3, sampled, comp},
+                                           {4, sampled, comp},
+                                           {5, sampled, comp},
+                                           {6, storage, comp},
+                                           {7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp},
+                                           {8, sampled, comp}},
+                                          sizeof(gpu::TonemapParams));
+    tonemapSet = allocateSet(ctx, pool, tonemapProgram.setLayout);
     writeImageDescriptor(ctx, tonemapSet, 0, sampled, t.hdr.view, t.pointSampler, read);
     writeImageDescriptor(ctx, tonemapSet, 1, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
     writeImageDescriptor(ctx, tonemapSet, 2, sampled, t.normalSpecPower.view, t.pointSampler, read);
@@ -50,8 +52,6 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
     writeImageDescriptor(ctx, tonemapSet, 7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, t.display.view, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
     writeImageDescriptor(ctx, tonemapSet, 8, sampled, t.indirectLight.view, t.pointSampler, VK_IMAGE_LAYOUT_GENERAL);
-    tonemapLayout = createPipelineLayout(ctx, {tonemapSetLayout}, sizeof(gpu::TonemapParams), comp);
-    tonemapPipeline = createComputePipeline(ctx, "tonemap.comp", tonemapLayout);
 }
 
 void TonemapPass::record(VkCommandBuffer cmd, const FrameData& frame, const gpu::TonemapParams& params) const {
@@ -68,10 +68,7 @@ void TonemapPass::record(VkCommandBuffer cmd, const FrameData& frame, const gpu:
                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
     imageBarrier(cmd, t.display, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tonemapPipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tonemapLayout, 0, 1, &tonemapSet, 0, nullptr);
-    vkCmdPushConstants(cmd, tonemapLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-    vkCmdDispatch(cmd, (t.width + 7) / 8, (t.height + 7) / 8, 1);
+    dispatchCompute2D(cmd, tonemapProgram, tonemapSet, t.width, t.height, 8, &params, sizeof(params));
     frame.timer->end(cmd);
 }
 
@@ -84,9 +81,7 @@ gpu::LuminanceStats TonemapPass::lastStats() const {
 void TonemapPass::destroy(VulkanContext& ctx) {
     destroyComputeProgram(ctx, exposureProgram);
     destroyComputeProgram(ctx, exposureReduceProgram);
-    vkDestroyPipeline(ctx.device, tonemapPipeline, nullptr);
-    vkDestroyPipelineLayout(ctx.device, tonemapLayout, nullptr);
-    vkDestroyDescriptorSetLayout(ctx.device, tonemapSetLayout, nullptr);
+    destroyComputeProgram(ctx, tonemapProgram);
     destroyBuffer(ctx, stats);
     destroyBuffer(ctx, partials);
 }

@@ -18,12 +18,8 @@ struct TonemapPass {
     Buffer stats;     // gpu::LuminanceStats, host-visible so the stats JSON can report it
     Buffer partials;  // one vec4 per exposure block: log sum, count, min, max
     uint32_t exposureBlocks = 0;
-    ComputeProgram exposureProgram, exposureReduceProgram;
-    VkDescriptorSet exposureSet = VK_NULL_HANDLE, exposureReduceSet = VK_NULL_HANDLE;
-    VkDescriptorSetLayout tonemapSetLayout = VK_NULL_HANDLE;
-    VkDescriptorSet tonemapSet = VK_NULL_HANDLE;
-    VkPipelineLayout tonemapLayout = VK_NULL_HANDLE;
-    VkPipeline tonemapPipeline = VK_NULL_HANDLE;
+    ComputeProgram exposureProgram, exposureReduceProgram, tonemapProgram;
+    VkDescriptorSet exposureSet = VK_NULL_HANDLE, exposureReduceSet = VK_NULL_HANDLE, tonemapSet = VK_NULL_HANDLE;
 
     void create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& targets);
     void record(VkCommandBuffer cmd, const FrameData& frame, const gpu::TonemapParams& params) const;
