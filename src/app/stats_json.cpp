@@ -30,34 +30,28 @@ nlohmann::json lpvJson(const Config& config, const LpvGi* lpv) {
                             {"cell_size", c.placement.cellSize},
                             {"extent", c.placement.cellSize * float(c.placement.size)},
                             {"iterations", rh ? nlohmann::json(nullptr) : nlohmann::json(c.iterations)}});
-    if (rh)
-        return {{"transport", "radiance_hints"},
-                {"mode", config.lpvMode},
-                {"scene_centred", info.plan.sceneCentred},
-                {"cells", config.lpvCells},
-                {"cascades", cascades},
-                {"rsm_resolution", config.radianceHintsRsmResolution},
-                {"occlusion", config.radianceHintsOcclusion},
-                {"oriented_blocking", config.lpvOrientedBlocking},
-                {"vpls", info.vplCount},
-                {"surfels", info.surfelCount},
-                {"memory_bytes", info.memoryBytes}};
-    return {{"transport", "propagation"},
-            {"mode", config.lpvMode},
-            {"scene_centred", info.plan.sceneCentred},
-            {"cells", config.lpvCells},
-            {"cascades", cascades},
-            {"rsm_resolution", config.lpvRsmResolution},
-            {"propagation", config.lpvPropagation},
-            {"light_volumes_per_cascade", lpv->volumes().empty() ? 0 : lpv->volumes().front().bins},
-            {"oriented_blocking", config.lpvOrientedBlocking},
-            {"multiple_bounces", info.multipleBounces},
-            {"multiple_bounces_setting", config.lpvMultipleBounces},
-            {"enclosure", config.lpvMultipleBounces == "auto" ? nlohmann::json(info.enclosure) : nlohmann::json(nullptr)},
-            {"vpls", info.vplCount},
-            {"surfels", info.surfelCount},
-            {"storage", "float32 buffers"},
-            {"memory_bytes", info.memoryBytes}};
+    nlohmann::json result = {{"transport", rh ? "radiance_hints" : "propagation"},
+                             {"mode", config.lpvMode},
+                             {"scene_centred", info.plan.sceneCentred},
+                             {"cells", config.lpvCells},
+                             {"cascades", cascades},
+                             {"oriented_blocking", config.lpvOrientedBlocking},
+                             {"vpls", info.vplCount},
+                             {"surfels", info.surfelCount},
+                             {"memory_bytes", info.memoryBytes}};
+    if (rh) {
+        result["rsm_resolution"] = config.radianceHintsRsmResolution;
+        result["occlusion"] = config.radianceHintsOcclusion;
+        return result;
+    }
+    result["rsm_resolution"] = config.lpvRsmResolution;
+    result["propagation"] = config.lpvPropagation;
+    result["light_volumes_per_cascade"] = lpv->volumes().empty() ? 0 : lpv->volumes().front().bins;
+    result["multiple_bounces"] = info.multipleBounces;
+    result["multiple_bounces_setting"] = config.lpvMultipleBounces;
+    result["enclosure"] = config.lpvMultipleBounces == "auto" ? nlohmann::json(info.enclosure) : nlohmann::json(nullptr);
+    result["storage"] = "float32 buffers";
+    return result;
 }
 
 nlohmann::json vplGatherJson(const Config& config, const VplGatherGi* gather) {

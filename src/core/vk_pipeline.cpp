@@ -201,9 +201,10 @@ VkDescriptorPool createDescriptorPoolFor(VulkanContext& ctx, const std::vector<B
     std::vector<VkDescriptorPoolSize> sizes;
     for (const BindingDesc& b : bindings) {
         auto same = std::find_if(sizes.begin(), sizes.end(), [&](const VkDescriptorPoolSize& s) { return s.type == b.type; });
-        if (same == sizes.end()) sizes.push_back({b.type, 0});
-        same = std::find_if(sizes.begin(), sizes.end(), [&](const VkDescriptorPoolSize& s) { return s.type == b.type; });
-        same->descriptorCount += b.count * sets;
+        if (same != sizes.end())
+            same->descriptorCount += b.count * sets;
+        else
+            sizes.push_back({b.type, b.count * sets});
     }
     VkDescriptorPoolCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                     .maxSets = sets,

@@ -160,7 +160,7 @@ void LpvGi::recordRadianceHints(VkCommandBuffer cmd, const FrameData& frame) {
     for (size_t i = 0; i < volumes_.size(); ++i) {
         timer.begin(cmd, "rh_gather_c" + std::to_string(i));
         radianceHintsPass_.record(cmd, volumes_[i], radianceHintsBindings_[i], info_.plan.cascades[i].placement,
-                                  rsmLayers_ == 0 ? 0u : info_.vplCount, config_.radianceHintsOcclusion);
+                                  info_.vplCount, config_.radianceHintsOcclusion);
         timer.end(cmd);
     }
 }
