@@ -249,12 +249,23 @@ ContextOptions testContextOptions() {
 }
 
 std::unique_ptr<VulkanContext> GpuSuite::ctx_;
+std::unique_ptr<ResourceSync> GpuSuite::sync_;
 
 void GpuSuite::SetUpTestSuite() { ctx_ = std::make_unique<VulkanContext>(testContextOptions()); }
 
-void GpuSuite::TearDownTestSuite() { ctx_.reset(); }
+void GpuSuite::TearDownTestSuite() {
+    sync_.reset();
+    ctx_.reset();
+}
+
+void GpuSuite::SetUp() { sync_ = std::make_unique<ResourceSync>(); }
 
 void GpuSuite::TearDown() { EXPECT_EQ(ctx_->validationMessageCount(), 0u); }
+
+void GpuSuite::record(const std::function<void(const PassRecorder&)>& commands) {
+    if (!sync_) sync_ = std::make_unique<ResourceSync>();
+    ctx_->submitAndWait([&](VkCommandBuffer cmd) { commands(PassRecorder(cmd, *sync_)); });
+}
 
 fs::path scratchDirectory(const std::string& name) {
     fs::path dir = testOutputDirectory() / "scratch" / name;

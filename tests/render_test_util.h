@@ -19,6 +19,7 @@
 
 #include "core/vk_context.h"
 #include "io/image_io.h"
+#include "core/resource_sync.h"
 #include "renderer/renderer.h"
 #include "scene/scene.h"
 
@@ -96,8 +97,13 @@ class GpuSuite : public ::testing::Test {
 protected:
     static void SetUpTestSuite();
     static void TearDownTestSuite();
+    void SetUp() override;
     void TearDown() override;
+    // Records `commands` with this test's ResourceSync (fresh for every test), submits them and
+    // waits.
+    static void record(const std::function<void(const PassRecorder&)>& commands);
     static std::unique_ptr<VulkanContext> ctx_;
+    static std::unique_ptr<ResourceSync> sync_;
 };
 
 // A fresh, empty folder ${LPV_BINARY_DIR}/test_output/scratch/<name> for generated files.

@@ -143,8 +143,8 @@ protected:
         lpv::uploadShGrid(*ctx_, v.volume.propagation[0], injected);
         lpv::uploadShGrid(*ctx_, v.volume.accumulated, injected);
         lpv::uploadGeometryGrid(*ctx_, v.volume, geometry);
-        ctx_->submitAndWait([&](VkCommandBuffer cmd) {
-            propagate_.record(cmd, v.volume, v.propagation, steps, occlusionFromStep, nullptr, false, false, kernel);
+        record([&](const lpv::PassRecorder& rec) {
+            propagate_.record(rec, v.volume, v.propagation, steps, occlusionFromStep, false, kernel);
         });
     }
     static lpv::ShGrid latest(const Volume& v, const lpv::GridPlacement& p, int steps) {
@@ -172,10 +172,10 @@ protected:
         lpv::Buffer vplBuffer = lpv::createDeviceBufferWithData(*ctx_, gpuVpls.data(), gpuVpls.size() * sizeof(gpu::LpvVpl), usage);
         lpv::Buffer surfelBuffer =
             lpv::createDeviceBufferWithData(*ctx_, gpuSurfels.data(), gpuSurfels.size() * sizeof(gpu::LpvSurfel), usage);
-        lpv::LpvInjectPass::Bindings bindings = inject_.bind(*ctx_, v.volume, vplBuffer.buffer, surfelBuffer.buffer);
-        ctx_->submitAndWait([&](VkCommandBuffer cmd) {
-            inject_.recordVpls(cmd, v.volume, bindings, p, uint32_t(vpls.size()), fluxBound(vpls));
-            inject_.recordSurfels(cmd, v.volume, bindings, p, uint32_t(surfels.size()), oriented);
+        lpv::LpvInjectPass::Bindings bindings = inject_.bind(*ctx_, v.volume, &vplBuffer, &surfelBuffer);
+        record([&](const lpv::PassRecorder& rec) {
+            inject_.recordVpls(rec, v.volume, bindings, p, uint32_t(vpls.size()), fluxBound(vpls));
+            inject_.recordSurfels(rec, v.volume, bindings, p, uint32_t(surfels.size()), oriented);
         });
         lpv::destroyBuffer(*ctx_, vplBuffer);
         lpv::destroyBuffer(*ctx_, surfelBuffer);
@@ -265,9 +265,7 @@ TEST_F(LpvGpu, MultipleBouncesMatchReference) {
     lpv::uploadShGrid(*ctx_, v.volume.propagation[0], injected);
     lpv::uploadShGrid(*ctx_, v.volume.accumulated, injected);
     lpv::uploadGeometryGrid(*ctx_, v.volume, geometry);
-    ctx_->submitAndWait([&](VkCommandBuffer cmd) {
-        propagate_.record(cmd, v.volume, v.propagation, steps, 2, nullptr, false, true);
-    });
+    record([&](const lpv::PassRecorder& rec) { propagate_.record(rec, v.volume, v.propagation, steps, 2, true); });
     lpv::ShGrid expected = lpv::propagate(injected, &geometry, steps, 2, true);
     lpv::ShGrid withoutBounces = lpv::propagate(injected, &geometry, steps, 2, false);
     EXPECT_LE(relativeMaxError(lpv::readbackShGrid(*ctx_, v.volume.accumulated, p), expected), kRelativeTolerance);
@@ -291,9 +289,8 @@ TEST_F(LpvGpu, BinnedPropagationWithBouncesMatchesReference) {
         slots.insert(slots.end(), injected.begin(), injected.end());
         lpv::uploadShGrids(*ctx_, v.volume.accumulated, slots);
         lpv::uploadGeometryGrid(*ctx_, v.volume, geometry);
-        ctx_->submitAndWait([&](VkCommandBuffer cmd) {
-            propagate_.record(cmd, v.volume, v.propagation, steps, 2, nullptr, false, bounces,
-                              gpu::LPV_PROPAGATION_DIRECTIONAL);
+        record([&](const lpv::PassRecorder& rec) {
+            propagate_.record(rec, v.volume, v.propagation, steps, 2, bounces, gpu::LPV_PROPAGATION_DIRECTIONAL);
         });
         std::vector<lpv::ShGrid> expected =
             lpv::propagateBins(injected, &geometry, steps, 2, bounces, gpu::LPV_PROPAGATION_DIRECTIONAL);
@@ -358,7 +355,7 @@ TEST_F(LpvGpu, EnergyIsConservedUntilLightReachesTheBorder) {
     std::vector<lpv::Vpl> vpls = {vplInCell(p, {8, 8, 8}, {0.3f, -0.6f, 0.7f}, flux)};
     for (int steps = 0; steps <= 7; ++steps) {
         Volume v = injectOnGpu(p, vpls, {});
-        ctx_->submitAndWait([&](VkCommandBuffer cmd) { propagate_.record(cmd, v.volume, v.propagation, steps); });
+        record([&](const lpv::PassRecorder& rec) { propagate_.record(rec, v.volume, v.propagation, steps); });
         glm::dvec3 remaining = lpv::totalFlux(latest(v, p, steps));
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(remaining[c], flux[c], 1e-5 * flux[c]) << "step " << steps;
         lpv::destroyLpvVolume(*ctx_, v.volume);
@@ -389,7 +386,7 @@ TEST_F(LpvGpu, EnergyBalancesWithOcclusion) {
         lost += result.fluxLeft + result.fluxAbsorbed;
         current = std::move(result.output);
         Volume v = injectOnGpu(p, vpls, surfels);
-        ctx_->submitAndWait([&](VkCommandBuffer cmd) { propagate_.record(cmd, v.volume, v.propagation, steps, 1); });
+        record([&](const lpv::PassRecorder& rec) { propagate_.record(rec, v.volume, v.propagation, steps, 1); });
         glm::dvec3 remaining = lpv::totalFlux(latest(v, p, steps));
         for (int c = 0; c < 3; ++c)
             EXPECT_NEAR(remaining[c], flux[c] - lost[c], 1e-5 * flux[c]) << "step " << steps;
@@ -433,8 +430,8 @@ TEST_F(LpvGpu, VplInjectionMatchesReference) {
     // Injecting again replaces, not adds: the injection buffer is cleared each time.
     lpv::Buffer buffer = lpv::createDeviceBufferWithData(*ctx_, toGpu(vpls).data(), vpls.size() * sizeof(gpu::LpvVpl),
                                                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-    lpv::LpvInjectPass::Bindings bindings = inject_.bind(*ctx_, v.volume, buffer.buffer, VK_NULL_HANDLE);
-    ctx_->submitAndWait([&](VkCommandBuffer cmd) { inject_.recordVpls(cmd, v.volume, bindings, p, 100, fluxBound(vpls)); });
+    lpv::LpvInjectPass::Bindings bindings = inject_.bind(*ctx_, v.volume, &buffer, nullptr);
+    record([&](const lpv::PassRecorder& rec) { inject_.recordVpls(rec, v.volume, bindings, p, 100, fluxBound(vpls)); });
     lpv::ShGrid first100(p);
     for (int i = 0; i < 100; ++i) lpv::injectVpl(first100, vpls[i]);
     EXPECT_LE(relativeMaxError(lpv::readbackShGrid(*ctx_, v.volume.propagation[0], p), first100), kRelativeTolerance);

@@ -319,7 +319,7 @@ TEST_F(RadianceHintsGpu, MatchesTheCpuReference) {
         uploadGeometryGrid(*ctx_, volume, geometry);
         RadianceHintsPass::Bindings bindings = pass.bind(*ctx_, volume, vplBuffer, surfelBuffer);
         for (bool occlusion : {false, true}) {
-            ctx_->submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, volume, bindings, p, uint32_t(vpls.size()), occlusion); });
+            record([&](const lpv::PassRecorder& rec) { pass.record(rec, volume, bindings, p, uint32_t(vpls.size()), occlusion); });
             const GeometryGrid* blockers = occlusion ? &geometry : nullptr;
             std::vector<ShGrid> expected = {gatherRadianceHints(p, vpls, blockers)};
             if (bins > 1)

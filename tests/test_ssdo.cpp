@@ -46,7 +46,7 @@ gpu::SH9Color skyAmbient() {
 struct GpuBuffers {
     lpv::Image depth, normal, light, albedo;
     lpv::SsdoSources sources() const {
-        return {depth.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, normal.view, light.view, albedo.view};
+        return {&depth, &normal, &light, &albedo};
     }
 };
 
@@ -68,21 +68,16 @@ protected:
         GpuSuite::TearDownTestSuite();
     }
 
-    static lpv::Image upload(const void* data, VkDeviceSize bytes, VkFormat format, uint32_t w, uint32_t h,
-                             VkImageLayout finalLayout) {
+    // An image filled from host memory (left in TRANSFER_DST: the passes' declared uses move it on).
+    static lpv::Image upload(const void* data, VkDeviceSize bytes, VkFormat format, uint32_t w, uint32_t h) {
         lpv::Image image = lpv::createImage(
             *ctx_, {.format = format, .extent = {w, h, 1}, .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT});
         lpv::Buffer staging = lpv::createBuffer(*ctx_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
         std::memcpy(staging.mapped, data, bytes);
-        ctx_->submitAndWait([&](VkCommandBuffer cmd) {
-            lpv::imageBarrier(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                              VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_2_COPY_BIT,
-                              VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        record([&](const lpv::PassRecorder& rec) {
+            rec.use({{&image, lpv::uses::kTransferDestination}});
             VkBufferImageCopy copy{.imageSubresource = {image.aspect, 0, 0, 1}, .imageExtent = {w, h, 1}};
-            vkCmdCopyBufferToImage(cmd, staging.buffer, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
-            lpv::imageBarrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, finalLayout, VK_PIPELINE_STAGE_2_COPY_BIT,
-                              VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+            vkCmdCopyBufferToImage(rec.cmd(), staging.buffer, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
         });
         lpv::destroyBuffer(*ctx_, staging);
         return image;
@@ -91,13 +86,11 @@ protected:
         std::vector<uint16_t> halves;
         for (const glm::vec3& v : values)
             for (float f : {v.x, v.y, v.z, w4}) halves.push_back(glm::packHalf1x16(f));
-        return upload(halves.data(), halves.size() * 2, VK_FORMAT_R16G16B16A16_SFLOAT, w, h,
-                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        return upload(halves.data(), halves.size() * 2, VK_FORMAT_R16G16B16A16_SFLOAT, w, h);
     }
     static GpuBuffers uploadBuffers(const lpv::SsdoBuffers& b) {
         GpuBuffers g;
-        g.depth = upload(b.depth.data(), b.depth.size() * 4, VK_FORMAT_D32_SFLOAT, b.width, b.height,
-                         VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
+        g.depth = upload(b.depth.data(), b.depth.size() * 4, VK_FORMAT_D32_SFLOAT, b.width, b.height);
         g.normal = uploadHalf4(b.normal, 64.0f, b.width, b.height);
         g.light = uploadHalf4(b.light, 0.0f, b.width, b.height);
         g.albedo = uploadHalf4(b.albedo, 1.0f, b.width, b.height);
@@ -106,19 +99,10 @@ protected:
     static void destroyBuffers(GpuBuffers& g) {
         for (lpv::Image* image : {&g.depth, &g.normal, &g.light, &g.albedo}) lpv::destroyImage(*ctx_, *image);
     }
-    // Reads an RGBA16F image left in SHADER_READ_ONLY_OPTIMAL by a pass.
+    // Reads an RGBA16F image a pass wrote.
     static Readback read(const lpv::Image& image) {
-        ctx_->submitAndWait([&](VkCommandBuffer cmd) {
-            lpv::imageBarrier(cmd, image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                              VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                              VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-        });
+        record([&](const lpv::PassRecorder& rec) { rec.use({{&image, lpv::uses::kTransferSource}}); });
         std::vector<uint8_t> raw = lpv::readbackImage(*ctx_, image, 8);
-        ctx_->submitAndWait([&](VkCommandBuffer cmd) {
-            lpv::imageBarrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                              VK_PIPELINE_STAGE_2_COPY_BIT, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-        });
         Readback r{image.extent.width, image.extent.height, {}};
         const uint16_t* halves = reinterpret_cast<const uint16_t*>(raw.data());
         for (size_t i = 0; i < size_t(r.width) * r.height; ++i)
@@ -137,7 +121,7 @@ protected:
         GpuBuffers gpuBuffers = uploadBuffers(buffers);
         lpv::SsdoTargets targets = lpv::createSsdoTargets(*ctx_, w, h, 1, false);
         lpv::SsdoPass::Bindings bindings = pass_.bind(*ctx_, gpuBuffers.sources(), targets.raw);
-        ctx_->submitAndWait([&](VkCommandBuffer cmd) { pass_.record(cmd, bindings, lpv::ssdoUniformsFor(view, settings)); });
+        record([&](const lpv::PassRecorder& rec) { pass_.record(rec, bindings, lpv::ssdoUniformsFor(view, settings)); });
         Readback gi = read(targets.raw[lpv::kSsdoGi]);
         Readback direct = read(targets.raw[lpv::kSsdoDirect]);
         Readback bounce = read(targets.raw[lpv::kSsdoBounce]);
@@ -219,7 +203,7 @@ TEST_F(SsdoGpu, BlurRemovesInterleavingWithoutCrossingTheCorner) {
     GpuBuffers g = uploadBuffers(buffers);
     lpv::SsdoChain chain;
     chain.create(*ctx_, g.sources(), w, h, {.factor = 1, .blur = true, .termImages = true});
-    ctx_->submitAndWait([&](VkCommandBuffer cmd) { chain.record(cmd, view, settingsFor(SSDO_MODE_SSDO, false)); });
+    record([&](const lpv::PassRecorder& rec) { chain.record(rec, view, settingsFor(SSDO_MODE_SSDO, false)); });
     Readback raw = read(chain.targets.raw[lpv::kSsdoGi]);
     Readback blurred = read(chain.targets.result(lpv::kSsdoGi));
     Readback blurredBounce = read(chain.targets.result(lpv::kSsdoBounce));
@@ -273,7 +257,7 @@ TEST_F(SsdoGpu, HalfAndQuarterResolutionFollowFullResolution) {
         lpv::GpuTimer timer(*ctx_);
         ctx_->submitAndWait([&](VkCommandBuffer cmd) {
             timer.reset(cmd);
-            chain.record(cmd, view, settingsFor(SSDO_MODE_SSDO, false), &timer);
+            chain.record(lpv::PassRecorder(cmd, *sync_, &timer), view, settingsFor(SSDO_MODE_SSDO, false));
         });
         timer.collect(false);
         std::vector<std::string> names;
@@ -328,11 +312,11 @@ TEST_F(SsdoGpu, TemporalBlendsReprojectsAndRestartsAtDisocclusion) {
     lpv::SsdoTemporalPass temporal;
     temporal.create(*ctx_, w, h, 1);
     // Frame 1 (no history): the output is the input. Frame 2, static camera: mix(a, b, blend).
-    temporal.bind(*ctx_, g1.depth.view, g1.normal.view, {&a});
-    ctx_->submitAndWait([&](VkCommandBuffer cmd) { temporal.record(cmd, view, view, blend); });
+    temporal.bind(*ctx_, g1.depth, g1.normal, {&a});
+    record([&](const lpv::PassRecorder& rec) { temporal.record(rec, view, view, blend); });
     Readback out1 = read(temporal.result(0));
-    temporal.bind(*ctx_, g1.depth.view, g1.normal.view, {&b});
-    ctx_->submitAndWait([&](VkCommandBuffer cmd) { temporal.record(cmd, view, view, blend); });
+    temporal.bind(*ctx_, g1.depth, g1.normal, {&b});
+    record([&](const lpv::PassRecorder& rec) { temporal.record(rec, view, view, blend); });
     Readback out2 = read(temporal.result(0));
     int foreground = 0;
     for (size_t i = 0; i < first.depth.size(); ++i) {
@@ -350,8 +334,8 @@ TEST_F(SsdoGpu, TemporalBlendsReprojectsAndRestartsAtDisocclusion) {
     raised.planes[0].offset = 0.3f;
     lpv::SsdoBuffers moved = lpv::test::rayCast(raised, w, h);
     GpuBuffers g2 = uploadBuffers(moved);
-    temporal.bind(*ctx_, g2.depth.view, g2.normal.view, {&a});
-    ctx_->submitAndWait([&](VkCommandBuffer cmd) { temporal.record(cmd, view, view, blend); });
+    temporal.bind(*ctx_, g2.depth, g2.normal, {&a});
+    record([&](const lpv::PassRecorder& rec) { temporal.record(rec, view, view, blend); });
     Readback out3 = read(temporal.result(0));
     for (size_t i = 0; i < moved.depth.size(); ++i) EXPECT_EQ(out3.at(i), glm::vec4(1.0f, 2.0f, 3.0f, 1.0f)) << i;
 
@@ -366,10 +350,10 @@ TEST_F(SsdoGpu, TemporalBlendsReprojectsAndRestartsAtDisocclusion) {
     GpuBuffers g3 = uploadBuffers(second);
     lpv::Image x1 = uploadHalf4(worldX(first, view), 1.0f, w, h);
     lpv::Image x2 = uploadHalf4(worldX(second, view2), 1.0f, w, h);
-    temporal.bind(*ctx_, g1.depth.view, g1.normal.view, {&x1});
-    ctx_->submitAndWait([&](VkCommandBuffer cmd) { temporal.record(cmd, view, view, blend); });
-    temporal.bind(*ctx_, g3.depth.view, g3.normal.view, {&x2});
-    ctx_->submitAndWait([&](VkCommandBuffer cmd) { temporal.record(cmd, view2, view, blend); });
+    temporal.bind(*ctx_, g1.depth, g1.normal, {&x1});
+    record([&](const lpv::PassRecorder& rec) { temporal.record(rec, view, view, blend); });
+    temporal.bind(*ctx_, g3.depth, g3.normal, {&x2});
+    record([&](const lpv::PassRecorder& rec) { temporal.record(rec, view2, view, blend); });
     Readback out5 = read(temporal.result(0));
     std::vector<glm::vec3> truth = worldX(second, view2), unreprojected = worldX(first, view);
     double error = 0.0, naive = 0.0;

@@ -122,6 +122,7 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
             throw InputError("--validate: VK_LAYER_KHRONOS_validation is not installed (vulkan-validationlayers)");
         layers.push_back("VK_LAYER_KHRONOS_validation");
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+        extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
     }
     VkApplicationInfo app{.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO,
                           .pApplicationName = "lpv",
@@ -136,8 +137,15 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
                        VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
         .pfnUserCallback = debugCallback,
         .pUserData = this};
+    // Synchronization validation too: the barriers come from the passes' declared uses
+    // (resource_sync.h), and a missing declaration shows up as a hazard.
+    const VkValidationFeatureEnableEXT enabledChecks[] = {VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT};
+    VkValidationFeaturesEXT validationFeatures{.sType = VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT,
+                                               .pNext = &messengerInfo,
+                                               .enabledValidationFeatureCount = 1,
+                                               .pEnabledValidationFeatures = enabledChecks};
     VkInstanceCreateInfo instanceInfo{.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO,
-                                      .pNext = options.validation ? &messengerInfo : nullptr,
+                                      .pNext = options.validation ? &validationFeatures : nullptr,
                                       .pApplicationInfo = &app,
                                       .enabledLayerCount = uint32_t(layers.size()),
                                       .ppEnabledLayerNames = layers.data(),

@@ -73,12 +73,19 @@ void checkImageLimits(const VulkanContext& ctx, const ImageDesc& desc) {
                          std::to_string(limits.maxImageArrayLayers));
 }
 
+// Handles of destroyed resources are reused by the driver; these ids are not.
+uint64_t nextResourceId() {
+    static std::atomic<uint64_t> next{1};
+    return next++;
+}
+
 }  // namespace
 
 Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible,
                     const std::string& name) {
     Buffer result;
     result.size = size;
+    result.id = nextResourceId();
     VkBufferCreateInfo info{.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO,
                             .size = std::max<VkDeviceSize>(size, 16),
                             .usage = usage,
@@ -145,6 +152,7 @@ VkImageView createImageView(VulkanContext& ctx, const Image& image, VkImageViewT
 Image createImage(VulkanContext& ctx, const ImageDesc& desc) {
     checkImageLimits(ctx, desc);
     Image result;
+    result.id = nextResourceId();
     result.format = desc.format;
     result.extent = desc.extent;
     result.mipLevels = desc.mipLevels;
@@ -206,7 +214,6 @@ void subresourceBarrier(VkCommandBuffer cmd, VkImage image, const VkImageSubreso
     VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1, .pImageMemoryBarriers = &barrier};
     vkCmdPipelineBarrier2(cmd, &dep);
 }
-}  // namespace
 
 void imageBarrier(VkCommandBuffer cmd, const Image& image, VkImageLayout oldLayout, VkImageLayout newLayout,
                   VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
@@ -224,6 +231,18 @@ void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccess
                              .dstAccessMask = dstAccess};
     VkDependencyInfo dep{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .memoryBarrierCount = 1, .pMemoryBarriers = &barrier};
     vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+}  // namespace
+
+void barrierBeforeTransfer(VkCommandBuffer cmd) {
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                  VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT);
+}
+
+void barrierAfterTransfer(VkCommandBuffer cmd) {
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                  VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
 }
 
 uint32_t mipCountFor(uint32_t width, uint32_t height) {

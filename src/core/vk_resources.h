@@ -1,5 +1,5 @@
 // Thin resource helpers in the style of plain structs and free functions: a buffer or image
-// owns one memory allocation; barriers are one-line calls built on synchronization2.
+// owns one memory allocation.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +17,7 @@ struct Buffer {
     VkDeviceMemory memory = VK_NULL_HANDLE;
     VkDeviceSize size = 0;
     void* mapped = nullptr;  // non-null for host-visible buffers (persistently mapped)
+    uint64_t id = 0;         // unique per created buffer, never reused (ResourceSync's key)
 };
 
 struct Image {
@@ -28,6 +29,7 @@ struct Image {
     uint32_t mipLevels = 1;
     uint32_t layers = 1;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+    uint64_t id = 0;  // unique per created image, never reused (ResourceSync's key)
 };
 
 struct ImageDesc {
@@ -63,13 +65,11 @@ VkImageView createImageView(VulkanContext& ctx, const Image& image, VkImageViewT
                             uint32_t layerCount, uint32_t baseMip = 0, uint32_t mipCount = 1);
 bool isDepthFormat(VkFormat format);
 
-// Image layout transition with a full-image subresource range (all mips and layers).
-void imageBarrier(VkCommandBuffer cmd, const Image& image, VkImageLayout oldLayout, VkImageLayout newLayout,
-                  VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
-                  VkAccessFlags2 dstAccess);
-// Global memory barrier (buffers, and images whose layout does not change).
-void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+// Barriers around a buffer transfer submitted on its own (the uploads and readbacks of tests and
+// tools, outside any frame): all earlier work on the queue is done before it, and what it writes
+// is visible to all later work. Frames order their passes with ResourceSync (resource_sync.h).
+void barrierBeforeTransfer(VkCommandBuffer cmd);
+void barrierAfterTransfer(VkCommandBuffer cmd);
 
 // Uploads RGBA8 pixels into mip 0 and fills the chain with linear blits; leaves the image in
 // SHADER_READ_ONLY_OPTIMAL.

@@ -16,18 +16,6 @@ namespace {
 constexpr VkBufferUsageFlags kUsage =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
 
-// Earlier queue work is done with the buffers before an upload, and the upload is visible to
-// everything after it (the next submission included).
-void beforeTransfer(VkCommandBuffer cmd) {
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                  VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT);
-}
-
-void afterTransfer(VkCommandBuffer cmd) {
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
-}
-
 void upload(VulkanContext& ctx, const std::vector<std::pair<const Buffer*, std::vector<glm::vec4>>>& items) {
     std::vector<Buffer> staging;
     for (const auto& [target, data] : items) {
@@ -37,12 +25,12 @@ void upload(VulkanContext& ctx, const std::vector<std::pair<const Buffer*, std::
         staging.push_back(buffer);
     }
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
-        beforeTransfer(cmd);
+        barrierBeforeTransfer(cmd);
         for (size_t i = 0; i < items.size(); ++i) {
             VkBufferCopy region{0, 0, items[i].first->size};
             vkCmdCopyBuffer(cmd, staging[i].buffer, items[i].first->buffer, 1, &region);
         }
-        afterTransfer(cmd);
+        barrierAfterTransfer(cmd);
     });
     for (Buffer& buffer : staging) destroyBuffer(ctx, buffer);
 }
@@ -88,7 +76,7 @@ LpvVolume createLpvVolume(VulkanContext& ctx, int size, int bins) {
         for (const Buffer* b : {&volume.propagation[0], &volume.propagation[1], &volume.accumulated, &volume.geometry,
                                 &volume.reflectance, &volume.lightInjection, &volume.geometryInjection})
             vkCmdFillBuffer(cmd, b->buffer, 0, VK_WHOLE_SIZE, 0);
-        afterTransfer(cmd);
+        barrierAfterTransfer(cmd);
     });
     return volume;
 }

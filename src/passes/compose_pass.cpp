@@ -1,6 +1,6 @@
 #include "passes/compose_pass.h"
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
 #include "passes/gbuffer_pass.h"
@@ -32,13 +32,15 @@ void ComposePass::create(VulkanContext& ctx, VkDescriptorPool pool, const GpuSce
     pipelines.doubleSided = createGraphicsPipeline(ctx, desc);
 }
 
-void ComposePass::record(VkCommandBuffer cmd, const FrameData& frame) const {
+void ComposePass::record(const PassRecorder& rec, const FrameData& frame) const {
     RenderTargets& t = *frame.targets;
-    frame.timer->begin(cmd, "compose");
-    for (Image* image : {&t.hdr, &t.indirectRadiance})
-        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    const VkCommandBuffer cmd = rec.cmd();
+    rec.use({{&t.depth, uses::kDepthReadOnly},
+             {&t.diffuseLight, uses::kSampled},
+             {&t.specularLight, uses::kSampled},
+             {&t.indirectLight, uses::kSampledGeneral},
+             {&t.hdr, uses::kColorAttachment},
+             {&t.indirectRadiance, uses::kColorAttachment}});
     VkRenderingAttachmentInfo colors[2] = {colorAttachment(t.hdr, true), colorAttachment(t.indirectRadiance, true)};
     VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
                                     .imageView = t.depth.view,
@@ -56,11 +58,6 @@ void ComposePass::record(VkCommandBuffer cmd, const FrameData& frame) const {
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout, 2, 1, &lightSet, 0, nullptr);
     drawGeometry(cmd, frame, pipelines, frame.cameraDraws, 0);
     vkCmdEndRendering(cmd);
-    for (Image* image : {&t.hdr, &t.indirectRadiance})
-        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    frame.timer->end(cmd);
 }
 
 void ComposePass::destroy(VulkanContext& ctx) {

@@ -8,6 +8,7 @@
 
 namespace lpv {
 
+class PassRecorder;
 class VulkanContext;
 
 struct ComposePass {
@@ -16,7 +17,7 @@ struct ComposePass {
     VkDescriptorSet lightSet = VK_NULL_HANDLE;
 
     void create(VulkanContext& ctx, VkDescriptorPool pool, const GpuScene& scene, const RenderTargets& targets);
-    void record(VkCommandBuffer cmd, const FrameData& frame) const;
+    void record(const PassRecorder& rec, const FrameData& frame) const;
     void destroy(VulkanContext& ctx);
 };
 

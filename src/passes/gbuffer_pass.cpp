@@ -1,6 +1,6 @@
 #include "passes/gbuffer_pass.h"
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
 
@@ -32,17 +32,10 @@ void GBufferPass::create(VulkanContext& ctx, const GpuScene& scene) {
     pipelines.doubleSided = createGraphicsPipeline(ctx, desc);
 }
 
-void GBufferPass::record(VkCommandBuffer cmd, const FrameData& frame) const {
+void GBufferPass::record(const PassRecorder& rec, const FrameData& frame) const {
     RenderTargets& t = *frame.targets;
-    frame.timer->begin(cmd, "gbuffer");
-    for (Image* image : {&t.normalSpecPower, &t.albedo})
-        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-    imageBarrier(cmd, t.depth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
-                 VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+    const VkCommandBuffer cmd = rec.cmd();
+    rec.use({{&t.normalSpecPower, uses::kColorAttachment}, {&t.albedo, uses::kColorAttachment}, {&t.depth, uses::kDepthAttachment}});
     VkRenderingAttachmentInfo colors[2] = {colorAttachment(t.normalSpecPower, true), colorAttachment(t.albedo, true)};
     VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
                                     .imageView = t.depth.view,
@@ -60,17 +53,6 @@ void GBufferPass::record(VkCommandBuffer cmd, const FrameData& frame) const {
     setViewportAndScissor(cmd, t.width, t.height);
     drawGeometry(cmd, frame, pipelines, frame.cameraDraws, 0);
     vkCmdEndRendering(cmd);
-    for (Image* image : {&t.normalSpecPower, &t.albedo})
-        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    imageBarrier(cmd, t.depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                 VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
-                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT,
-                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
-    frame.timer->end(cmd);
 }
 
 void GBufferPass::destroy(VulkanContext& ctx) {

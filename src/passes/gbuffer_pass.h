@@ -7,13 +7,14 @@
 
 namespace lpv {
 
+class PassRecorder;
 class VulkanContext;
 
 struct GBufferPass {
     GeometryPipelines pipelines;
 
     void create(VulkanContext& ctx, const GpuScene& scene);
-    void record(VkCommandBuffer cmd, const FrameData& frame) const;
+    void record(const PassRecorder& rec, const FrameData& frame) const;
     void destroy(VulkanContext& ctx);
 };
 

@@ -2,14 +2,14 @@
 
 #include <cstring>
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
 
 namespace lpv {
 
-void GiCombinePass::create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& t, VkImageView lpvLight,
-                           VkImageView screenSpaceGi) {
+void GiCombinePass::create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& t, const Image* lpvLight,
+                           const Image* screenSpaceGi) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkImageLayout readOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
@@ -24,31 +24,28 @@ void GiCombinePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Rend
     writeBufferDescriptor(ctx, set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, params.buffer);
     writeImageDescriptor(ctx, set, 1, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
     writeImageDescriptor(ctx, set, 2, sampled, t.normalSpecPower.view, t.pointSampler, readOnly);
-    if (lpvLight != VK_NULL_HANDLE)
-        writeImageDescriptor(ctx, set, 3, sampled, lpvLight, t.pointSampler, VK_IMAGE_LAYOUT_GENERAL);
+    if (lpvLight)
+        writeImageDescriptor(ctx, set, 3, sampled, lpvLight->view, t.pointSampler, VK_IMAGE_LAYOUT_GENERAL);
     else
         writeImageDescriptor(ctx, set, 3, sampled, t.normalSpecPower.view, t.pointSampler, readOnly);
-    writeImageDescriptor(ctx, set, 4, sampled, screenSpaceGi != VK_NULL_HANDLE ? screenSpaceGi : t.normalSpecPower.view,
+    writeImageDescriptor(ctx, set, 4, sampled, screenSpaceGi ? screenSpaceGi->view : t.normalSpecPower.view,
                          t.pointSampler, readOnly);
     writeImageDescriptor(ctx, set, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, t.indirectLight.view, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
+    io.images = {{&t.depth, uses::kDepthReadOnly},
+                 {&t.normalSpecPower, uses::kSampled},
+                 {&t.indirectLight, uses::kStorageImageWrite}};
+    if (lpvLight) io.images.push_back({lpvLight, uses::kSampledGeneral});
+    if (screenSpaceGi) io.images.push_back({screenSpaceGi, uses::kSampled});
 }
 
 void GiCombinePass::update(const gpu::GiCombineParams& combineParams) {
     std::memcpy(params.mapped, &combineParams, sizeof(combineParams));
 }
 
-void GiCombinePass::record(VkCommandBuffer cmd, const RenderTargets& t, GpuTimer& timer) const {
-    timer.begin(cmd, "gi_combine");
-    // The previous frame's compose may still read the indirect light; this frame's LPV resolve and
-    // SSDO chain have made their outputs visible to compute reads.
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    dispatchCompute2D(cmd, program, set, t.width, t.height);
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    timer.end(cmd);
+void GiCombinePass::record(const PassRecorder& rec, const RenderTargets& t) const {
+    rec.use(io);
+    dispatchCompute2D(rec.cmd(), program, set, t.width, t.height);
 }
 
 void GiCombinePass::destroy(VulkanContext& ctx) {

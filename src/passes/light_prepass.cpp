@@ -1,6 +1,6 @@
 #include "passes/light_prepass.h"
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
 #include "passes/gbuffer_pass.h"
@@ -33,13 +33,15 @@ void LightPrepass::create(VulkanContext& ctx, VkDescriptorPool pool, const GpuSc
                                                                 .additiveBlend = true});
 }
 
-void LightPrepass::record(VkCommandBuffer cmd, const FrameData& frame) const {
+void LightPrepass::record(const PassRecorder& rec, const FrameData& frame) const {
     RenderTargets& t = *frame.targets;
-    frame.timer->begin(cmd, "light_prepass");
-    for (Image* image : {&t.diffuseLight, &t.specularLight})
-        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT);
+    const VkCommandBuffer cmd = rec.cmd();
+    rec.use({{&t.depth, uses::kDepthReadOnly},
+             {&t.normalSpecPower, uses::kSampled},
+             {&t.shadowMaps, uses::kDepthReadOnly},
+             {&t.pointShadowMaps, uses::kDepthReadOnly},
+             {&t.diffuseLight, uses::kColorAttachment},
+             {&t.specularLight, uses::kColorAttachment}});
     VkRenderingAttachmentInfo colors[2] = {colorAttachment(t.diffuseLight, true), colorAttachment(t.specularLight, true)};
     VkRenderingInfo rendering{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
                               .renderArea = {{0, 0}, {t.width, t.height}},
@@ -59,12 +61,6 @@ void LightPrepass::record(VkCommandBuffer cmd, const FrameData& frame) const {
         vkCmdDraw(cmd, 3, 1, 0, 0);
     }
     vkCmdEndRendering(cmd);
-    for (Image* image : {&t.diffuseLight, &t.specularLight})
-        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    frame.timer->end(cmd);
 }
 
 void LightPrepass::destroy(VulkanContext& ctx) {

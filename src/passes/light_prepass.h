@@ -10,6 +10,7 @@
 
 namespace lpv {
 
+class PassRecorder;
 class VulkanContext;
 
 struct LightPrepass {
@@ -20,7 +21,7 @@ struct LightPrepass {
 
     void create(VulkanContext& ctx, VkDescriptorPool pool, const GpuScene& scene, const RenderTargets& targets,
                 const Buffer& lights);
-    void record(VkCommandBuffer cmd, const FrameData& frame) const;
+    void record(const PassRecorder& rec, const FrameData& frame) const;
     void destroy(VulkanContext& ctx);
 };
 

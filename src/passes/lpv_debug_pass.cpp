@@ -1,5 +1,6 @@
 #include "passes/lpv_debug_pass.h"
 
+#include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
 
@@ -26,15 +27,18 @@ void LpvDebugPass::create(VulkanContext& ctx, VkDescriptorPool pool, const RsmTa
     writeBufferDescriptor(ctx, set, 4, storage, volume.geometry.buffer);
     writeBufferDescriptor(ctx, set, 5, storage, volume.reflectance.buffer);
     writeImageDescriptor(ctx, set, 6, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, t.display.view, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
+    io.images = {{&rsm.positionArea, uses::kSampled},
+                 {&rsm.normal, uses::kSampled},
+                 {&rsm.flux, uses::kSampled},
+                 {&t.display, uses::kStorageImageWrite}};
+    io.buffers = {{&volume.accumulated, uses::kStorageRead},
+                  {&volume.geometry, uses::kStorageRead},
+                  {&volume.reflectance, uses::kStorageRead}};
 }
 
-void LpvDebugPass::record(VkCommandBuffer cmd, const gpu::LpvDebugParams& params) const {
-    // After the tone map's writes to the display image; before whatever reads it next.
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    dispatchCompute2D(cmd, program, set, params.width, params.height, 8, &params, sizeof(params));
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT);
+void LpvDebugPass::record(const PassRecorder& rec, const gpu::LpvDebugParams& params) const {
+    rec.use(io);
+    dispatchCompute2D(rec.cmd(), program, set, params.width, params.height, 8, &params, sizeof(params));
 }
 
 void LpvDebugPass::destroy(VulkanContext& ctx) {

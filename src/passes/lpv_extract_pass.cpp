@@ -1,5 +1,6 @@
 #include "passes/lpv_extract_pass.h"
 
+#include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
 #include "lpv_types.h"
@@ -11,12 +12,6 @@ namespace {
 constexpr uint32_t kGroup = 8;  // local size of lpv_vpls.comp in x and y
 
 uint32_t groups(uint32_t n) { return (n + kGroup - 1) / kGroup; }
-
-void afterWrites(VkCommandBuffer cmd) {
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
-}
 
 }  // namespace
 
@@ -43,9 +38,16 @@ void LpvExtractPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Rsm
     writeBufferDescriptor(ctx, set, 7, storage, views.buffer);
     writeBufferDescriptor(ctx, set, 8, storage, vpls.buffer);
     writeBufferDescriptor(ctx, set, 9, storage, surfels.buffer);
+    // The shader reads every binding (which ones depends on the mode), so each record declares all.
+    io.images = {{&rsm.positionArea, uses::kSampled}, {&rsm.normal, uses::kSampled},    {&rsm.flux, uses::kSampled},
+                 {&rsm.albedo, uses::kSampled},       {&t.depth, uses::kDepthReadOnly}, {&t.normalSpecPower, uses::kSampled},
+                 {&t.albedo, uses::kSampled}};
+    io.buffers = {{&vpls, uses::kStorageWrite}, {&surfels, uses::kStorageWrite}};
 }
 
-void LpvExtractPass::recordRsm(VkCommandBuffer cmd, const RsmTargets& rsm, uint32_t layers) const {
+void LpvExtractPass::recordRsm(const PassRecorder& rec, const RsmTargets& rsm, uint32_t layers) const {
+    const VkCommandBuffer cmd = rec.cmd();
+    rec.use(io);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
     const uint32_t res = rsm.resolution;
@@ -61,11 +63,12 @@ void LpvExtractPass::recordRsm(VkCommandBuffer cmd, const RsmTargets& rsm, uint3
         vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
         vkCmdDispatch(cmd, groups(res), groups(res), 1);
     }
-    afterWrites(cmd);
 }
 
-uint32_t LpvExtractPass::recordGbuffer(VkCommandBuffer cmd, const RenderTargets& t, uint32_t stride, float pixelAngle,
+uint32_t LpvExtractPass::recordGbuffer(const PassRecorder& rec, const RenderTargets& t, uint32_t stride, float pixelAngle,
                                        uint32_t firstRecord) const {
+    const VkCommandBuffer cmd = rec.cmd();
+    rec.use(io);
     const uint32_t w = (t.width + stride - 1) / stride, h = (t.height + stride - 1) / stride;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
@@ -79,7 +82,6 @@ uint32_t LpvExtractPass::recordGbuffer(VkCommandBuffer cmd, const RenderTargets&
                                  .pad0 = 0};
     vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
     vkCmdDispatch(cmd, groups(w), groups(h), 1);
-    afterWrites(cmd);
     return w * h;
 }
 

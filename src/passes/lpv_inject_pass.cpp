@@ -7,6 +7,7 @@
 
 #include "core/input_error.h"
 #include "core/vk_check.h"
+#include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
 #include "lpv_types.h"
@@ -77,13 +78,15 @@ void LpvInjectPass::create(VulkanContext& ctx, uint32_t maxBindings) {
     emptyInput = createBuffer(ctx, 64, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
 }
 
-LpvInjectPass::Bindings LpvInjectPass::bind(VulkanContext& ctx, const LpvVolume& volume, VkBuffer vpls,
-                                            VkBuffer surfels) const {
+LpvInjectPass::Bindings LpvInjectPass::bind(VulkanContext& ctx, const LpvVolume& volume, const Buffer* vpls,
+                                            const Buffer* surfels) const {
     Bindings bindings;
+    bindings.vpls = vpls ? vpls : &emptyInput;
+    bindings.surfels = surfels ? surfels : &emptyInput;
     bindings.set = allocateSet(ctx, pool, program.setLayout);
     const VkDescriptorType storageBuffer = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writeBufferDescriptor(ctx, bindings.set, kVpls, storageBuffer, vpls ? vpls : emptyInput.buffer);
-    writeBufferDescriptor(ctx, bindings.set, kSurfels, storageBuffer, surfels ? surfels : emptyInput.buffer);
+    writeBufferDescriptor(ctx, bindings.set, kVpls, storageBuffer, bindings.vpls->buffer);
+    writeBufferDescriptor(ctx, bindings.set, kSurfels, storageBuffer, bindings.surfels->buffer);
     writeBufferDescriptor(ctx, bindings.set, kLightSum, storageBuffer, volume.lightInjection.buffer);
     writeBufferDescriptor(ctx, bindings.set, kInjected, storageBuffer, volume.propagation[0].buffer);
     writeBufferDescriptor(ctx, bindings.set, kAccumulated, storageBuffer, volume.accumulated.buffer);
@@ -95,17 +98,24 @@ LpvInjectPass::Bindings LpvInjectPass::bind(VulkanContext& ctx, const LpvVolume&
 
 namespace {
 
-// Earlier work on the volume is finished before the clear; the clear is visible to the atomics.
-void clearBeforeAdding(VkCommandBuffer cmd, const Buffer& sum) {
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    vkCmdFillBuffer(cmd, sum.buffer, 0, VK_WHOLE_SIZE, 0);
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+void clear(const PassRecorder& rec, const Buffer& sum) {
+    rec.use({}, {{&sum, uses::kFill}});
+    vkCmdFillBuffer(rec.cmd(), sum.buffer, 0, VK_WHOLE_SIZE, 0);
 }
 
-void dispatch(VkCommandBuffer cmd, const LpvInjectPass& pass, const LpvInjectPass::Bindings& bindings,
-              gpu::LpvInjectParams params, uint32_t mode, uint32_t invocations) {
+// Every mode's dispatch declares every binding: the shader may touch any of them (the mode picks
+// which), and each dispatch reads what the one before it wrote.
+void dispatch(const PassRecorder& rec, const LpvInjectPass& pass, const LpvInjectPass::Bindings& bindings,
+              const LpvVolume& volume, gpu::LpvInjectParams params, uint32_t mode, uint32_t invocations) {
+    rec.use({}, {{bindings.vpls, uses::kStorageRead},
+                 {bindings.surfels, uses::kStorageRead},
+                 {&volume.lightInjection, uses::kStorageReadWrite},
+                 {&volume.geometryInjection, uses::kStorageReadWrite},
+                 {&volume.geometry, uses::kStorageReadWrite},
+                 {&volume.reflectance, uses::kStorageReadWrite},
+                 {&volume.propagation[0], uses::kStorageReadWrite},
+                 {&volume.accumulated, uses::kStorageReadWrite}});
+    const VkCommandBuffer cmd = rec.cmd();
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass.program.pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass.program.layout, 0, 1, &bindings.set, 0, nullptr);
     params.mode = mode;
@@ -121,7 +131,7 @@ float lpvLightFixedScale(double fluxBound) {
     return float(4503599627370496.0 / std::max(fluxBound, 1e-20));
 }
 
-void LpvInjectPass::recordVpls(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings,
+void LpvInjectPass::recordVpls(const PassRecorder& rec, const LpvVolume& volume, const Bindings& bindings,
                                const GridPlacement& placement, uint32_t vplCount, double fluxBound,
                                float normalOffsetCells) const {
     assert(placement.size == volume.size);
@@ -129,32 +139,20 @@ void LpvInjectPass::recordVpls(VkCommandBuffer cmd, const LpvVolume& volume, con
     params.itemCount = vplCount;
     params.normalOffsetCells = normalOffsetCells;
     params.lightFixedScale = lpvLightFixedScale(fluxBound);
-    clearBeforeAdding(cmd, volume.lightInjection);
-    if (vplCount > 0) {
-        dispatch(cmd, *this, bindings, params, LPV_INJECT_VPLS, vplCount);
-        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-    }
-    dispatch(cmd, *this, bindings, params, LPV_RESOLVE_LIGHT, volume.cellCount());
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+    clear(rec, volume.lightInjection);
+    if (vplCount > 0) dispatch(rec, *this, bindings, volume, params, LPV_INJECT_VPLS, vplCount);
+    dispatch(rec, *this, bindings, volume, params, LPV_RESOLVE_LIGHT, volume.cellCount());
 }
 
-void LpvInjectPass::recordSurfels(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings,
+void LpvInjectPass::recordSurfels(const PassRecorder& rec, const LpvVolume& volume, const Bindings& bindings,
                                   const GridPlacement& placement, uint32_t surfelCount, bool oriented) const {
     assert(placement.size == volume.size);
     gpu::LpvInjectParams params = paramsFor(placement, volume, LPV_INJECT_SURFELS);
     params.itemCount = surfelCount;
     params.orientedBlocking = oriented ? 1u : 0u;
-    clearBeforeAdding(cmd, volume.geometryInjection);
-    if (surfelCount > 0) {
-        dispatch(cmd, *this, bindings, params, LPV_INJECT_SURFELS, surfelCount);
-        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-    }
-    dispatch(cmd, *this, bindings, params, LPV_RESOLVE_GEOMETRY, volume.cellCount());
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+    clear(rec, volume.geometryInjection);
+    if (surfelCount > 0) dispatch(rec, *this, bindings, volume, params, LPV_INJECT_SURFELS, surfelCount);
+    dispatch(rec, *this, bindings, volume, params, LPV_RESOLVE_GEOMETRY, volume.cellCount());
 }
 
 void LpvInjectPass::destroy(VulkanContext& ctx) {

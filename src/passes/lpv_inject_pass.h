@@ -14,6 +14,7 @@
 
 namespace lpv {
 
+class PassRecorder;
 class VulkanContext;
 
 // Whether the device can run the injection (64-bit integer atomics on storage buffers).
@@ -26,6 +27,8 @@ struct LpvInjectPass {
     // One descriptor set per volume and pair of input buffers.
     struct Bindings {
         VkDescriptorSet set = VK_NULL_HANDLE;
+        const Buffer* vpls = nullptr;     // the inputs bound (emptyInput where none)
+        const Buffer* surfels = nullptr;
     };
 
     VkDescriptorPool pool = VK_NULL_HANDLE;
@@ -34,16 +37,16 @@ struct LpvInjectPass {
 
     // Throws InputError when the device lacks float atomics. maxBindings: how many bind() calls.
     void create(VulkanContext& ctx, uint32_t maxBindings = 8);
-    // vpls / surfels may be VK_NULL_HANDLE when that injection is not used with these bindings.
-    Bindings bind(VulkanContext& ctx, const LpvVolume& volume, VkBuffer vpls, VkBuffer surfels) const;
+    // vpls / surfels may be null when that injection is not used with these bindings.
+    Bindings bind(VulkanContext& ctx, const LpvVolume& volume, const Buffer* vpls, const Buffer* surfels) const;
 
     // Replaces propagation[0] and accumulated with the injected VPLs. fluxBound: an upper bound of
     // the VPLs' total flux in any channel (W), which sets the fixed-point scale.
-    void recordVpls(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings, const GridPlacement& placement,
+    void recordVpls(const PassRecorder& rec, const LpvVolume& volume, const Bindings& bindings, const GridPlacement& placement,
                     uint32_t vplCount, double fluxBound, float normalOffsetCells = 0.5f) const;
     // Replaces the geometry with the surfels' clamped blocking, the reflectance with its albedo.
     // oriented: lpv.oriented_blocking (gpu::lpvSurfelBlocking).
-    void recordSurfels(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings,
+    void recordSurfels(const PassRecorder& rec, const LpvVolume& volume, const Bindings& bindings,
                        const GridPlacement& placement, uint32_t surfelCount, bool oriented) const;
     void destroy(VulkanContext& ctx);
 };

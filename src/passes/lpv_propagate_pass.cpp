@@ -3,8 +3,8 @@
 #include <cassert>
 #include <vector>
 
-#include "core/gpu_timer.h"
 #include "core/vk_check.h"
+#include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
 #include "lpv_types.h"
@@ -54,24 +54,22 @@ LpvPropagatePass::Bindings LpvPropagatePass::bind(VulkanContext& ctx, const LpvV
     return bindings;
 }
 
-void LpvPropagatePass::record(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings, int steps,
-                              int occlusionFromStep, GpuTimer* timer, bool timeEachStep, bool bounces,
-                              int propagation) const {
+void LpvPropagatePass::record(const PassRecorder& rec, const LpvVolume& volume, const Bindings& bindings, int steps,
+                              int occlusionFromStep, bool bounces, int propagation) const {
     assert(steps >= 0);
+    const VkCommandBuffer cmd = rec.cmd();
     const uint32_t n = uint32_t(volume.size);
-    // Each step reads what the previous one (or the injection) wrote, and overwrites what the
-    // step before that read.
-    auto stepBarrier = [&] {
-        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    };
-    if (timer && !timeEachStep) timer->begin(cmd, "lpv_propagate");
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
     for (int step = 1; step <= steps; ++step) {
-        stepBarrier();
-        if (timer && timeEachStep) timer->begin(cmd, "lpv_propagate");
-        const VkDescriptorSet set = bindings.sets[(step - 1) % 2];
+        // Step k reads what the step before it (or the injection) wrote and overwrites what the
+        // step before that read.
+        const int source = (step - 1) % 2;
+        rec.use({}, {{&volume.propagation[source], uses::kStorageRead},
+                     {&volume.propagation[1 - source], uses::kStorageWrite},
+                     {&volume.accumulated, uses::kStorageReadWrite},
+                     {&volume.geometry, uses::kStorageRead},
+                     {&volume.reflectance, uses::kStorageRead}});
+        const VkDescriptorSet set = bindings.sets[source];
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
         gpu::LpvPropagateParams params{};
         params.gridSize = volume.size;
@@ -81,11 +79,7 @@ void LpvPropagatePass::record(VkCommandBuffer cmd, const LpvVolume& volume, cons
         params.bins = uint32_t(volume.bins);
         vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
         vkCmdDispatch(cmd, (n + kGroupX - 1) / kGroupX, (n + kGroupY - 1) / kGroupY, (n + kGroupZ - 1) / kGroupZ);
-        if (timer && timeEachStep) timer->end(cmd);
     }
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
-    if (timer && !timeEachStep) timer->end(cmd);
 }
 
 void LpvPropagatePass::destroy(VulkanContext& ctx) {

@@ -3,7 +3,7 @@
 // writes propagation[k % 2] and adds it to accumulated (which injection set to step 0). Step k
 // applies the geometry volume's occlusion (and, with bounces, its reflectance) only when
 // k >= occlusionFromStep. One dispatch per step,
-// a memory barrier between steps. A volume with self-exclusion bins (LpvVolume::bins) propagates
+// each ordered after the one before by its declared buffer uses. A volume with self-exclusion bins (LpvVolume::bins) propagates
 // every bin in the same dispatch, as the reference's propagateBins().
 #pragma once
 
@@ -16,7 +16,7 @@
 
 namespace lpv {
 
-class GpuTimer;
+class PassRecorder;
 class VulkanContext;
 
 struct LpvPropagatePass {
@@ -31,13 +31,10 @@ struct LpvPropagatePass {
     // maxVolumes: how many bind() calls (one per cascade).
     void create(VulkanContext& ctx, uint32_t maxVolumes = 8);
     Bindings bind(VulkanContext& ctx, const LpvVolume& volume) const;
-    // Records `steps` steps. Timer scope "lpv_propagate": one around all steps, or one per step
-    // when timeEachStep (the timer's median is then the per-step time). bounces: re-emit blocked
-    // light with the volume's reflectance (on the steps that apply occlusion). propagation: the
-    // kernel (gpu::LPV_PROPAGATION_*).
-    void record(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings, int steps,
-                int occlusionFromStep = 2, GpuTimer* timer = nullptr, bool timeEachStep = false,
-                bool bounces = false, int propagation = kDefaultPropagation) const;
+    // Records `steps` steps. bounces: re-emit blocked light with the volume's reflectance (on the
+    // steps that apply occlusion). propagation: the kernel (gpu::LPV_PROPAGATION_*).
+    void record(const PassRecorder& rec, const LpvVolume& volume, const Bindings& bindings, int steps,
+                int occlusionFromStep = 2, bool bounces = false, int propagation = kDefaultPropagation) const;
     void destroy(VulkanContext& ctx);
 };
 

@@ -4,14 +4,14 @@
 #include <algorithm>
 #include <cstring>
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
 
 namespace lpv {
 
 void LpvResolvePass::create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& t, const Buffer& views,
-                            const std::vector<LpvVolume>& volumes, const Image& output, VkImageView bentConeView) {
+                            const std::vector<LpvVolume>& volumes, const Image& output, const Image* bentConeImage) {
     assert(!volumes.empty() && volumes.size() <= LPV_MAX_CASCADES);
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
@@ -37,9 +37,12 @@ void LpvResolvePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Ren
     writeImageDescriptor(ctx, set, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, output.view, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
     // Without a bent cone the slot holds the normal image (valid, never read).
-    bentCone = bentConeView != VK_NULL_HANDLE;
-    writeImageDescriptor(ctx, set, 6, sampled, bentCone ? bentConeView : t.normalSpecPower.view, t.pointSampler,
+    bentCone = bentConeImage != nullptr;
+    writeImageDescriptor(ctx, set, 6, sampled, bentCone ? bentConeImage->view : t.normalSpecPower.view, t.pointSampler,
                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    io.images = {{&t.depth, uses::kDepthReadOnly}, {&t.normalSpecPower, uses::kSampled}, {&output, uses::kStorageImageWrite}};
+    if (bentCone) io.images.push_back({bentConeImage, uses::kSampled});
+    for (const LpvVolume& v : volumes) io.buffers.push_back({&v.accumulated, uses::kStorageRead});
 }
 
 void LpvResolvePass::update(const gpu::LpvResolveParams& resolveParams) {
@@ -48,17 +51,9 @@ void LpvResolvePass::update(const gpu::LpvResolveParams& resolveParams) {
     std::memcpy(params.mapped, &withCone, sizeof(withCone));
 }
 
-void LpvResolvePass::record(VkCommandBuffer cmd, const RenderTargets& t, GpuTimer& timer) const {
-    timer.begin(cmd, "lpv_resolve");
-    // The compose pass of the previous frame may still read the indirect light.
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    dispatchCompute2D(cmd, program, set, t.width, t.height);
-    // Read by compose (fragment) or by the GI combine pass (compute).
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-    timer.end(cmd);
+void LpvResolvePass::record(const PassRecorder& rec, const RenderTargets& t) const {
+    rec.use(io);
+    dispatchCompute2D(rec.cmd(), program, set, t.width, t.height);
 }
 
 void LpvResolvePass::destroy(VulkanContext& ctx) {

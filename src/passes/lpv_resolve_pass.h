@@ -1,14 +1,14 @@
 // LPV resolve (shaders/lpv_resolve.comp.glsl): the cascades' accumulated SH, looked up per pixel
 // (trilinear, offset along the normal, blended across cascade borders), as irradiance / pi into an
-// RGBA16F storage image kept in GENERAL (RenderTargets::indirectLight when the LPV is the only GI,
+// RGBA16F storage image (RenderTargets::indirectLight when the LPV is the only GI,
 // else RenderTargets::lpvLight for the GI combine pass). Inputs: G-buffer depth and normal, the
 // views buffer, the volumes' accumulated buffers and, optionally, the SSDO bent cone image
-// (SHADER_READ_ONLY_OPTIMAL; the irradiance is then looked up through the cone).
-// Timer scope "lpv_resolve".
+// (the irradiance is then looked up through the cone). The volumes must outlive the pass.
 #pragma once
 
 #include <vector>
 
+#include "core/resource_sync.h"
 #include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "lpv/lpv_volume.h"
@@ -18,20 +18,21 @@
 namespace lpv {
 
 class VulkanContext;
-class GpuTimer;
+class PassRecorder;
 
 struct LpvResolvePass {
     ComputeProgram program;
     VkDescriptorSet set = VK_NULL_HANDLE;
     Buffer params;  // host-visible LpvResolveParams
     bool bentCone = false;
+    PassIo io;
 
     // volumes: the cascades, innermost first (at most LPV_MAX_CASCADES).
-    // output: the image written; bentCone: VK_NULL_HANDLE for the plain normal lookup.
+    // output: the image written; bentCone: null for the plain normal lookup.
     void create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& targets, const Buffer& views,
-                const std::vector<LpvVolume>& volumes, const Image& output, VkImageView bentCone = VK_NULL_HANDLE);
+                const std::vector<LpvVolume>& volumes, const Image& output, const Image* bentCone = nullptr);
     void update(const gpu::LpvResolveParams& resolveParams);
-    void record(VkCommandBuffer cmd, const RenderTargets& targets, GpuTimer& timer) const;
+    void record(const PassRecorder& rec, const RenderTargets& targets) const;
     void destroy(VulkanContext& ctx);
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "radiance_hints.h"
 
@@ -28,7 +29,7 @@ void RadianceHintsPass::create(VulkanContext& ctx, uint32_t maxBindings) {
 RadianceHintsPass::Bindings RadianceHintsPass::bind(VulkanContext& ctx, const LpvVolume& volume, const Buffer& vpls,
                                                     const Buffer& surfels) const {
     const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    Bindings b{allocateSet(ctx, pool, program.setLayout)};
+    Bindings b{allocateSet(ctx, pool, program.setLayout), &vpls, &surfels};
     writeBufferDescriptor(ctx, b.set, 0, storage, vpls.buffer);
     writeBufferDescriptor(ctx, b.set, 1, storage, surfels.buffer);
     writeBufferDescriptor(ctx, b.set, 2, storage, volume.geometry.buffer);
@@ -36,12 +37,8 @@ RadianceHintsPass::Bindings RadianceHintsPass::bind(VulkanContext& ctx, const Lp
     return b;
 }
 
-void RadianceHintsPass::record(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings,
+void RadianceHintsPass::record(const PassRecorder& rec, const LpvVolume& volume, const Bindings& bindings,
                                const GridPlacement& placement, uint32_t vplCount, bool occlusion) const {
-    // The VPLs, surfels and geometry were written by compute passes; the accumulated grid may
-    // still be read by the previous frame's resolve.
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     gpu::RadianceHintsParams params{.origin = placement.origin,
                                     .cellSize = placement.cellSize,
                                     .gridSize = placement.size,
@@ -55,9 +52,12 @@ void RadianceHintsPass::record(VkCommandBuffer cmd, const LpvVolume& volume, con
         params.firstVpl = first;
         params.vplCount = std::min(perDispatch, vplCount - first);
         params.accumulate = first > 0 ? 1u : 0u;
-        dispatchCompute1D(cmd, program, bindings.set, volume.cellCount(), RADIANCE_HINTS_GROUP, &params, sizeof(params));
-        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+        // Each chunk adds to what the one before wrote.
+        rec.use({}, {{bindings.vpls, uses::kStorageRead},
+                     {bindings.surfels, uses::kStorageRead},
+                     {&volume.geometry, uses::kStorageRead},
+                     {&volume.accumulated, uses::kStorageReadWrite}});
+        dispatchCompute1D(rec.cmd(), program, bindings.set, volume.cellCount(), RADIANCE_HINTS_GROUP, &params, sizeof(params));
         first += params.vplCount;
     } while (first < vplCount);
 }

@@ -12,11 +12,14 @@
 
 namespace lpv {
 
+class PassRecorder;
 class VulkanContext;
 
 struct RadianceHintsPass {
     struct Bindings {
         VkDescriptorSet set = VK_NULL_HANDLE;
+        const Buffer* vpls = nullptr;  // the inputs bound
+        const Buffer* surfels = nullptr;
     };
 
     ComputeProgram program;
@@ -27,7 +30,7 @@ struct RadianceHintsPass {
     Bindings bind(VulkanContext& ctx, const LpvVolume& volume, const Buffer& vpls, const Buffer& surfels) const;
     // Replaces the volume's accumulated grid with the gathered light of `vplCount` VPLs: slot 0,
     // and with normal bins (volume.bins > 1) each bin's slot.
-    void record(VkCommandBuffer cmd, const LpvVolume& volume, const Bindings& bindings, const GridPlacement& placement,
+    void record(const PassRecorder& rec, const LpvVolume& volume, const Bindings& bindings, const GridPlacement& placement,
                 uint32_t vplCount, bool occlusion) const;
     void destroy(VulkanContext& ctx);
 };

@@ -4,7 +4,7 @@
 #include <array>
 #include <cstring>
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "renderer/light_setup.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
@@ -17,7 +17,7 @@ namespace {
 
 constexpr VkFormat kColorFormats[4] = {kRsmPositionFormat, kRsmNormalFormat, kRsmFluxFormat, kRsmAlbedoFormat};
 
-std::array<Image*, 4> colorImages(RsmTargets& t) { return {&t.positionArea, &t.normal, &t.flux, &t.albedo}; }
+std::array<const Image*, 4> colorImages(const RsmTargets& t) { return {&t.positionArea, &t.normal, &t.flux, &t.albedo}; }
 
 uint64_t texelBytes(VkFormat format) {
     switch (format) {
@@ -56,13 +56,6 @@ RsmTargets createRsmTargets(VulkanContext& ctx, uint32_t resolution, uint32_t la
         for (uint32_t layer = 0; layer < t.layers; ++layer)
             t.layerViews[i].push_back(createImageView(ctx, *images[i], VK_IMAGE_VIEW_TYPE_2D, layer, 1));
     }
-    // The extraction pass samples every layer; give them a defined layout before the first frame.
-    ctx.submitAndWait([&](VkCommandBuffer cmd) {
-        for (Image* image : colorImages(t))
-            imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                         VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    });
     return t;
 }
 
@@ -103,16 +96,13 @@ void RsmPass::prepare(const Scene& scene, uint32_t resolution, bool snap, std::v
     frame.rsmViews = std::move(rsm.rsmViews);
 }
 
-void RsmPass::record(VkCommandBuffer cmd, const FrameData& frame, RsmTargets& t) const {
-    frame.timer->begin(cmd, "rsm");
-    for (Image* image : colorImages(t))
-        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-    imageBarrier(cmd, t.depth, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                 VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
-                 VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+void RsmPass::record(const PassRecorder& rec, const FrameData& frame, const RsmTargets& t) const {
+    const VkCommandBuffer cmd = rec.cmd();
+    rec.use({{&t.positionArea, uses::kColorAttachment},
+             {&t.normal, uses::kColorAttachment},
+             {&t.flux, uses::kColorAttachment},
+             {&t.albedo, uses::kColorAttachment},
+             {&t.depth, uses::kDepthAttachment}});
     for (const RsmView& view : frame.rsmViews) {
         VkRenderingAttachmentInfo colors[4];
         for (int i = 0; i < 4; ++i) {
@@ -137,12 +127,6 @@ void RsmPass::record(VkCommandBuffer cmd, const FrameData& frame, RsmTargets& t)
         drawGeometry(cmd, frame, pipelines, view.draws, view.viewIndex, view.layer);
         vkCmdEndRendering(cmd);
     }
-    for (Image* image : colorImages(t))
-        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    frame.timer->end(cmd);
 }
 
 void RsmPass::destroy(VulkanContext& ctx) {

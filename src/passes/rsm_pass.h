@@ -1,7 +1,7 @@
 // Reflective shadow maps (shaders/rsm.frag.glsl, Dachsbacher and Stamminger 2005, "Reflective shadow maps"): every spot and
 // directional light's view into one layer of four colour arrays (position + surfel area, normal,
 // reflected flux, albedo) with its own depth. Inputs: scene, FrameData::rsmViews, the lights
-// buffer and the per-layer RsmLayerParams. Outputs: RsmTargets in SHADER_READ_ONLY_OPTIMAL.
+// buffer and the per-layer RsmLayerParams. Outputs: RsmTargets (colour and depth attachments).
 #pragma once
 
 #include <vector>
@@ -12,6 +12,7 @@
 
 namespace lpv {
 
+class PassRecorder;
 class VulkanContext;
 
 constexpr VkFormat kRsmPositionFormat = VK_FORMAT_R32G32B32A32_SFLOAT;  // world position, surfel area
@@ -43,8 +44,7 @@ struct RsmPass {
     // frame.rsmViews (without draws). Shared by the LPV and the VPL gather.
     void prepare(const Scene& scene, uint32_t resolution, bool snap, std::vector<gpu::ViewUniforms>& views,
                  FrameData& frame);
-    // Timer scope "rsm".
-    void record(VkCommandBuffer cmd, const FrameData& frame, RsmTargets& targets) const;
+    void record(const PassRecorder& rec, const FrameData& frame, const RsmTargets& targets) const;
     void destroy(VulkanContext& ctx);
 };
 

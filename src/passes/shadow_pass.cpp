@@ -1,6 +1,6 @@
 #include "passes/shadow_pass.h"
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
 
@@ -21,14 +21,10 @@ void ShadowPass::create(VulkanContext& ctx, const GpuScene& scene) {
     pipelines.doubleSided = pipelines.singleSided;
 }
 
-void ShadowPass::record(VkCommandBuffer cmd, const FrameData& frame) const {
+void ShadowPass::record(const PassRecorder& rec, const FrameData& frame) const {
     RenderTargets& t = *frame.targets;
-    frame.timer->begin(cmd, "shadow");
-    for (Image* image : {&t.shadowMaps, &t.pointShadowMaps})
-        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+    const VkCommandBuffer cmd = rec.cmd();
+    rec.use({{&t.shadowMaps, uses::kDepthAttachment}, {&t.pointShadowMaps, uses::kDepthAttachment}});
     for (const ShadowView& view : frame.shadowViews) {
         const Image& image = view.cubeFace ? t.pointShadowMaps : t.shadowMaps;
         VkImageView target = view.cubeFace ? t.pointShadowLayerViews[view.layer] : t.shadowLayerViews[view.layer];
@@ -49,11 +45,6 @@ void ShadowPass::record(VkCommandBuffer cmd, const FrameData& frame) const {
         drawGeometry(cmd, frame, pipelines, view.draws, view.viewIndex);
         vkCmdEndRendering(cmd);
     }
-    for (Image* image : {&t.shadowMaps, &t.pointShadowMaps})
-        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    frame.timer->end(cmd);
 }
 
 void ShadowPass::destroy(VulkanContext& ctx) {

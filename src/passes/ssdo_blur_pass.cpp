@@ -2,7 +2,7 @@
 
 #include <cassert>
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/vk_check.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
@@ -37,41 +37,44 @@ void SsdoBlurPass::create(VulkanContext& ctx, uint32_t maxJobs) {
     sampler = createClampSampler(ctx, false);
 }
 
-SsdoBlurPass::Job SsdoBlurPass::bind(VulkanContext& ctx, VkImageView depth, VkImageLayout depthLayout,
-                                     VkImageView normal, const std::vector<const Image*>& sources,
-                                     const std::vector<const Image*>& scratch,
+SsdoBlurPass::Job SsdoBlurPass::bind(VulkanContext& ctx, const Image& depth, const Image& normal,
+                                     const std::vector<const Image*>& sources, const std::vector<const Image*>& scratch,
                                      const std::vector<const Image*>& destinations) const {
     assert(!sources.empty() && sources.size() <= kMaxImages);
     assert(sources.size() == destinations.size() && sources.size() == scratch.size());
     Job job{allocateSet(ctx, pool, program.setLayout), allocateSet(ctx, pool, program.setLayout), scratch, destinations};
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     for (VkDescriptorSet set : {job.horizontal, job.vertical}) {
-        writeImageDescriptor(ctx, set, 0, sampled, depth, sampler, depthLayout);
-        writeImageDescriptor(ctx, set, 1, sampled, normal, sampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        writeImageDescriptor(ctx, set, 0, sampled, depth.view, sampler, uses::sampled(depth).layout);
+        writeImageDescriptor(ctx, set, 1, sampled, normal.view, sampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     }
     writeImageArrays(ctx, job.horizontal, 2, 3, sampler, sources, scratch, kMaxImages);
     writeImageArrays(ctx, job.vertical, 2, 3, sampler, scratch, destinations, kMaxImages);
+    for (PassIo* io : {&job.horizontalIo, &job.verticalIo})
+        io->images = {{&depth, uses::sampled(depth)}, {&normal, uses::kSampled}};
+    for (size_t i = 0; i < sources.size(); ++i) {
+        job.horizontalIo.images.push_back({sources[i], uses::kSampled});
+        job.horizontalIo.images.push_back({scratch[i], uses::kStorageImageWrite});
+        job.verticalIo.images.push_back({scratch[i], uses::kSampled});
+        job.verticalIo.images.push_back({destinations[i], uses::kStorageImageWrite});
+    }
     return job;
 }
 
-void SsdoBlurPass::record(VkCommandBuffer cmd, const Job& job, const gpu::SsdoFilterParams& params,
-                          GpuTimer* timer) const {
-    if (timer) timer->begin(cmd, "ssdo_blur");
+void SsdoBlurPass::record(const PassRecorder& rec, const Job& job, const gpu::SsdoFilterParams& params) const {
+    const VkCommandBuffer cmd = rec.cmd();
     gpu::SsdoFilterParams p = params;
     p.imageCount = uint32_t(job.destinations.size());
     const VkExtent3D e = job.destinations[0]->extent;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
     for (uint32_t direction = 0; direction < 2; ++direction) {
-        const std::vector<const Image*>& written = direction == 0 ? job.scratch : job.destinations;
         VkDescriptorSet set = direction == 0 ? job.horizontal : job.vertical;
+        rec.use(direction == 0 ? job.horizontalIo : job.verticalIo);
         p.direction = direction;
-        for (const Image* image : written) beginComputeWrites(cmd, {image});
         vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
         vkCmdDispatch(cmd, (e.width + kGroupSize - 1) / kGroupSize, (e.height + kGroupSize - 1) / kGroupSize, 1);
-        for (const Image* image : written) endComputeWrites(cmd, {image});
     }
-    if (timer) timer->end(cmd);
 }
 
 void SsdoBlurPass::destroy(VulkanContext& ctx) {

@@ -3,23 +3,22 @@
 // shaders/include/ssdo_filter.glsl, as two separable dispatches (horizontal into a scratch image,
 // then vertical). One job blurs up to four images with one set of weights per dispatch (the
 // weights cost more than the extra fetches).
-// Inputs at entry: depth (D32 in DEPTH_READ_ONLY_OPTIMAL or R32F in SHADER_READ_ONLY_OPTIMAL),
-// normal and source in SHADER_READ_ONLY_OPTIMAL, all at the SSDO resolution; unchanged at exit.
-// Scratch and destination: RGBA16F of the same size, any layout at entry, SHADER_READ_ONLY_OPTIMAL
-// at exit (scratch holds the horizontal pass).
+// Inputs: depth (D32 or R32F), normal and sources, all at the SSDO resolution. Scratch and
+// destination: RGBA16F of the same size (scratch holds the horizontal pass).
 #pragma once
 
 #include <vector>
 
 #include "ssdo/ssdo_targets.h"
 
+#include "core/resource_sync.h"
 #include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "gpu_types.h"
 
 namespace lpv {
 
-class GpuTimer;
+class PassRecorder;
 class VulkanContext;
 
 // Filter parameters for r_max = radius: the plane weight reaches zero at radius / 4 from the
@@ -34,6 +33,7 @@ struct SsdoBlurPass {
         VkDescriptorSet vertical = VK_NULL_HANDLE;    // scratch -> destinations
         std::vector<const Image*> scratch;
         std::vector<const Image*> destinations;
+        PassIo horizontalIo, verticalIo;
     };
 
     VkDescriptorPool pool = VK_NULL_HANDLE;
@@ -43,11 +43,9 @@ struct SsdoBlurPass {
     void create(VulkanContext& ctx, uint32_t maxJobs = 2);
     // sources[i] is blurred into destinations[i] through scratch[i]; 1 to kMaxImages of each, all
     // the size of the depth.
-    Job bind(VulkanContext& ctx, VkImageView depth, VkImageLayout depthLayout, VkImageView normal,
-             const std::vector<const Image*>& sources, const std::vector<const Image*>& scratch,
-             const std::vector<const Image*>& destinations) const;
-    // Timer scope "ssdo_blur".
-    void record(VkCommandBuffer cmd, const Job& job, const gpu::SsdoFilterParams& params, GpuTimer* timer = nullptr) const;
+    Job bind(VulkanContext& ctx, const Image& depth, const Image& normal, const std::vector<const Image*>& sources,
+             const std::vector<const Image*>& scratch, const std::vector<const Image*>& destinations) const;
+    void record(const PassRecorder& rec, const Job& job, const gpu::SsdoFilterParams& params) const;
     void destroy(VulkanContext& ctx);
 };
 

@@ -2,7 +2,7 @@
 
 #include <cassert>
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/vk_check.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
@@ -24,33 +24,38 @@ void SsdoDownsamplePass::create(VulkanContext& ctx, uint32_t maxBindings) {
     sampler = createClampSampler(ctx, false);
 }
 
-VkDescriptorSet SsdoDownsamplePass::bind(VulkanContext& ctx, const SsdoSources& sources, const SsdoTargets& t) const {
+SsdoDownsamplePass::Job SsdoDownsamplePass::bind(VulkanContext& ctx, const SsdoSources& sources, const SsdoTargets& t) const {
     assert(t.factor > 1);
-    VkDescriptorSet set = allocateSet(ctx, pool, program.setLayout);
+    Job job;
+    VkDescriptorSet set = job.set = allocateSet(ctx, pool, program.setLayout);
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkImageLayout readOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    writeImageDescriptor(ctx, set, 0, sampled, sources.depth, sampler, sources.depthLayout);
-    writeImageDescriptor(ctx, set, 1, sampled, sources.normal, sampler, readOnly);
-    writeImageDescriptor(ctx, set, 2, sampled, sources.light, sampler, readOnly);
-    writeImageDescriptor(ctx, set, 3, sampled, sources.albedo, sampler, readOnly);
+    writeImageDescriptor(ctx, set, 0, sampled, sources.depth->view, sampler, uses::sampled(*sources.depth).layout);
+    writeImageDescriptor(ctx, set, 1, sampled, sources.normal->view, sampler, readOnly);
+    writeImageDescriptor(ctx, set, 2, sampled, sources.light->view, sampler, readOnly);
+    writeImageDescriptor(ctx, set, 3, sampled, sources.albedo->view, sampler, readOnly);
+    job.io.images = {{sources.depth, uses::sampled(*sources.depth)},
+                     {sources.normal, uses::kSampled},
+                     {sources.light, uses::kSampled},
+                     {sources.albedo, uses::kSampled}};
     const Image* outputs[4] = {&t.depth, &t.normal, &t.light, &t.albedo};
-    for (uint32_t i = 0; i < 4; ++i)
+    for (uint32_t i = 0; i < 4; ++i) {
         writeImageDescriptor(ctx, set, 4 + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, outputs[i]->view, VK_NULL_HANDLE,
                              VK_IMAGE_LAYOUT_GENERAL);
-    return set;
+        job.io.images.push_back({outputs[i], uses::kStorageImageWrite});
+    }
+    return job;
 }
 
-void SsdoDownsamplePass::record(VkCommandBuffer cmd, VkDescriptorSet set, const SsdoTargets& t, GpuTimer* timer) const {
-    if (timer) timer->begin(cmd, "ssdo_downsample");
-    beginComputeWrites(cmd, {&t.depth, &t.normal, &t.light, &t.albedo});
+void SsdoDownsamplePass::record(const PassRecorder& rec, const Job& job, const SsdoTargets& t) const {
+    const VkCommandBuffer cmd = rec.cmd();
+    rec.use(job.io);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &job.set, 0, nullptr);
     gpu::SsdoFilterParams params{};
     params.factor = t.factor;
     vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
     vkCmdDispatch(cmd, (t.lowWidth + kGroupSize - 1) / kGroupSize, (t.lowHeight + kGroupSize - 1) / kGroupSize, 1);
-    endComputeWrites(cmd, {&t.depth, &t.normal, &t.light, &t.albedo});
-    if (timer) timer->end(cmd);
 }
 
 void SsdoDownsamplePass::destroy(VulkanContext& ctx) {

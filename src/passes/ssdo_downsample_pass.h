@@ -1,11 +1,11 @@
 // G-buffer downsampling for half- and quarter-resolution SSDO (shaders/ssdo_downsample.comp.glsl):
 // per factor x factor block, the pixel with the farthest depth, and that pixel's normal, direct
 // light and albedo, into the low-resolution images of SsdoTargets.
-// Inputs at entry: depth D32 in DEPTH_READ_ONLY_OPTIMAL; normal, light, albedo in
-// SHADER_READ_ONLY_OPTIMAL; unchanged at exit. Outputs: targets.depth (R32F), normal, light,
-// albedo (RGBA16F, albedo linear), any layout at entry, SHADER_READ_ONLY_OPTIMAL at exit.
+// Inputs: depth D32; normal, light, albedo. Outputs: targets.depth (R32F), normal, light,
+// albedo (RGBA16F, albedo linear).
 #pragma once
 
+#include "core/resource_sync.h"
 #include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "passes/ssdo_pass.h"
@@ -13,7 +13,7 @@
 
 namespace lpv {
 
-class GpuTimer;
+class PassRecorder;
 class VulkanContext;
 
 struct SsdoDownsamplePass {
@@ -22,10 +22,13 @@ struct SsdoDownsamplePass {
     VkSampler sampler = VK_NULL_HANDLE;
 
     void create(VulkanContext& ctx, uint32_t maxBindings = 2);
+    struct Job {
+        VkDescriptorSet set = VK_NULL_HANDLE;
+        PassIo io;
+    };
     // `sources` at full resolution; targets.factor > 1.
-    VkDescriptorSet bind(VulkanContext& ctx, const SsdoSources& sources, const SsdoTargets& targets) const;
-    // Timer scope "ssdo_downsample".
-    void record(VkCommandBuffer cmd, VkDescriptorSet set, const SsdoTargets& targets, GpuTimer* timer = nullptr) const;
+    Job bind(VulkanContext& ctx, const SsdoSources& sources, const SsdoTargets& targets) const;
+    void record(const PassRecorder& rec, const Job& job, const SsdoTargets& targets) const;
     void destroy(VulkanContext& ctx);
 };
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/vk_check.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
@@ -73,38 +73,47 @@ SsdoPass::Bindings SsdoPass::bind(VulkanContext& ctx, const SsdoSources& sources
     writeBufferDescriptor(ctx, b.set, kParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, b.uniforms.buffer);
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkImageLayout readOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    writeImageDescriptor(ctx, b.set, kDepth, sampled, sources.depth, sampler, sources.depthLayout);
-    writeImageDescriptor(ctx, b.set, kNormal, sampled, sources.normal, sampler, readOnly);
-    writeImageDescriptor(ctx, b.set, kLight, sampled, sources.light, sampler, readOnly);
-    writeImageDescriptor(ctx, b.set, kAlbedo, sampled, sources.albedo, sampler, readOnly);
+    writeImageDescriptor(ctx, b.set, kDepth, sampled, sources.depth->view, sampler, uses::sampled(*sources.depth).layout);
+    writeImageDescriptor(ctx, b.set, kNormal, sampled, sources.normal->view, sampler, readOnly);
+    writeImageDescriptor(ctx, b.set, kLight, sampled, sources.light->view, sampler, readOnly);
+    writeImageDescriptor(ctx, b.set, kAlbedo, sampled, sources.albedo->view, sampler, readOnly);
+    b.io.images = {{sources.depth, uses::sampled(*sources.depth)},
+                   {sources.normal, uses::kSampled},
+                   {sources.light, uses::kSampled},
+                   {sources.albedo, uses::kSampled}};
     for (uint32_t i = 0; i < kSsdoOutputCount; ++i) {
         writeImageDescriptor(ctx, b.set, kFirstOutput + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, outputs[i].view,
                              VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
         b.outputs[i] = &outputs[i];
+        b.io.images.push_back({&outputs[i], uses::kStorageImageWrite});
     }
-    bindLpv(ctx, b, VK_NULL_HANDLE, {});
+    bindLpv(ctx, b, nullptr, {});
     return b;
 }
 
-void SsdoPass::bindLpv(VulkanContext& ctx, const Bindings& b, VkBuffer resolveParams,
-                       const std::vector<VkBuffer>& accumulated) const {
+void SsdoPass::bindLpv(VulkanContext& ctx, Bindings& b, const Buffer* resolveParams,
+                       const std::vector<const Buffer*>& accumulated) const {
     const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writeBufferDescriptor(ctx, b.set, kLpvParams, storage, resolveParams ? resolveParams : placeholder.buffer);
+    writeBufferDescriptor(ctx, b.set, kLpvParams, storage, resolveParams ? resolveParams->buffer : placeholder.buffer);
     // Slots past the last cascade repeat it; the shader never reads past cascadeCount.
-    const std::vector<VkBuffer> cascades = accumulated.empty() ? std::vector<VkBuffer>{placeholder.buffer} : accumulated;
+    std::vector<VkBuffer> cascades;
+    b.io.buffers.clear();
+    for (const Buffer* buffer : accumulated) {
+        cascades.push_back(buffer->buffer);
+        b.io.buffers.push_back({buffer, uses::kStorageRead});
+    }
+    if (cascades.empty()) cascades.push_back(placeholder.buffer);
     writeBufferArrayDescriptor(ctx, b.set, kLpvAccumulated, storage, cascades, LPV_MAX_CASCADES);
 }
 
-void SsdoPass::record(VkCommandBuffer cmd, const Bindings& b, const gpu::SsdoUniforms& uniforms, GpuTimer* timer) const {
+void SsdoPass::record(const PassRecorder& rec, const Bindings& b, const gpu::SsdoUniforms& uniforms) const {
     std::memcpy(b.uniforms.mapped, &uniforms, sizeof(uniforms));
-    if (timer) timer->begin(cmd, uniforms.mode == SSDO_MODE_AO ? "ssao" : "ssdo");
-    beginComputeWrites(cmd, {b.outputs[0], b.outputs[1], b.outputs[2], b.outputs[3]});
+    const VkCommandBuffer cmd = rec.cmd();
+    rec.use(b.io);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &b.set, 0, nullptr);
     const VkExtent3D extent = b.outputs[0]->extent;
     vkCmdDispatch(cmd, (extent.width + kGroupSize - 1) / kGroupSize, (extent.height + kGroupSize - 1) / kGroupSize, 1);
-    endComputeWrites(cmd, {b.outputs[0], b.outputs[1], b.outputs[2], b.outputs[3]});
-    if (timer) timer->end(cmd);
 }
 
 void SsdoPass::destroyBindings(VulkanContext& ctx, Bindings& b) const {

@@ -3,21 +3,21 @@
 // (full, or the downsampled G-buffer of ssdo_downsample_pass). The CPU reference
 // src/ssdo/ssdo_reference.h computes the same per-pixel estimate.
 //
-// Inputs (sampled with texelFetch, all the same size; layouts at entry, unchanged at exit):
-//   depth   D32_SFLOAT in DEPTH_READ_ONLY_OPTIMAL (the G-buffer) or R32_SFLOAT in
-//           SHADER_READ_ONLY_OPTIMAL (the downsampled depth): z/w in [0, 1], 1 = background
-//   normal  RGBA16F world normal xyz (normalSpecPower)           SHADER_READ_ONLY_OPTIMAL
-//   light   RGBA16F direct diffuse light E / pi (light pre-pass)  SHADER_READ_ONLY_OPTIMAL
-//   albedo  diffuse albedo (RGBA8 sRGB or RGBA16F linear)         SHADER_READ_ONLY_OPTIMAL
+// Inputs (sampled with texelFetch, all the same size):
+//   depth   D32_SFLOAT (the G-buffer) or R32_SFLOAT (the downsampled depth): z/w in [0, 1],
+//           1 = background
+//   normal  RGBA16F world normal xyz (normalSpecPower)
+//   light   RGBA16F direct diffuse light E / pi (light pre-pass)
+//   albedo  diffuse albedo (RGBA8 sRGB or RGBA16F linear)
 // The blocker's radiance for the bounce is light * albedo; to pass a ready radiance image, bind
 // it as `light` and a white image as `albedo`.
-// Outputs: the four RGBA16F images of SsdoOutput (ssdo/ssdo_targets.h), any layout at entry
-// (contents discarded), SHADER_READ_ONLY_OPTIMAL at exit.
+// Outputs: the four RGBA16F images of SsdoOutput (ssdo/ssdo_targets.h).
 #pragma once
 
 #include <array>
 #include <vector>
 
+#include "core/resource_sync.h"
 #include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "gpu_types.h"
@@ -27,15 +27,14 @@
 
 namespace lpv {
 
-class GpuTimer;
+class PassRecorder;
 class VulkanContext;
 
 struct SsdoSources {
-    VkImageView depth = VK_NULL_HANDLE;
-    VkImageLayout depthLayout = VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL;
-    VkImageView normal = VK_NULL_HANDLE;
-    VkImageView light = VK_NULL_HANDLE;
-    VkImageView albedo = VK_NULL_HANDLE;
+    const Image* depth = nullptr;
+    const Image* normal = nullptr;
+    const Image* light = nullptr;
+    const Image* albedo = nullptr;
 };
 
 // The uniforms for a camera, an SH9 ambient radiance and the settings (the same struct the CPU
@@ -50,6 +49,7 @@ struct SsdoPass {
         VkDescriptorSet set = VK_NULL_HANDLE;
         Buffer uniforms;  // host-visible SsdoUniforms
         std::array<const Image*, kSsdoOutputCount> outputs{};
+        PassIo io;  // the sources, the outputs and (bindLpv) the LPV's accumulated buffers
     };
 
     VkDescriptorPool pool = VK_NULL_HANDLE;
@@ -62,13 +62,11 @@ struct SsdoPass {
     Bindings bind(VulkanContext& ctx, const SsdoSources& sources, const std::array<Image, kSsdoOutputCount>& outputs) const;
     // The LPV for SSDO_FLAG_LPV_GATHER: the resolve's LpvResolveParams buffer and the cascades'
     // accumulated buffers, innermost first (empty: placeholders). Call before recording.
-    void bindLpv(VulkanContext& ctx, const Bindings& bindings, VkBuffer resolveParams,
-                 const std::vector<VkBuffer>& accumulated) const;
+    void bindLpv(VulkanContext& ctx, Bindings& bindings, const Buffer* resolveParams,
+                 const std::vector<const Buffer*>& accumulated) const;
     // Writes `uniforms` into the bindings' buffer (host memory, read at submit: record one use per
-    // Bindings per submission) and records the dispatch inside timer scope "ssao" (mode ao) or
-    // "ssdo" (mode ssdo).
-    void record(VkCommandBuffer cmd, const Bindings& bindings, const gpu::SsdoUniforms& uniforms,
-                GpuTimer* timer = nullptr) const;
+    // Bindings per submission) and records the dispatch.
+    void record(const PassRecorder& rec, const Bindings& bindings, const gpu::SsdoUniforms& uniforms) const;
     void destroyBindings(VulkanContext& ctx, Bindings& bindings) const;
     void destroy(VulkanContext& ctx);
 };

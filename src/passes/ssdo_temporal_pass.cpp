@@ -3,7 +3,7 @@
 #include <cassert>
 #include <cstring>
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/vk_check.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
@@ -44,21 +44,9 @@ void SsdoTemporalPass::create(VulkanContext& ctx, uint32_t width, uint32_t heigh
         uniforms[p] = createBuffer(ctx, sizeof(gpu::SsdoTemporalUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
         sets[p] = allocateSet(ctx, pool, program.setLayout);
     }
-    // The history starts in SHADER_READ_ONLY_OPTIMAL like every result, so the first frame's
-    // descriptors are valid (its contents are ignored: historyValid is false).
-    ctx.submitAndWait([&](VkCommandBuffer cmd) {
-        for (uint32_t p = 0; p < 2; ++p) {
-            for (const Image& image : accumulated[p]) {
-                beginComputeWrites(cmd, {&image});
-                endComputeWrites(cmd, {&image});
-            }
-            beginComputeWrites(cmd, {&depth[p]});
-            endComputeWrites(cmd, {&depth[p]});
-        }
-    });
 }
 
-void SsdoTemporalPass::bind(VulkanContext& ctx, VkImageView depthView, VkImageView normalView,
+void SsdoTemporalPass::bind(VulkanContext& ctx, const Image& depthImage, const Image& normal,
                             const std::vector<const Image*>& sources) {
     assert(sources.size() == imageCount);
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
@@ -71,8 +59,8 @@ void SsdoTemporalPass::bind(VulkanContext& ctx, VkImageView depthView, VkImageVi
             read.push_back(&accumulated[1 - p][i]);
         }
         writeBufferDescriptor(ctx, set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms[p].buffer);
-        writeImageDescriptor(ctx, set, 1, sampled, depthView, sampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
-        writeImageDescriptor(ctx, set, 2, sampled, normalView, sampler, readOnly);
+        writeImageDescriptor(ctx, set, 1, sampled, depthImage.view, sampler, uses::sampled(depthImage).layout);
+        writeImageDescriptor(ctx, set, 2, sampled, normal.view, sampler, readOnly);
         writeImageDescriptor(ctx, set, 3, sampled, depth[1 - p].view, sampler, readOnly);
         // sources -> written (bindings 4 and 6), then the history array (binding 5) on its own.
         writeImageArrays(ctx, set, 4, 6, sampler, sources, written, kMaxImages);
@@ -87,11 +75,21 @@ void SsdoTemporalPass::bind(VulkanContext& ctx, VkImageView depthView, VkImageVi
         vkUpdateDescriptorSets(ctx.device, 1, &write, 0, nullptr);
         writeImageDescriptor(ctx, set, 7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, depth[p].view, VK_NULL_HANDLE,
                              VK_IMAGE_LAYOUT_GENERAL);
+        // The history is sampled even before it is valid (the shader then ignores it).
+        io[p].images = {{&depthImage, uses::sampled(depthImage)},
+                        {&normal, uses::kSampled},
+                        {&depth[1 - p], uses::kSampled},
+                        {&depth[p], uses::kStorageImageWrite}};
+        for (uint32_t i = 0; i < imageCount; ++i) {
+            io[p].images.push_back({sources[i], uses::kSampled});
+            io[p].images.push_back({read[i], uses::kSampled});
+            io[p].images.push_back({written[i], uses::kStorageImageWrite});
+        }
     }
 }
 
-void SsdoTemporalPass::record(VkCommandBuffer cmd, const gpu::ViewUniforms& view, const gpu::ViewUniforms& previousView,
-                              float blend, float planeTolerance, GpuTimer* timer) {
+void SsdoTemporalPass::record(const PassRecorder& rec, const gpu::ViewUniforms& view,
+                              const gpu::ViewUniforms& previousView, float blend, float planeTolerance) {
     gpu::SsdoTemporalUniforms u{};
     u.worldFromClip = view.worldFromClip;
     u.previousClipFromWorld = previousView.clipFromWorld;
@@ -103,16 +101,12 @@ void SsdoTemporalPass::record(VkCommandBuffer cmd, const gpu::ViewUniforms& view
     u.historyValid = historyValid ? 1u : 0u;
     std::memcpy(uniforms[current].mapped, &u, sizeof(u));
 
-    if (timer) timer->begin(cmd, "ssdo_temporal");
-    for (const Image& image : accumulated[current]) beginComputeWrites(cmd, {&image});
-    beginComputeWrites(cmd, {&depth[current]});
+    const VkCommandBuffer cmd = rec.cmd();
+    rec.use(io[current]);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &sets[current], 0, nullptr);
     const VkExtent3D e = depth[current].extent;
     vkCmdDispatch(cmd, (e.width + kGroupSize - 1) / kGroupSize, (e.height + kGroupSize - 1) / kGroupSize, 1);
-    for (const Image& image : accumulated[current]) endComputeWrites(cmd, {&image});
-    endComputeWrites(cmd, {&depth[current]});
-    if (timer) timer->end(cmd);
     current = 1 - current;
     historyValid = true;
 }

@@ -2,7 +2,7 @@
 
 #include <cassert>
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/vk_check.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
@@ -27,7 +27,7 @@ void SsdoUpsamplePass::create(VulkanContext& ctx, uint32_t maxJobs) {
     sampler = createClampSampler(ctx, false);
 }
 
-SsdoUpsamplePass::Job SsdoUpsamplePass::bind(VulkanContext& ctx, VkImageView depth, VkImageView normal,
+SsdoUpsamplePass::Job SsdoUpsamplePass::bind(VulkanContext& ctx, const Image& depth, const Image& normal,
                                              const Image& lowDepth, const Image& lowNormal,
                                              const std::vector<const Image*>& sources,
                                              const std::vector<const Image*>& destinations) const {
@@ -35,27 +35,32 @@ SsdoUpsamplePass::Job SsdoUpsamplePass::bind(VulkanContext& ctx, VkImageView dep
     Job job{allocateSet(ctx, pool, program.setLayout), destinations};
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkImageLayout readOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    writeImageDescriptor(ctx, job.set, 0, sampled, depth, sampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
-    writeImageDescriptor(ctx, job.set, 1, sampled, normal, sampler, readOnly);
+    writeImageDescriptor(ctx, job.set, 0, sampled, depth.view, sampler, uses::sampled(depth).layout);
+    writeImageDescriptor(ctx, job.set, 1, sampled, normal.view, sampler, readOnly);
     writeImageDescriptor(ctx, job.set, 2, sampled, lowDepth.view, sampler, readOnly);
     writeImageDescriptor(ctx, job.set, 3, sampled, lowNormal.view, sampler, readOnly);
     writeImageArrays(ctx, job.set, kSampledInputs, kSampledInputs + 1, sampler, sources, destinations, kMaxImages);
+    job.io.images = {{&depth, uses::sampled(depth)},
+                     {&normal, uses::kSampled},
+                     {&lowDepth, uses::kSampled},
+                     {&lowNormal, uses::kSampled}};
+    for (size_t i = 0; i < sources.size(); ++i) {
+        job.io.images.push_back({sources[i], uses::kSampled});
+        job.io.images.push_back({destinations[i], uses::kStorageImageWrite});
+    }
     return job;
 }
 
-void SsdoUpsamplePass::record(VkCommandBuffer cmd, const Job& job, const gpu::SsdoFilterParams& params,
-                              GpuTimer* timer) const {
-    if (timer) timer->begin(cmd, "ssdo_upsample");
+void SsdoUpsamplePass::record(const PassRecorder& rec, const Job& job, const gpu::SsdoFilterParams& params) const {
+    const VkCommandBuffer cmd = rec.cmd();
     gpu::SsdoFilterParams p = params;
     p.imageCount = uint32_t(job.destinations.size());
-    for (const Image* image : job.destinations) beginComputeWrites(cmd, {image});
+    rec.use(job.io);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
     vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &job.set, 0, nullptr);
     const VkExtent3D e = job.destinations[0]->extent;
     vkCmdDispatch(cmd, (e.width + kGroupSize - 1) / kGroupSize, (e.height + kGroupSize - 1) / kGroupSize, 1);
-    for (const Image* image : job.destinations) endComputeWrites(cmd, {image});
-    if (timer) timer->end(cmd);
 }
 
 void SsdoUpsamplePass::destroy(VulkanContext& ctx) {

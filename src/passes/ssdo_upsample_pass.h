@@ -2,21 +2,20 @@
 // (shaders/ssdo_upsample.comp.glsl): bilinear weights of the four low-resolution neighbours times
 // the tangent-plane and normal weights against the full-resolution pixel, falling back to the
 // neighbour nearest the pixel's plane. One job upsamples up to four images with one set of weights.
-// Inputs at entry: full-resolution depth (D32, DEPTH_READ_ONLY_OPTIMAL) and normal, the
-// low-resolution depth (R32F) and normal of ssdo_downsample_pass, the low-resolution source, all
-// but the depth in SHADER_READ_ONLY_OPTIMAL; unchanged at exit. Destination: full-resolution
-// RGBA16F, any layout at entry, SHADER_READ_ONLY_OPTIMAL at exit.
+// Inputs: full-resolution depth (D32) and normal, the low-resolution depth (R32F) and normal of
+// ssdo_downsample_pass, the low-resolution sources. Destinations: full-resolution RGBA16F.
 #pragma once
 
 #include <vector>
 
+#include "core/resource_sync.h"
 #include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
 #include "gpu_types.h"
 
 namespace lpv {
 
-class GpuTimer;
+class PassRecorder;
 class VulkanContext;
 
 struct SsdoUpsamplePass {
@@ -24,6 +23,7 @@ struct SsdoUpsamplePass {
     struct Job {
         VkDescriptorSet set = VK_NULL_HANDLE;
         std::vector<const Image*> destinations;
+        PassIo io;
     };
 
     VkDescriptorPool pool = VK_NULL_HANDLE;
@@ -32,10 +32,10 @@ struct SsdoUpsamplePass {
 
     void create(VulkanContext& ctx, uint32_t maxJobs = 4);
     // sources[i] (low resolution) is upsampled into destinations[i]; 1 to kMaxImages pairs.
-    Job bind(VulkanContext& ctx, VkImageView depth, VkImageView normal, const Image& lowDepth, const Image& lowNormal,
+    Job bind(VulkanContext& ctx, const Image& depth, const Image& normal, const Image& lowDepth, const Image& lowNormal,
              const std::vector<const Image*>& sources, const std::vector<const Image*>& destinations) const;
-    // Timer scope "ssdo_upsample"; params.factor is the resolution factor.
-    void record(VkCommandBuffer cmd, const Job& job, const gpu::SsdoFilterParams& params, GpuTimer* timer = nullptr) const;
+    // params.factor is the resolution factor.
+    void record(const PassRecorder& rec, const Job& job, const gpu::SsdoFilterParams& params) const;
     void destroy(VulkanContext& ctx);
 };
 

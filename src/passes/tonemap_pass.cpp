@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
 
@@ -54,22 +54,26 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
     writeImageDescriptor(ctx, tonemapSet, 8, sampled, t.indirectLight.view, t.pointSampler, VK_IMAGE_LAYOUT_GENERAL);
 }
 
-void TonemapPass::record(VkCommandBuffer cmd, const FrameData& frame, const gpu::TonemapParams& params) const {
+void TonemapPass::recordExposure(const PassRecorder& rec, const FrameData& frame, const gpu::TonemapParams& params) const {
     RenderTargets& t = *frame.targets;
-    frame.timer->begin(cmd, "exposure");
-    dispatchCompute1D(cmd, exposureProgram, exposureSet, exposureBlocks, 1, &params, sizeof(params));
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-    dispatchCompute1D(cmd, exposureReduceProgram, exposureReduceSet, 1, 1, &params, sizeof(params));
-    frame.timer->end(cmd);
+    rec.use({{&t.hdr, uses::kSampled}, {&t.depth, uses::kDepthReadOnly}}, {{&partials, uses::kStorageWrite}});
+    dispatchCompute1D(rec.cmd(), exposureProgram, exposureSet, exposureBlocks, 1, &params, sizeof(params));
+    rec.use({}, {{&partials, uses::kStorageRead}, {&stats, uses::kStorageWrite}});
+    dispatchCompute1D(rec.cmd(), exposureReduceProgram, exposureReduceSet, 1, 1, &params, sizeof(params));
+}
 
-    frame.timer->begin(cmd, "tonemap");
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-    imageBarrier(cmd, t.display, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
-                 VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    dispatchCompute2D(cmd, tonemapProgram, tonemapSet, t.width, t.height, 8, &params, sizeof(params));
-    frame.timer->end(cmd);
+void TonemapPass::recordTonemap(const PassRecorder& rec, const FrameData& frame, const gpu::TonemapParams& params) const {
+    RenderTargets& t = *frame.targets;
+    rec.use({{&t.hdr, uses::kSampled},
+             {&t.depth, uses::kDepthReadOnly},
+             {&t.normalSpecPower, uses::kSampled},
+             {&t.albedo, uses::kSampled},
+             {&t.diffuseLight, uses::kSampled},
+             {&t.specularLight, uses::kSampled},
+             {&t.indirectLight, uses::kSampledGeneral},
+             {&t.display, uses::kStorageImageWrite}},
+            {{&stats, uses::kStorageRead}});
+    dispatchCompute2D(rec.cmd(), tonemapProgram, tonemapSet, t.width, t.height, 8, &params, sizeof(params));
 }
 
 gpu::LuminanceStats TonemapPass::lastStats() const {

@@ -1,7 +1,7 @@
 // Exposure and tone mapping (Schneider 2013, chapter 5), three compute dispatches:
 //   exposure: log-average luminance of the HDR image, per block of EXPOSURE_BLOCK_PIXELS pixels
 //             (exposure.comp), then over the blocks (exposure_reduce.comp) -> LuminanceStats
-//             (exposure scale); timer scope "exposure";
+//             (exposure scale);
 //   tonemap:  scale, operator and display encode into the 8-bit display image (or a debug view).
 // Inputs: hdr, depth, G-buffer and light buffers (debug views). Output: display (GENERAL).
 #pragma once
@@ -12,6 +12,7 @@
 
 namespace lpv {
 
+class PassRecorder;
 class VulkanContext;
 
 struct TonemapPass {
@@ -22,7 +23,8 @@ struct TonemapPass {
     VkDescriptorSet exposureSet = VK_NULL_HANDLE, exposureReduceSet = VK_NULL_HANDLE, tonemapSet = VK_NULL_HANDLE;
 
     void create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& targets);
-    void record(VkCommandBuffer cmd, const FrameData& frame, const gpu::TonemapParams& params) const;
+    void recordExposure(const PassRecorder& rec, const FrameData& frame, const gpu::TonemapParams& params) const;
+    void recordTonemap(const PassRecorder& rec, const FrameData& frame, const gpu::TonemapParams& params) const;
     void destroy(VulkanContext& ctx);
     gpu::LuminanceStats lastStats() const;
 };

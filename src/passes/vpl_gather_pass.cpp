@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "lpv_types.h"
 
@@ -30,28 +30,22 @@ void VplGatherPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Rend
     writeBufferDescriptor(ctx, set, 3, storage, vpls.buffer);
     writeBufferDescriptor(ctx, set, 4, storage, surfels.buffer);
     writeImageDescriptor(ctx, set, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, output.view, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
+    // Read-write: each chunk of VPLs adds to what the one before wrote.
+    io.images = {{&t.depth, uses::kDepthReadOnly}, {&t.normalSpecPower, uses::kSampled}, {&output, uses::kStorageImageReadWrite}};
+    io.buffers = {{&vpls, uses::kStorageRead}, {&surfels, uses::kStorageRead}};
 }
 
-void VplGatherPass::record(VkCommandBuffer cmd, const RenderTargets& t, uint32_t vplCount, GpuTimer& timer) const {
-    timer.begin(cmd, "vpl_gather");
-    // The compose pass of the previous frame may still read the indirect light.
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+void VplGatherPass::record(const PassRecorder& rec, const RenderTargets& t, uint32_t vplCount) const {
     gpu::VplGatherParams params{.width = t.width, .height = t.height};
     uint32_t first = 0;
     do {  // at least once: no VPLs still clear the image
         params.firstVpl = first;
         params.vplCount = std::min<uint32_t>(VPL_GATHER_VPLS_PER_DISPATCH, vplCount - first);
         params.accumulate = first > 0 ? 1u : 0u;
-        if (first > 0)
-            memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-        dispatchCompute2D(cmd, program, set, t.width, t.height, 8, &params, sizeof(params));
+        rec.use(io);
+        dispatchCompute2D(rec.cmd(), program, set, t.width, t.height, 8, &params, sizeof(params));
         first += params.vplCount;
     } while (first < vplCount);
-    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    timer.end(cmd);
 }
 
 void VplGatherPass::destroy(VulkanContext& ctx) {

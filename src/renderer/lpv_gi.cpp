@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/input_error.h"
 #include "core/vk_context.h"
 #include "lpv_constants.h"
@@ -25,7 +25,7 @@ uint32_t LpvGi::viewCount(const Scene& scene) { return countRsmLayers(scene); }
 
 LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, const Config& config, const GpuScene& gpuScene,
              const RenderTargets& targets, const Buffer& views, const Buffer& lights, const glm::vec3& eye,
-             const glm::vec3& viewDirection, const Image& resolveOutput, VkImageView bentCone)
+             const glm::vec3& viewDirection, const Image& resolveOutput, const Image* bentCone)
     : ctx_(ctx), scene_(scene), config_(config) {
     info_.radianceHints = parseGiMethod(config.giMethod).radianceHints;
     // The cascade count is fixed here; prepare() re-places the cascades every frame.
@@ -67,7 +67,7 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
     const int bins = config.lpvSelfExclusion ? LPV_NORMAL_BINS : 1;
     for (uint32_t i = 0; i < cascades; ++i) {
         volumes_.push_back(createLpvVolume(ctx, int(config.lpvCells), bins));
-        injectBindings_.push_back(injectPass_.bind(ctx, volumes_.back(), vpls_.buffer, surfels_.buffer));
+        injectBindings_.push_back(injectPass_.bind(ctx, volumes_.back(), &vpls_, &surfels_));
         if (info_.radianceHints)
             radianceHintsBindings_.push_back(radianceHintsPass_.bind(ctx, volumes_.back(), vpls_, surfels_));
         else
@@ -130,81 +130,79 @@ void LpvGi::prepare(const glm::vec3& eye, const glm::vec3& viewDirection, std::v
     pixelAngle_ = 2.0f * std::tan(0.5f * frame.cameraYfov) / float(frame.targets->height);
 }
 
-void LpvGi::recordRsm(VkCommandBuffer cmd, const FrameData& frame) {
+void LpvGi::recordRsm(const PassRecorder& rec, const FrameData& frame) {
     if (rsmLayers_ == 0) return;
-    rsmPass_.record(cmd, frame, rsm_);
+    auto scope = rec.scope("rsm");
+    rsmPass_.record(rec, frame, rsm_);
 }
 
 uint32_t LpvGi::rsmResolution() const {
     return info_.radianceHints ? config_.radianceHintsRsmResolution : config_.lpvRsmResolution;
 }
 
-void LpvGi::recordGeometry(VkCommandBuffer cmd, const FrameData& frame) {
-    GpuTimer& timer = *frame.timer;
-    timer.begin(cmd, "lpv_geometry");
+void LpvGi::recordGeometry(const PassRecorder& rec, const FrameData& frame) {
+    auto scope = rec.scope("lpv_geometry");
     uint32_t surfels = info_.vplCount;
     if (config_.lpvGbufferOcclusion)
-        surfels += extractPass_.recordGbuffer(cmd, *frame.targets, config_.lpvGbufferStride, pixelAngle_, info_.vplCount);
+        surfels += extractPass_.recordGbuffer(rec, *frame.targets, config_.lpvGbufferStride, pixelAngle_, info_.vplCount);
     for (size_t i = 0; i < volumes_.size(); ++i)
-        injectPass_.recordSurfels(cmd, volumes_[i], injectBindings_[i], info_.plan.cascades[i].placement, surfels,
+        injectPass_.recordSurfels(rec, volumes_[i], injectBindings_[i], info_.plan.cascades[i].placement, surfels,
                                   config_.lpvOrientedBlocking);
-    timer.end(cmd);
 }
 
-void LpvGi::recordRadianceHints(VkCommandBuffer cmd, const FrameData& frame) {
-    GpuTimer& timer = *frame.timer;
-    timer.begin(cmd, "rh_vpls");
-    extractPass_.recordRsm(cmd, rsm_, rsmLayers_);
-    timer.end(cmd);
-    if (config_.radianceHintsOcclusion) recordGeometry(cmd, frame);
+void LpvGi::recordRadianceHints(const PassRecorder& rec, const FrameData& frame) {
+    {
+        auto scope = rec.scope("rh_vpls");
+        extractPass_.recordRsm(rec, rsm_, rsmLayers_);
+    }
+    if (config_.radianceHintsOcclusion) recordGeometry(rec, frame);
     for (size_t i = 0; i < volumes_.size(); ++i) {
-        timer.begin(cmd, "rh_gather_c" + std::to_string(i));
-        radianceHintsPass_.record(cmd, volumes_[i], radianceHintsBindings_[i], info_.plan.cascades[i].placement,
+        auto scope = rec.scope("rh_gather_c" + std::to_string(i));
+        radianceHintsPass_.record(rec, volumes_[i], radianceHintsBindings_[i], info_.plan.cascades[i].placement,
                                   info_.vplCount, config_.radianceHintsOcclusion);
-        timer.end(cmd);
     }
 }
 
-void LpvGi::recordVolumes(VkCommandBuffer cmd, const FrameData& frame) {
+void LpvGi::recordVolumes(const PassRecorder& rec, const FrameData& frame) {
     if (info_.radianceHints) {
-        recordRadianceHints(cmd, frame);
+        recordRadianceHints(rec, frame);
         return;
     }
-    GpuTimer& timer = *frame.timer;
-    timer.begin(cmd, "lpv_inject");
-    extractPass_.recordRsm(cmd, rsm_, rsmLayers_);
-    for (size_t i = 0; i < volumes_.size(); ++i)
-        injectPass_.recordVpls(cmd, volumes_[i], injectBindings_[i], info_.plan.cascades[i].placement, info_.vplCount,
-                               fluxBound_, config_.lpvInjectionOffset);
-    timer.end(cmd);
+    {
+        auto scope = rec.scope("lpv_inject");
+        extractPass_.recordRsm(rec, rsm_, rsmLayers_);
+        for (size_t i = 0; i < volumes_.size(); ++i)
+            injectPass_.recordVpls(rec, volumes_[i], injectBindings_[i], info_.plan.cascades[i].placement,
+                                   info_.vplCount, fluxBound_, config_.lpvInjectionOffset);
+    }
 
-    recordGeometry(cmd, frame);
+    recordGeometry(rec, frame);
 
     // Without occlusion the geometry volume is still filled (debug views show it) but not applied.
     const int occlusionFromStep = config_.lpvOcclusion ? 2 : INT32_MAX;
     for (size_t i = 0; i < volumes_.size(); ++i) {
-        timer.begin(cmd, "lpv_propagate_c" + std::to_string(i));
-        propagatePass_.record(cmd, volumes_[i], propagateBindings_[i], info_.plan.cascades[i].iterations, occlusionFromStep,
-                              nullptr, false, info_.multipleBounces, propagationKernel(config_));
-        timer.end(cmd);
+        auto scope = rec.scope("lpv_propagate_c" + std::to_string(i));
+        propagatePass_.record(rec, volumes_[i], propagateBindings_[i], info_.plan.cascades[i].iterations,
+                              occlusionFromStep, info_.multipleBounces, propagationKernel(config_));
     }
 }
 
-void LpvGi::recordResolve(VkCommandBuffer cmd, const FrameData& frame) {
-    if (resolveEnabled_) resolvePass_.record(cmd, *frame.targets, *frame.timer);
+void LpvGi::recordResolve(const PassRecorder& rec, const FrameData& frame) {
+    if (!resolveEnabled_) return;
+    auto scope = rec.scope("lpv_resolve");
+    resolvePass_.record(rec, *frame.targets);
 }
 
-std::vector<VkBuffer> LpvGi::accumulatedBuffers() const {
-    std::vector<VkBuffer> buffers;
-    for (const LpvVolume& v : volumes_) buffers.push_back(v.accumulated.buffer);
+std::vector<const Buffer*> LpvGi::accumulatedBuffers() const {
+    std::vector<const Buffer*> buffers;
+    for (const LpvVolume& v : volumes_) buffers.push_back(&v.accumulated);
     return buffers;
 }
-
 }  // namespace lpv
 
 namespace lpv {
 
-void LpvGi::recordDebugView(VkCommandBuffer cmd, const FrameData& frame, uint32_t debugView) {
+void LpvGi::recordDebugView(const PassRecorder& rec, const FrameData& frame, uint32_t debugView) {
     if (debugView < DEBUG_VIEW_RSM_FLUX || debugView > DEBUG_VIEW_GEOMETRY_SLICE) return;
     gpu::LpvDebugParams params{};
     params.boundsMin = scene_.bounds.min;
@@ -215,7 +213,8 @@ void LpvGi::recordDebugView(VkCommandBuffer cmd, const FrameData& frame, uint32_
     params.gridSize = int(config_.lpvCells);
     params.slice = std::min(int(config_.lpvDebugSlice * float(config_.lpvCells)), int(config_.lpvCells) - 1);
     params.coefficient = config_.lpvDebugCoefficient;
-    debugPass_.record(cmd, params);
+    auto scope = rec.scope("lpv_debug");
+    debugPass_.record(rec, params);
 }
 
 }  // namespace lpv

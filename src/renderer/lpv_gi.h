@@ -7,7 +7,7 @@
 //   recordResolve (after the light pre-pass, and after the SSDO chain when it looks up through
 //     the bent cone): lpv_resolve, into RenderTargets::indirectLight or, combined with other GI,
 //     into the image the GI combine pass reads (renderer/screen_space_gi.h)
-//   recordDebugView (after the tone map): the LPV debug views, when one is selected.
+//   recordDebugView (after the tone map): lpv_debug, the LPV debug views, when one is selected.
 // With gi.method = radiance_hints (Papaioannou 2011; docs/RADIANCE_HINTS.md) the same grid is filled
 // another way: recordVolumes runs rh_vpls (the RSM texels as VPLs), lpv_geometry (only with
 // radiance_hints.occlusion) and rh_gather_c<i> (every VPL gathered at every cell centre) instead
@@ -31,6 +31,7 @@
 
 namespace lpv {
 
+class PassRecorder;
 class VulkanContext;
 
 // What the LPV used this frame (for the stats JSON and the tests).
@@ -51,10 +52,10 @@ inline constexpr uint64_t kMaxRadianceHintsPairs = uint64_t(1) << 34;
 class LpvGi {
 public:
     // views: the GpuScene views buffer; lights: the lights buffer; resolveOutput: the image the
-    // resolve writes (GENERAL); bentCone: the SSDO bent cone to look up through, or VK_NULL_HANDLE.
+    // resolve writes; bentCone: the SSDO bent cone to look up through, or null.
     LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, const Config& config, const GpuScene& gpuScene,
           const RenderTargets& targets, const Buffer& views, const Buffer& lights, const glm::vec3& eye,
-          const glm::vec3& viewDirection, const Image& resolveOutput, VkImageView bentCone = VK_NULL_HANDLE);
+          const glm::vec3& viewDirection, const Image& resolveOutput, const Image* bentCone = nullptr);
     ~LpvGi();
     LpvGi(const LpvGi&) = delete;
     LpvGi& operator=(const LpvGi&) = delete;
@@ -67,11 +68,11 @@ public:
     void prepare(const glm::vec3& eye, const glm::vec3& viewDirection, std::vector<gpu::ViewUniforms>& views,
                  FrameData& frame);
 
-    void recordRsm(VkCommandBuffer cmd, const FrameData& frame);
-    void recordVolumes(VkCommandBuffer cmd, const FrameData& frame);
-    void recordResolve(VkCommandBuffer cmd, const FrameData& frame);
+    void recordRsm(const PassRecorder& rec, const FrameData& frame);
+    void recordVolumes(const PassRecorder& rec, const FrameData& frame);
+    void recordResolve(const PassRecorder& rec, const FrameData& frame);
     // Draws the LPV debug views (DEBUG_VIEW_RSM_* and the slices) over the output; others: nothing.
-    void recordDebugView(VkCommandBuffer cmd, const FrameData& frame, uint32_t debugView);
+    void recordDebugView(const PassRecorder& rec, const FrameData& frame, uint32_t debugView);
 
     const LpvFrameInfo& info() const { return info_; }
     const std::vector<LpvVolume>& volumes() const { return volumes_; }
@@ -79,14 +80,14 @@ public:
     const Buffer& vplBuffer() const { return vpls_; }
     // For the SSDO gather: the cascades' lookup parameters and accumulated buffers.
     const Buffer& resolveParams() const { return resolvePass_.params; }
-    std::vector<VkBuffer> accumulatedBuffers() const;
+    std::vector<const Buffer*> accumulatedBuffers() const;
     // Off when another pass reads the LPV itself (lpv+ssdo gathers it per sample).
     void setResolveEnabled(bool enabled) { resolveEnabled_ = enabled; }
 
 private:
     uint32_t rsmResolution() const;
-    void recordGeometry(VkCommandBuffer cmd, const FrameData& frame);
-    void recordRadianceHints(VkCommandBuffer cmd, const FrameData& frame);
+    void recordGeometry(const PassRecorder& rec, const FrameData& frame);
+    void recordRadianceHints(const PassRecorder& rec, const FrameData& frame);
 
     VulkanContext& ctx_;
     const Scene& scene_;

@@ -72,21 +72,6 @@ RenderTargets createRenderTargets(VulkanContext& ctx, uint32_t width, uint32_t h
         t.pointShadowLayerViews.push_back(createImageView(ctx, t.pointShadowMaps, VK_IMAGE_VIEW_TYPE_2D, i, 1));
     t.pointSampler = createClampSampler(ctx, false);
     t.shadowSampler = createClampSampler(ctx, true);
-    // Shadow maps of absent lights are never rendered: give them a defined layout once.
-    ctx.submitAndWait([&](VkCommandBuffer cmd) {
-        for (Image* image : {&t.shadowMaps, &t.pointShadowMaps})
-            imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL,
-                         VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-        // Without a GI pass nothing writes the indirect light: it stays zero.
-        imageBarrier(cmd, t.indirectLight, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
-                     VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-        const VkClearColorValue zero{};
-        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        vkCmdClearColorImage(cmd, t.indirectLight.image, VK_IMAGE_LAYOUT_GENERAL, &zero, 1, &range);
-        memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                      VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
-    });
     return t;
 }
 

@@ -1,6 +1,6 @@
-// Every image the frame writes, sized for one output resolution and one light set.
-// Layout conventions between passes: colour targets end their pass in SHADER_READ_ONLY_OPTIMAL,
-// depth targets in DEPTH_READ_ONLY_OPTIMAL (sampled and used as a read-only attachment).
+// Every image the frame writes, sized for one output resolution and one light set. Images start
+// in UNDEFINED layout; each pass declares the layout it needs (core/resource_sync.h), and the
+// renderer's ResourceSync transitions them.
 #pragma once
 
 #include <vector>
@@ -28,7 +28,7 @@ struct RenderTargets {
     Image hdr;
     Image display;
     // Global illumination: the GI technique's irradiance / pi (like diffuseLight; kept apart so
-    // that the indirect AOV is exact), always in VK_IMAGE_LAYOUT_GENERAL, zero without GI; and
+    // that the indirect AOV is exact), zero without GI (the renderer clears it once); and
     // the compose pass's second output, albedo * indirectLight: the indirect radiance AOV.
     Image indirectLight;
     Image indirectRadiance;

@@ -65,6 +65,14 @@ Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config,
     lightsBuffer_ = createBuffer(ctx, std::max<size_t>(scene.lights.size(), 1) * sizeof(gpu::LightParams),
                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
     timer_ = std::make_unique<GpuTimer>(ctx);
+    // Without a GI pass nothing writes the indirect light: it stays zero.
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        PassRecorder rec(cmd, sync_);
+        rec.use({{&targets_.indirectLight, uses::kTransferDestination}});
+        const VkClearColorValue zero{};
+        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vkCmdClearColorImage(cmd, targets_.indirectLight.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
+    });
     shadowPass_.create(ctx, gpuScene_);
     gbufferPass_.create(ctx, gpuScene_);
     lightPrepass_.create(ctx, pool_, gpuScene_, targets_, lightsBuffer_);
@@ -80,7 +88,7 @@ Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config,
         lpv_ = std::make_unique<LpvGi>(ctx, pool_, scene, config, gpuScene_, targets_, gpuScene_.views, lightsBuffer_,
                                        cam.eye(), cam.viewDirection(),
                                        screenSpace_ ? screenSpace_->lpvLight() : targets_.indirectLight,
-                                       screenSpace_ ? screenSpace_->lpvBentCone() : VK_NULL_HANDLE);
+                                       screenSpace_ ? screenSpace_->lpvBentCone() : nullptr);
         if (screenSpace_) {
             screenSpace_->bindLpv(*lpv_);
             lpv_->setResolveEnabled(!screenSpace_->gathersLpv());
@@ -172,20 +180,40 @@ void Renderer::prepareFrame() {
 
 void Renderer::recordFrame(VkCommandBuffer cmd) {
     timer_->reset(cmd);
-    shadowPass_.record(cmd, frame_);
-    if (lpv_) lpv_->recordRsm(cmd, frame_);
-    if (vplGather_) vplGather_->recordRsm(cmd, frame_);
-    gbufferPass_.record(cmd, frame_);
-    if (lpv_) lpv_->recordVolumes(cmd, frame_);
-    lightPrepass_.record(cmd, frame_);
-    if (screenSpace_) screenSpace_->recordOcclusion(cmd, frame_);
-    if (lpv_) lpv_->recordResolve(cmd, frame_);
-    if (vplGather_) vplGather_->recordGather(cmd, frame_);
-    if (screenSpace_) screenSpace_->recordCombine(cmd, frame_);
-    composePass_.record(cmd, frame_);
-    tonemapPass_.record(cmd, frame_, tonemapParams_);
-    if (lpv_) lpv_->recordDebugView(cmd, frame_, tonemapParams_.debugView);
-    if (screenSpace_) screenSpace_->recordDebugView(cmd, frame_, tonemapParams_.debugView);
+    const PassRecorder rec(cmd, sync_, timer_.get());
+    {
+        auto scope = rec.scope("shadow");
+        shadowPass_.record(rec, frame_);
+    }
+    if (lpv_) lpv_->recordRsm(rec, frame_);
+    if (vplGather_) vplGather_->recordRsm(rec, frame_);
+    {
+        auto scope = rec.scope("gbuffer");
+        gbufferPass_.record(rec, frame_);
+    }
+    if (lpv_) lpv_->recordVolumes(rec, frame_);
+    {
+        auto scope = rec.scope("light_prepass");
+        lightPrepass_.record(rec, frame_);
+    }
+    if (screenSpace_) screenSpace_->recordOcclusion(rec, frame_);
+    if (lpv_) lpv_->recordResolve(rec, frame_);
+    if (vplGather_) vplGather_->recordGather(rec, frame_);
+    if (screenSpace_) screenSpace_->recordCombine(rec, frame_);
+    {
+        auto scope = rec.scope("compose");
+        composePass_.record(rec, frame_);
+    }
+    {
+        auto scope = rec.scope("exposure");
+        tonemapPass_.recordExposure(rec, frame_, tonemapParams_);
+    }
+    {
+        auto scope = rec.scope("tonemap");
+        tonemapPass_.recordTonemap(rec, frame_, tonemapParams_);
+    }
+    if (lpv_) lpv_->recordDebugView(rec, frame_, tonemapParams_.debugView);
+    if (screenSpace_) screenSpace_->recordDebugView(rec, frame_, tonemapParams_.debugView);
 }
 
 void Renderer::renderFrame(bool countTimings) {
@@ -205,22 +233,21 @@ void Renderer::renderFrame(bool countTimings) {
 }
 
 HostImage Renderer::readback(const std::string& name) {
-    const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    if (name == "display") return readbackImageAs(targets_.display, VK_IMAGE_LAYOUT_GENERAL, 4);
-    if (name == "hdr") return readbackImageAs(targets_.hdr, read, 3);
-    if (name == "indirect") return readbackImageAs(targets_.indirectRadiance, read, 3);
+    if (name == "display") return readbackImageAs(targets_.display, 4);
+    if (name == "hdr") return readbackImageAs(targets_.hdr, 3);
+    if (name == "indirect") return readbackImageAs(targets_.indirectRadiance, 3);
     if (name == "direct") {
         // Direct = scene radiance minus the GI's part (both RGBA16F: the difference carries their
         // rounding, about 1e-3 of the larger value).
-        HostImage direct = readbackImageAs(targets_.hdr, read, 3);
-        HostImage indirect = readbackImageAs(targets_.indirectRadiance, read, 3);
+        HostImage direct = readbackImageAs(targets_.hdr, 3);
+        HostImage indirect = readbackImageAs(targets_.indirectRadiance, 3);
         for (size_t i = 0; i < direct.pixels.size(); ++i)
             direct.pixels[i] = std::max(direct.pixels[i] - indirect.pixels[i], 0.0f);
         return direct;
     }
-    if (name == "albedo") return readbackImageAs(targets_.albedo, read, 3);
-    if (name == "normal") return readbackImageAs(targets_.normalSpecPower, read, 3);
-    if (name == "depth") return readbackImageAs(targets_.depth, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, 1);
+    if (name == "albedo") return readbackImageAs(targets_.albedo, 3);
+    if (name == "normal") return readbackImageAs(targets_.normalSpecPower, 3);
+    if (name == "depth") return readbackImageAs(targets_.depth, 1);
     if (name == "ao" || name == "bent_normal" || name == "ssdo_direct" || name == "ssdo_bounce")
         return readbackScreenSpace(name);
     throw InputError("unknown image '" + name + "'");
@@ -236,11 +263,11 @@ HostImage Renderer::readbackScreenSpace(const std::string& name) {
                               : name == "bent_normal" ? kSsdoBentCone
                               : name == "ssdo_direct" ? kSsdoDirect
                                                       : kSsdoBounce;
-    HostImage texels = readbackImageAs(screenSpace_->result(output), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, 4);
+    HostImage texels = readbackImageAs(screenSpace_->result(output), 4);
     const size_t pixels = size_t(texels.width) * texels.height;
     HostImage out{texels.width, texels.height, name == "ao" ? 1u : 3u, {}};
     out.pixels.resize(pixels * out.channels);
-    HostImage albedo = term ? readbackImageAs(targets_.albedo, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, 3) : HostImage{};
+    HostImage albedo = term ? readbackImageAs(targets_.albedo, 3) : HostImage{};
     // The bounce AOV is what the frame adds: bounce_strength times the one-bounce term.
     const float scale = name == "ssdo_bounce" ? screenSpace_->settings().bounceStrength : 1.0f;
     for (size_t i = 0; i < pixels; ++i) {
@@ -254,18 +281,12 @@ HostImage Renderer::readbackScreenSpace(const std::string& name) {
     return out;
 }
 
-HostImage Renderer::readbackImageAs(const Image& target, VkImageLayout layout, uint32_t channels) {
+HostImage Renderer::readbackImageAs(const Image& target, uint32_t channels) {
     const Image* image = &target;
-    ctx_.submitAndWait([&](VkCommandBuffer cmd) {
-        imageBarrier(cmd, *image, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                     VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-    });
+    // The next frame's passes transition the image back to what they need.
+    ctx_.submitAndWait([&](VkCommandBuffer cmd) { sync_.use(cmd, {{image, uses::kTransferSource}}); });
     uint32_t bytes = image->format == kNormalFormat || image->format == kHdrFormat ? 8 : 4;
     std::vector<uint8_t> raw = readbackImage(ctx_, *image, bytes);
-    ctx_.submitAndWait([&](VkCommandBuffer cmd) {
-        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                     VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT);
-    });
 
     HostImage out{targets_.width, targets_.height, channels, {}};
     size_t pixels = size_t(out.width) * out.height;

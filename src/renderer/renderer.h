@@ -9,6 +9,7 @@
 
 #include "config/config.h"
 #include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "passes/compose_pass.h"
 #include "passes/gbuffer_pass.h"
 #include "passes/light_prepass.h"
@@ -72,7 +73,7 @@ public:
     const ScreenSpaceGi* screenSpace() const { return screenSpace_.get(); }
 
 private:
-    HostImage readbackImageAs(const Image& image, VkImageLayout layout, uint32_t channels);
+    HostImage readbackImageAs(const Image& image, uint32_t channels);
     HostImage readbackScreenSpace(const std::string& name);
 
     VulkanContext& ctx_;
@@ -83,6 +84,7 @@ private:
     RenderTargets targets_;
     Buffer lightsBuffer_;
     std::unique_ptr<GpuTimer> timer_;
+    ResourceSync sync_;  // the last use of every image and buffer the passes declare
     ShadowPass shadowPass_;
     GBufferPass gbufferPass_;
     LightPrepass lightPrepass_;

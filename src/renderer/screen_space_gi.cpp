@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/input_error.h"
 #include "core/vk_context.h"
 #include "lpv/sh_environment.h"
@@ -43,14 +43,13 @@ ScreenSpaceGi::ScreenSpaceGi(VulkanContext& ctx, VkDescriptorPool pool, const Co
                              .ambient = ambient_,
                              .ambientIntensity = config.ambientIntensity};
 
-    VkImageView screenSpaceGi = VK_NULL_HANDLE;
+    const Image* screenSpaceGi = nullptr;
     if (hasOcclusion()) {
         termImages_ = termImages;
-        SsdoSources sources{t.depth.view, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL, t.normalSpecPower.view,
-                            t.diffuseLight.view, t.albedo.view};
+        SsdoSources sources{&t.depth, &t.normalSpecPower, &t.diffuseLight, &t.albedo};
         chain_.create(ctx, sources, t.width, t.height,
                       {.factor = ssdoResolutionFactor(config.ssdoResolution), .blur = config.ssdoBlur, .termImages = termImages});
-        screenSpaceGi = chain_.targets.result(kSsdoGi).view;
+        screenSpaceGi = &chain_.targets.result(kSsdoGi);
         if (config.ssdoTemporal) {
             temporalOutputs_ = {kSsdoGi, kSsdoBentCone};
             if (termImages) temporalOutputs_.insert(temporalOutputs_.end(), {kSsdoDirect, kSsdoBounce});
@@ -58,23 +57,16 @@ ScreenSpaceGi::ScreenSpaceGi(VulkanContext& ctx, VkDescriptorPool pool, const Co
             temporal_->create(ctx, t.width, t.height, uint32_t(temporalOutputs_.size()));
             std::vector<const Image*> sources;
             for (SsdoOutput o : temporalOutputs_) sources.push_back(&chain_.targets.result(o));
-            temporal_->bind(ctx, t.depth.view, t.normalSpecPower.view, sources);
+            temporal_->bind(ctx, t.depth, t.normalSpecPower, sources);
         }
     }
 
-    VkImageView lpvView = VK_NULL_HANDLE;
-    if (method_.lpv) {
+    if (method_.lpv)
         lpvLight_ = createImage(ctx, ImageDesc{.format = kLightFormat,
                                                .extent = {t.width, t.height, 1},
                                                .usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT});
-        ctx.submitAndWait([&](VkCommandBuffer cmd) {
-            imageBarrier(cmd, lpvLight_, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0,
-                         VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-        });
-        lpvView = lpvLight_.view;
-    }
-    combinePass_.create(ctx, pool, t, lpvView, screenSpaceGi);
-    if (hasOcclusion()) debugPass_.create(ctx, pool, t, screenSpaceGi, chain_.targets.result(kSsdoBentCone).view);
+    combinePass_.create(ctx, pool, t, method_.lpv ? &lpvLight_ : nullptr, screenSpaceGi);
+    if (hasOcclusion()) debugPass_.create(ctx, pool, t, *screenSpaceGi, chain_.targets.result(kSsdoBentCone));
 
     gpu::GiCombineParams params{};
     if (method_.ambient && !hasOcclusion()) {
@@ -100,11 +92,11 @@ ScreenSpaceGi::~ScreenSpaceGi() {
 }
 
 void ScreenSpaceGi::bindLpv(const LpvGi& lpv) {
-    if (gatherLpv_) chain_.bindLpv(ctx_, lpv.resolveParams().buffer, lpv.accumulatedBuffers());
+    if (gatherLpv_) chain_.bindLpv(ctx_, lpv.resolveParams(), lpv.accumulatedBuffers());
 }
 
-VkImageView ScreenSpaceGi::lpvBentCone() const {
-    return method_.lpv && method_.bentCone ? chain_.targets.result(kSsdoBentCone).view : VK_NULL_HANDLE;
+const Image* ScreenSpaceGi::lpvBentCone() const {
+    return method_.lpv && method_.bentCone ? &chain_.targets.result(kSsdoBentCone) : nullptr;
 }
 
 void ScreenSpaceGi::prepare(const gpu::ViewUniforms& camera) {
@@ -112,45 +104,38 @@ void ScreenSpaceGi::prepare(const gpu::ViewUniforms& camera) {
     camera_ = camera;
 }
 
-void ScreenSpaceGi::recordOcclusion(VkCommandBuffer cmd, const FrameData& frame) {
+void ScreenSpaceGi::recordOcclusion(const PassRecorder& rec, const FrameData& frame) {
     if (!hasOcclusion()) return;
-    chain_.record(cmd, camera_, settings_, frame.timer);
+    chain_.record(rec, camera_, settings_);
     if (!temporal_) return;
-    temporal_->record(cmd, camera_, previousCamera_, config_.ssdoTemporalBlend, 0.02f, frame.timer);
+    {
+        auto scope = rec.scope("ssdo_temporal");
+        temporal_->record(rec, camera_, previousCamera_, config_.ssdoTemporalBlend, 0.02f);
+    }
     // The accumulated images swap every frame; copy them over the chain's results, so that the
     // LPV resolve, the combine and the AOVs always read the same images.
-    frame.timer->begin(cmd, "ssdo_temporal_copy");
+    auto scope = rec.scope("ssdo_temporal_copy");
     for (size_t i = 0; i < temporalOutputs_.size(); ++i) {
         const Image& from = temporal_->result(uint32_t(i));
         const Image& to = chain_.targets.result(temporalOutputs_[i]);
-        imageBarrier(cmd, from, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                     VK_ACCESS_2_TRANSFER_READ_BIT);
-        imageBarrier(cmd, to, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                     VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        rec.use({{&from, uses::kTransferSource}, {&to, uses::kTransferDestination}});
         VkImageCopy region{.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
                            .dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
                            .extent = to.extent};
-        vkCmdCopyImage(cmd, from.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, to.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                       1, &region);
-        imageBarrier(cmd, from, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_COPY_BIT, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-        imageBarrier(cmd, to, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+        vkCmdCopyImage(rec.cmd(), from.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, to.image,
+                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
     }
-    frame.timer->end(cmd);
 }
 
-void ScreenSpaceGi::recordCombine(VkCommandBuffer cmd, const FrameData& frame) {
-    combinePass_.record(cmd, *frame.targets, *frame.timer);
+void ScreenSpaceGi::recordCombine(const PassRecorder& rec, const FrameData& frame) {
+    auto scope = rec.scope("gi_combine");
+    combinePass_.record(rec, *frame.targets);
 }
 
-void ScreenSpaceGi::recordDebugView(VkCommandBuffer cmd, const FrameData& frame, uint32_t debugView) {
+void ScreenSpaceGi::recordDebugView(const PassRecorder& rec, const FrameData& frame, uint32_t debugView) {
     if (!hasOcclusion() || (debugView != DEBUG_VIEW_AO && debugView != DEBUG_VIEW_BENT_NORMAL)) return;
-    debugPass_.record(cmd, *frame.targets, debugView, *frame.timer);
+    auto scope = rec.scope("ssdo_debug");
+    debugPass_.record(rec, *frame.targets, debugView);
 }
 
 uint64_t ScreenSpaceGi::memoryBytes() const {

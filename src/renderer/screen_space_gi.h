@@ -25,6 +25,7 @@
 namespace lpv {
 
 class LpvGi;
+class PassRecorder;
 
 class VulkanContext;
 
@@ -46,16 +47,16 @@ public:
     ScreenSpaceGi(const ScreenSpaceGi&) = delete;
     ScreenSpaceGi& operator=(const ScreenSpaceGi&) = delete;
 
-    // The image the LPV resolve writes instead of RenderTargets::indirectLight (GENERAL).
+    // The image the LPV resolve writes instead of RenderTargets::indirectLight.
     const Image& lpvLight() const { return lpvLight_; }
-    // The bent cone for the LPV resolve: VK_NULL_HANDLE unless gi.method is lpv+ssdo+bentcone.
-    VkImageView lpvBentCone() const;
+    // The bent cone for the LPV resolve: null unless gi.method is lpv+ssdo+bentcone.
+    const Image* lpvBentCone() const;
 
     void prepare(const gpu::ViewUniforms& camera);
-    void recordOcclusion(VkCommandBuffer cmd, const FrameData& frame);
-    void recordCombine(VkCommandBuffer cmd, const FrameData& frame);
+    void recordOcclusion(const PassRecorder& rec, const FrameData& frame);
+    void recordCombine(const PassRecorder& rec, const FrameData& frame);
     // Draws DEBUG_VIEW_AO / DEBUG_VIEW_BENT_NORMAL over the output; other views: nothing.
-    void recordDebugView(VkCommandBuffer cmd, const FrameData& frame, uint32_t debugView);
+    void recordDebugView(const PassRecorder& rec, const FrameData& frame, uint32_t debugView);
 
     // Whether SSAO/SSDO runs (else the results below do not exist).
     bool hasOcclusion() const { return method_.occlusion != GiOcclusion::None; }
@@ -64,7 +65,7 @@ public:
     // Hands the SSDO pass the LPV to gather (call once, after the LPV exists).
     void bindLpv(const LpvGi& lpv);
     bool hasTermImages() const { return termImages_; }
-    // Full-resolution results (SHADER_READ_ONLY_OPTIMAL after the frame): kSsdoGi (rgb GI light,
+    // Full-resolution results: kSsdoGi (rgb GI light,
     // a visibility), kSsdoDirect, kSsdoBounce (only with termImages), kSsdoBentCone.
     const Image& result(SsdoOutput output) const { return chain_.targets.result(output); }
     const gpu::SH9Color& ambientSh() const { return ambient_; }

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/gpu_timer.h"
+#include "core/resource_sync.h"
 #include "core/input_error.h"
 #include "core/vk_context.h"
 #include "renderer/light_setup.h"
@@ -48,20 +48,21 @@ void VplGatherGi::prepare(std::vector<gpu::ViewUniforms>& views, FrameData& fram
     rsmPass_.prepare(scene_, config_.vplGatherRsmResolution, config_.lpvRsmSnap, views, frame);
 }
 
-void VplGatherGi::recordRsm(VkCommandBuffer cmd, const FrameData& frame) {
+void VplGatherGi::recordRsm(const PassRecorder& rec, const FrameData& frame) {
     if (rsmLayers_ == 0) return;
-    rsmPass_.record(cmd, frame, rsm_);
+    auto scope = rec.scope("rsm");
+    rsmPass_.record(rec, frame, rsm_);
 }
 
-void VplGatherGi::recordGather(VkCommandBuffer cmd, const FrameData& frame) {
+void VplGatherGi::recordGather(const PassRecorder& rec, const FrameData& frame) {
     // The extraction's descriptor set also names the G-buffer (for the LPV's G-buffer surfels),
     // so it runs after the G-buffer pass, like the LPV's.
     if (rsmLayers_ > 0) {
-        frame.timer->begin(cmd, "lpv_vpls");
-        extractPass_.recordRsm(cmd, rsm_, rsmLayers_);
-        frame.timer->end(cmd);
+        auto scope = rec.scope("lpv_vpls");
+        extractPass_.recordRsm(rec, rsm_, rsmLayers_);
     }
-    gatherPass_.record(cmd, *frame.targets, rsmLayers_ == 0 ? 0u : vplCount_, *frame.timer);
+    auto scope = rec.scope("vpl_gather");
+    gatherPass_.record(rec, *frame.targets, rsmLayers_ == 0 ? 0u : vplCount_);
 }
 
 }  // namespace lpv

@@ -17,6 +17,7 @@
 
 namespace lpv {
 
+class PassRecorder;
 class VulkanContext;
 
 // The most VPL-pixel pairs one frame may gather (2^34: about 6 minutes on lavapipe, a few tens
@@ -36,8 +37,8 @@ public:
 
     // Appends the RSM views to `views` and fills frame.rsmViews (without draws).
     void prepare(std::vector<gpu::ViewUniforms>& views, FrameData& frame);
-    void recordRsm(VkCommandBuffer cmd, const FrameData& frame);
-    void recordGather(VkCommandBuffer cmd, const FrameData& frame);
+    void recordRsm(const PassRecorder& rec, const FrameData& frame);
+    void recordGather(const PassRecorder& rec, const FrameData& frame);
 
     uint32_t vplCount() const { return vplCount_; }  // RSM texels, the empty ones included
     const Buffer& vplBuffer() const { return vpls_; }

@@ -1,5 +1,7 @@
 #include "ssdo/ssdo_chain.h"
 
+#include "core/resource_sync.h"
+
 namespace lpv {
 
 void SsdoChain::create(VulkanContext& ctx, const SsdoSources& sources, uint32_t width, uint32_t height,
@@ -12,9 +14,8 @@ void SsdoChain::create(VulkanContext& ctx, const SsdoSources& sources, uint32_t 
 
     SsdoSources atSsdoResolution = sources;
     if (options.factor > 1) {
-        downsampleSet = downsample.bind(ctx, sources, targets);
-        atSsdoResolution = {targets.depth.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, targets.normal.view,
-                            targets.light.view, targets.albedo.view};
+        downsampleJob = downsample.bind(ctx, sources, targets);
+        atSsdoResolution = {&targets.depth, &targets.normal, &targets.light, &targets.albedo};
     }
     ssdoBindings = ssdo.bind(ctx, atSsdoResolution, targets.raw);
 
@@ -29,19 +30,28 @@ void SsdoChain::create(VulkanContext& ctx, const SsdoSources& sources, uint32_t 
         full.push_back(&targets.full[output]);
     }
     if (options.blur)
-        blurJob = blur.bind(ctx, atSsdoResolution.depth, atSsdoResolution.depthLayout, atSsdoResolution.normal, raw,
-                            scratch, blurred);
+        blurJob = blur.bind(ctx, *atSsdoResolution.depth, *atSsdoResolution.normal, raw, scratch, blurred);
     if (options.factor > 1)
-        upsampleJob = upsample.bind(ctx, sources.depth, sources.normal, targets.depth, targets.normal, low, full);
+        upsampleJob = upsample.bind(ctx, *sources.depth, *sources.normal, targets.depth, targets.normal, low, full);
 }
 
-void SsdoChain::record(VkCommandBuffer cmd, const gpu::ViewUniforms& view, const SsdoSettings& settings,
-                       GpuTimer* timer) const {
-    if (targets.factor > 1) downsample.record(cmd, downsampleSet, targets, timer);
-    ssdo.record(cmd, ssdoBindings, ssdoUniformsFor(view, settings, targets.factor), timer);
-    if (blurJob.vertical) blur.record(cmd, blurJob, ssdoFilterParamsFor(view, settings.radius, targets.factor), timer);
-    if (upsampleJob.set)
-        upsample.record(cmd, upsampleJob, ssdoFilterParamsFor(view, settings.radius, targets.factor), timer);
+void SsdoChain::record(const PassRecorder& rec, const gpu::ViewUniforms& view, const SsdoSettings& settings) const {
+    if (targets.factor > 1) {
+        auto scope = rec.scope("ssdo_downsample");
+        downsample.record(rec, downsampleJob, targets);
+    }
+    {
+        auto scope = rec.scope(settings.mode == SSDO_MODE_AO ? "ssao" : "ssdo");
+        ssdo.record(rec, ssdoBindings, ssdoUniformsFor(view, settings, targets.factor));
+    }
+    if (blurJob.vertical) {
+        auto scope = rec.scope("ssdo_blur");
+        blur.record(rec, blurJob, ssdoFilterParamsFor(view, settings.radius, targets.factor));
+    }
+    if (upsampleJob.set) {
+        auto scope = rec.scope("ssdo_upsample");
+        upsample.record(rec, upsampleJob, ssdoFilterParamsFor(view, settings.radius, targets.factor));
+    }
 }
 
 void SsdoChain::destroy(VulkanContext& ctx) {

@@ -1,8 +1,7 @@
 // The whole screen-space occlusion chain for one output size, ready to record in a frame:
 // [downsample] -> ssao/ssdo -> [blur] -> [upsample], with its targets (ssdo_targets.h) and
-// descriptor sets. The frame reads targets.result(kSsdoGi) etc. afterwards (all in
-// SHADER_READ_ONLY_OPTIMAL). Timer scopes: "ssdo_downsample", "ssao" or "ssdo", "ssdo_blur",
-// "ssdo_upsample".
+// descriptor sets. The frame reads targets.result(kSsdoGi) etc. afterwards. Timer scopes (when
+// the recorder has a timer): "ssdo_downsample", "ssao" or "ssdo", "ssdo_blur", "ssdo_upsample".
 #pragma once
 
 #include <vector>
@@ -16,7 +15,7 @@
 
 namespace lpv {
 
-class GpuTimer;
+class PassRecorder;
 class VulkanContext;
 
 struct SsdoChainOptions {
@@ -33,7 +32,7 @@ struct SsdoChain {
     SsdoBlurPass blur;
     SsdoUpsamplePass upsample;
     SsdoTargets targets;
-    VkDescriptorSet downsampleSet = VK_NULL_HANDLE;
+    SsdoDownsamplePass::Job downsampleJob;  // empty at full resolution
     SsdoPass::Bindings ssdoBindings;
     SsdoBlurPass::Job blurJob;          // empty when blur is off
     SsdoUpsamplePass::Job upsampleJob;  // empty at full resolution
@@ -43,11 +42,10 @@ struct SsdoChain {
                 const SsdoChainOptions& options);
     // view.viewport must hold the full size (width, height, 1/width, 1/height), as the frame's
     // camera ViewUniforms do.
-    void record(VkCommandBuffer cmd, const gpu::ViewUniforms& view, const SsdoSettings& settings,
-                GpuTimer* timer = nullptr) const;
+    void record(const PassRecorder& rec, const gpu::ViewUniforms& view, const SsdoSettings& settings) const;
     // The LPV the SSDO pass gathers with SSDO_FLAG_LPV_GATHER (SsdoPass::bindLpv).
-    void bindLpv(VulkanContext& ctx, VkBuffer resolveParams, const std::vector<VkBuffer>& accumulated) const {
-        ssdo.bindLpv(ctx, ssdoBindings, resolveParams, accumulated);
+    void bindLpv(VulkanContext& ctx, const Buffer& resolveParams, const std::vector<const Buffer*>& accumulated) {
+        ssdo.bindLpv(ctx, ssdoBindings, &resolveParams, accumulated);
     }
     void destroy(VulkanContext& ctx);
 };

@@ -66,20 +66,6 @@ uint64_t ssdoTargetBytes(const SsdoTargets& t) {
     return bytes;
 }
 
-void beginComputeWrites(VkCommandBuffer cmd, std::initializer_list<const Image*> images) {
-    for (const Image* image : images)
-        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                     0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-}
-
-void endComputeWrites(VkCommandBuffer cmd, std::initializer_list<const Image*> images) {
-    for (const Image* image : images)
-        imageBarrier(cmd, *image, VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-}
-
 void writeImageArrays(VulkanContext& ctx, VkDescriptorSet set, uint32_t sourceBinding, uint32_t destinationBinding,
                       VkSampler sampler, const std::vector<const Image*>& sources,
                       const std::vector<const Image*>& destinations, uint32_t slots) {

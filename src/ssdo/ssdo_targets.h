@@ -3,8 +3,7 @@
 // All colour images are RGBA16F with STORAGE | SAMPLED | TRANSFER_SRC usage; the low-resolution
 // depth is R32F (farthest depth of each block, the same z/w values as the D32 depth buffer).
 //
-// Chain, and where each image is written (each pass leaves what it writes in
-// SHADER_READ_ONLY_OPTIMAL):
+// Chain, and where each image is written:
 //   factor > 1: ssdo_downsample   G-buffer        -> depth, normal, light, albedo (low)
 //               ssdo / ssao       (low) G-buffer  -> raw[]
 //               ssdo_blur         raw[]           -> scratch[] -> blurred[]   (when blur is on)
@@ -14,7 +13,6 @@
 
 #include <array>
 #include <cstdint>
-#include <initializer_list>
 #include <vector>
 
 #include "core/vk_resources.h"
@@ -48,12 +46,6 @@ struct SsdoTargets {
 SsdoTargets createSsdoTargets(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t factor, bool blur);
 void destroySsdoTargets(VulkanContext& ctx, SsdoTargets& targets);
 uint64_t ssdoTargetBytes(const SsdoTargets& targets);
-
-// Barriers the SSDO passes share: images about to be written by a compute shader (any layout,
-// contents discarded -> GENERAL), and images just written (GENERAL -> SHADER_READ_ONLY_OPTIMAL,
-// visible to fragment and compute shaders).
-void beginComputeWrites(VkCommandBuffer cmd, std::initializer_list<const Image*> images);
-void endComputeWrites(VkCommandBuffer cmd, std::initializer_list<const Image*> images);
 
 // Fills the sampler array `sourceBinding` and the storage-image array `destinationBinding`
 // (`slots` elements each) of a filter set; slots past sources.size() repeat the first pair (they
