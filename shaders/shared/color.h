@@ -196,6 +196,4 @@ LPV_INLINE vec3 tonemap(vec3 hdrRgb, uint op, float exposureScale, float whitePo
 }  // namespace gpu
 #endif
 
-#undef LPV_INLINE
-
 #endif

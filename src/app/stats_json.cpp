@@ -18,49 +18,6 @@ const char* lightTypeName(LightType t) {
         default: return "point";
     }
 }
-// What the LPV chose (auto mode's cascades and iterations included) and what it holds.
-nlohmann::json lpvJson(const Config& config, const LpvGi* lpv) {
-    if (!lpv) return nullptr;
-    const LpvFrameInfo& info = lpv->info();
-    nlohmann::json cascades = nlohmann::json::array();
-    // Radiance hints gather instead of propagating: no iterations, kernel or bounces.
-    const bool rh = info.radianceHints;
-    for (const LpvCascade& c : info.plan.cascades)
-        cascades.push_back({{"origin", vec3Json(c.placement.origin)},
-                            {"cell_size", c.placement.cellSize},
-                            {"extent", c.placement.cellSize * float(c.placement.size)},
-                            {"iterations", rh ? nlohmann::json(nullptr) : nlohmann::json(c.iterations)}});
-    nlohmann::json result = {{"transport", rh ? "radiance_hints" : "propagation"},
-                             {"mode", config.lpvMode},
-                             {"scene_centred", info.plan.sceneCentred},
-                             {"cells", config.lpvCells},
-                             {"cascades", cascades},
-                             {"oriented_blocking", config.lpvOrientedBlocking},
-                             {"vpls", info.vplCount},
-                             {"surfels", info.surfelCount},
-                             {"memory_bytes", info.memoryBytes}};
-    if (rh) {
-        result["rsm_resolution"] = config.radianceHintsRsmResolution;
-        result["occlusion"] = config.radianceHintsOcclusion;
-        return result;
-    }
-    result["rsm_resolution"] = config.lpvRsmResolution;
-    result["propagation"] = config.lpvPropagation;
-    result["light_volumes_per_cascade"] = lpv->volumes().empty() ? 0 : lpv->volumes().front().bins;
-    result["multiple_bounces"] = info.multipleBounces;
-    result["multiple_bounces_setting"] = config.lpvMultipleBounces;
-    result["enclosure"] = config.lpvMultipleBounces == "auto" ? nlohmann::json(info.enclosure) : nlohmann::json(nullptr);
-    result["storage"] = "float32 buffers";
-    return result;
-}
-
-nlohmann::json vplGatherJson(const Config& config, const VplGatherGi* gather) {
-    if (!gather) return nullptr;
-    return {{"rsm_resolution", config.vplGatherRsmResolution},
-            {"vpls", gather->vplCount()},
-            {"memory_bytes", gather->memoryBytes()}};
-}
-
 }  // namespace
 
 nlohmann::json cameraJson(const CameraState& camera) {
@@ -121,7 +78,7 @@ nlohmann::json buildStatsJson(const RenderOptions& options, const VulkanContext&
     }
     const Config& c = options.config;
     gpu::LuminanceStats lum = renderer.luminanceStats();
-    return {
+    nlohmann::json stats = {
         {"device", ctx.deviceName},
         {"driver", ctx.driverName},
         {"resolution", {c.width, c.height}},
@@ -153,14 +110,14 @@ nlohmann::json buildStatsJson(const RenderOptions& options, const VulkanContext&
           {"max_luminance", lum.maxLum},
           {"scale", lum.exposureScale}}},
         {"gi_method", c.giMethod},
-        {"lpv", lpvJson(c, renderer.lpv())},
+        {"lpv", nullptr},
         {"gi",
          {{"indirect_of_direct", run.indirectOfDirect >= 0.0 ? nlohmann::json(run.indirectOfDirect) : nlohmann::json(nullptr)},
           {"note", run.indirectOfDirect >= 0.0 && run.indirectOfDirect < kNegligibleIndirectOfDirect && c.giMethod != "none"
                        ? nlohmann::json("the GI adds under 0.5 % of the direct light here: gi.method=none gives the same "
                                         "image at a fraction of the cost")
                        : nlohmann::json(nullptr)}}},
-        {"vpl_gather", vplGatherJson(c, renderer.vplGather())},
+        {"vpl_gather", nullptr},
         {"gpu_memory_bytes", renderer.gpuMemoryBytes()},
         {"validation_messages", ctx.validationMessageCount()},
         {"run",
@@ -169,6 +126,9 @@ nlohmann::json buildStatsJson(const RenderOptions& options, const VulkanContext&
           {"device_allocations_after_first_frame", run.allocationsFirst},
           {"device_allocations_after_last_frame", run.allocationsLast}}},
     };
+    // The method's own blocks ("lpv", "vpl_gather") replace their nulls.
+    if (renderer.gi()) renderer.gi()->addStats(stats);
+    return stats;
 }
 
 }  // namespace lpv

@@ -517,33 +517,13 @@ void validateConfig(const Config& config) {
     }
 }
 
-const std::vector<GiMethodInfo>& giMethods() {
-    using O = GiOcclusion;
-    static const std::vector<GiMethodInfo> methods = {
-        {"none", {}, "direct light only"},
-        {"ambient", {.ambient = true}, "the SH ambient light (ambient.*; none unless ambient.enabled)"},
-        {"ssao", {.ambient = true, .occlusion = O::Ssao}, "the ambient light with screen-space ambient occlusion (ssdo.*)"},
-        {"ssdo", {.ambient = true, .occlusion = O::Ssdo},
-         "the ambient light with screen-space directional occlusion and its one-bounce term (ssdo.*, docs/SSDO.md)"},
-        {"lpv", {.lpv = true}, "the cascaded light propagation volume (lpv.*, docs/LPV.md)"},
-        {"lpv+ssao", {.lpv = true, .ambient = true, .occlusion = O::Ssao}, "the LPV and the ambient light, times SSAO"},
-        {"lpv+ssdo", {.lpv = true, .ambient = true, .occlusion = O::Ssdo},
-         "the LPV gathered per SSDO sample, the ambient light and the SSDO bounce"},
-        {"lpv+ssdo+bentcone", {.lpv = true, .ambient = true, .occlusion = O::Ssdo, .bentCone = true},
-         "lpv+ssdo with the LPV and the ambient light looked up through the bent cone"},
-        {"vpl_gather", {.vplGather = true},
-         "every VPL to every pixel: the exact transport of the LPV's VPLs, seconds per frame (docs/VPL_GATHER.md)"},
-        {"radiance_hints", {.lpv = true, .radianceHints = true},
-         "the LPV's grid gathered at its cell centres, no propagation (radiance_hints.*, docs/RADIANCE_HINTS.md)"},
-    };
-    return methods;
-}
-
-GiMethod parseGiMethod(const std::string& name) {
+const GiMethodInfo& findGiMethod(const std::string& name) {
     for (const GiMethodInfo& method : giMethods())
-        if (method.name == name) return method.parts;
+        if (method.name == name) return method;
     throw InputError("gi.method = \"" + name + "\" is not a known method");
 }
+
+GiMethod parseGiMethod(const std::string& name) { return findGiMethod(name).parts; }
 
 uint32_t ssdoResolutionFactor(const std::string& resolution) {
     return resolution == "half" ? 2u : resolution == "quarter" ? 4u : 1u;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -132,16 +133,26 @@ struct GiMethod {
     GiOcclusion occlusion = GiOcclusion::None;
     bool bentCone = false;  // LPV and ambient looked up through the SSDO bent cone
 };
-// One value of gi.method: its name, what it turns on, one line of help.
+class IndirectLighting;
+struct GiSetup;
+// Makes a method's IndirectLighting (src/renderer/indirect_lighting.h).
+using GiFactory = std::unique_ptr<IndirectLighting> (*)(const GiSetup& setup);
+
+// One value of gi.method: its name, what it turns on, one line of help, and its factory (null for
+// none: the renderer then records no GI at all).
 struct GiMethodInfo {
     std::string_view name;
     GiMethod parts;
     std::string_view summary;
+    GiFactory create = nullptr;
 };
-// The registry of GI methods, in chart order: the gi.method key's allowed values, parseGiMethod,
-// --help, the stats JSON and `lpv methods` (which the toolkit's sweeps read) all come from it.
-// Adding a method is one entry here plus its module (docs/OVERVIEW.md).
+// The registry of GI methods, in chart order (src/renderer/gi_methods.cpp): the gi.method key's
+// allowed values, parseGiMethod, --help, the renderer's choice of module, the stats JSON and
+// `lpv methods` (which the toolkit's sweeps and tests read) all come from it. Adding a method is
+// one entry there plus its module (docs/OVERVIEW.md, "Adding a GI method").
 const std::vector<GiMethodInfo>& giMethods();
+// The entry of `name`; throws InputError for a name the gi.method key does not allow.
+const GiMethodInfo& findGiMethod(const std::string& name);
 
 // Throws InputError for a name the gi.method key does not allow.
 GiMethod parseGiMethod(const std::string& name);

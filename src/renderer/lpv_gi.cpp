@@ -21,7 +21,10 @@ int propagationKernel(const Config& config) {
 
 }  // namespace
 
-uint32_t LpvGi::viewCount(const Scene& scene) { return countRsmLayers(scene); }
+std::unique_ptr<IndirectLighting> createLpvGi(const GiSetup& s) {
+    return std::make_unique<LpvGi>(s.ctx, s.pool, s.scene, s.config, s.gpuScene, s.targets, s.gpuScene.views, s.lights,
+                                   s.eye, s.viewDirection, s.targets.indirectLight);
+}
 
 LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, const Config& config, const GpuScene& gpuScene,
              const RenderTargets& targets, const Buffer& views, const Buffer& lights, const glm::vec3& eye,
@@ -103,9 +106,8 @@ LpvGi::~LpvGi() {
     destroyRsmTargets(ctx_, rsm_);
 }
 
-void LpvGi::prepare(const glm::vec3& eye, const glm::vec3& viewDirection, std::vector<gpu::ViewUniforms>& views,
-                    FrameData& frame) {
-    LpvPlan plan = planLpvCascades(config_, scene_.bounds, eye, viewDirection);
+void LpvGi::prepare(const GiFrame& camera, std::vector<gpu::ViewUniforms>& views, FrameData& frame) {
+    LpvPlan plan = planLpvCascades(config_, scene_.bounds, camera.eye, camera.viewDirection);
     // Auto mode may want another cascade count as the camera moves; the volumes were sized at
     // start-up, so the count stays (docs/LPV.md).
     plan.cascades.resize(volumes_.size(), plan.cascades.back());
@@ -130,7 +132,7 @@ void LpvGi::prepare(const glm::vec3& eye, const glm::vec3& viewDirection, std::v
     pixelAngle_ = 2.0f * std::tan(0.5f * frame.cameraYfov) / float(frame.targets->height);
 }
 
-void LpvGi::recordRsm(const PassRecorder& rec, const FrameData& frame) {
+void LpvGi::recordLightViews(const PassRecorder& rec, const FrameData& frame) {
     if (rsmLayers_ == 0) return;
     auto scope = rec.scope("rsm");
     rsmPass_.record(rec, frame, rsm_);
@@ -187,7 +189,7 @@ void LpvGi::recordVolumes(const PassRecorder& rec, const FrameData& frame) {
     }
 }
 
-void LpvGi::recordResolve(const PassRecorder& rec, const FrameData& frame) {
+void LpvGi::recordIndirect(const PassRecorder& rec, const FrameData& frame) {
     if (!resolveEnabled_) return;
     auto scope = rec.scope("lpv_resolve");
     resolvePass_.record(rec, *frame.targets);
@@ -198,10 +200,6 @@ std::vector<const Buffer*> LpvGi::accumulatedBuffers() const {
     for (const LpvVolume& v : volumes_) buffers.push_back(&v.accumulated);
     return buffers;
 }
-}  // namespace lpv
-
-namespace lpv {
-
 void LpvGi::recordDebugView(const PassRecorder& rec, const FrameData& frame, uint32_t debugView) {
     if (debugView < DEBUG_VIEW_RSM_FLUX || debugView > DEBUG_VIEW_GEOMETRY_SLICE) return;
     gpu::LpvDebugParams params{};
@@ -215,6 +213,42 @@ void LpvGi::recordDebugView(const PassRecorder& rec, const FrameData& frame, uin
     params.coefficient = config_.lpvDebugCoefficient;
     auto scope = rec.scope("lpv_debug");
     debugPass_.record(rec, params);
+}
+
+void LpvGi::addStats(nlohmann::json& stats) const {
+    const auto vec3 = [](const glm::vec3& v) { return nlohmann::json{v.x, v.y, v.z}; };
+    const LpvFrameInfo& info = info_;
+    const Config& config = config_;
+    nlohmann::json cascades = nlohmann::json::array();
+    // Radiance hints gather instead of propagating: no iterations, kernel or bounces.
+    const bool rh = info.radianceHints;
+    for (const LpvCascade& c : info.plan.cascades)
+        cascades.push_back({{"origin", vec3(c.placement.origin)},
+                            {"cell_size", c.placement.cellSize},
+                            {"extent", c.placement.cellSize * float(c.placement.size)},
+                            {"iterations", rh ? nlohmann::json(nullptr) : nlohmann::json(c.iterations)}});
+    nlohmann::json result = {{"transport", rh ? "radiance_hints" : "propagation"},
+                             {"mode", config.lpvMode},
+                             {"scene_centred", info.plan.sceneCentred},
+                             {"cells", config.lpvCells},
+                             {"cascades", cascades},
+                             {"oriented_blocking", config.lpvOrientedBlocking},
+                             {"vpls", info.vplCount},
+                             {"surfels", info.surfelCount},
+                             {"memory_bytes", info.memoryBytes}};
+    if (rh) {
+        result["rsm_resolution"] = config.radianceHintsRsmResolution;
+        result["occlusion"] = config.radianceHintsOcclusion;
+    } else {
+        result["rsm_resolution"] = config.lpvRsmResolution;
+        result["propagation"] = config.lpvPropagation;
+        result["light_volumes_per_cascade"] = volumes_.empty() ? 0 : volumes_.front().bins;
+        result["multiple_bounces"] = info.multipleBounces;
+        result["multiple_bounces_setting"] = config.lpvMultipleBounces;
+        result["enclosure"] = config.lpvMultipleBounces == "auto" ? nlohmann::json(info.enclosure) : nlohmann::json(nullptr);
+        result["storage"] = "float32 buffers";
+    }
+    stats["lpv"] = result;
 }
 
 }  // namespace lpv

@@ -1,13 +1,13 @@
-// The light propagation volume GI (Dachsbacher and Stamminger 2005; Kaplanyan and Dachsbacher 2010; docs/LPV.md): owns the RSMs, the
-// VPL and surfel buffers, one LpvVolume per cascade and the passes that fill and read them. The
-// renderer calls the three record functions at their places in the frame:
-//   recordRsm (after the shadow maps): rsm
-//   recordVolumes (after the G-buffer): lpv_inject (VPLs into every cascade), lpv_geometry (RSM
-//     and G-buffer surfels into every geometry volume), lpv_propagate_c<i> (per cascade)
-//   recordResolve (after the light pre-pass, and after the SSDO chain when it looks up through
-//     the bent cone): lpv_resolve, into RenderTargets::indirectLight or, combined with other GI,
-//     into the image the GI combine pass reads (renderer/screen_space_gi.h)
-//   recordDebugView (after the tone map): lpv_debug, the LPV debug views, when one is selected.
+// gi.method = lpv (and radiance_hints): the light propagation volume GI (Dachsbacher and
+// Stamminger 2005; Kaplanyan and Dachsbacher 2010; docs/LPV.md). Owns the RSMs, the VPL and surfel
+// buffers, one LpvVolume per cascade and the passes that fill and read them. Its stages
+// (renderer/indirect_lighting.h) and their timer scopes:
+//   recordLightViews: rsm
+//   recordVolumes: lpv_inject (VPLs into every cascade), lpv_geometry (RSM and G-buffer surfels
+//     into every geometry volume), lpv_propagate_c<i> (per cascade)
+//   recordIndirect: lpv_resolve, into RenderTargets::indirectLight or, combined with screen-space
+//     GI (renderer/lpv_screen_space_gi.h), into the image the GI combine pass reads
+//   recordDebugView: lpv_debug, the LPV debug views, when one is selected.
 // With gi.method = radiance_hints (Papaioannou 2011; docs/RADIANCE_HINTS.md) the same grid is filled
 // another way: recordVolumes runs rh_vpls (the RSM texels as VPLs), lpv_geometry (only with
 // radiance_hints.occlusion) and rh_gather_c<i> (every VPL gathered at every cell centre) instead
@@ -28,10 +28,10 @@
 #include "passes/radiance_hints_pass.h"
 #include "passes/rsm_pass.h"
 #include "renderer/frame_data.h"
+#include "renderer/indirect_lighting.h"
 
 namespace lpv {
 
-class PassRecorder;
 class VulkanContext;
 
 // What the LPV used this frame (for the stats JSON and the tests).
@@ -49,30 +49,29 @@ struct LpvFrameInfo {
 // minutes on lavapipe). Above it the constructor throws InputError.
 inline constexpr uint64_t kMaxRadianceHintsPairs = uint64_t(1) << 34;
 
-class LpvGi {
+class LpvGi : public IndirectLighting {
 public:
     // views: the GpuScene views buffer; lights: the lights buffer; resolveOutput: the image the
     // resolve writes; bentCone: the SSDO bent cone to look up through, or null.
     LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, const Config& config, const GpuScene& gpuScene,
           const RenderTargets& targets, const Buffer& views, const Buffer& lights, const glm::vec3& eye,
           const glm::vec3& viewDirection, const Image& resolveOutput, const Image* bentCone = nullptr);
-    ~LpvGi();
+    ~LpvGi() override;
     LpvGi(const LpvGi&) = delete;
     LpvGi& operator=(const LpvGi&) = delete;
 
-    // Views the RSMs need, for sizing the views buffer before construction.
-    static uint32_t viewCount(const Scene& scene);
-
-    // CPU work before recording: places the cascades for this camera, appends the RSM views to
-    // `views` and fills frame.rsmViews (without draws).
-    void prepare(const glm::vec3& eye, const glm::vec3& viewDirection, std::vector<gpu::ViewUniforms>& views,
-                 FrameData& frame);
-
-    void recordRsm(const PassRecorder& rec, const FrameData& frame);
-    void recordVolumes(const PassRecorder& rec, const FrameData& frame);
-    void recordResolve(const PassRecorder& rec, const FrameData& frame);
-    // Draws the LPV debug views (DEBUG_VIEW_RSM_* and the slices) over the output; others: nothing.
-    void recordDebugView(const PassRecorder& rec, const FrameData& frame, uint32_t debugView);
+    // Places the cascades for this camera, appends the RSM views to `views` and fills
+    // data.rsmViews (without draws).
+    void prepare(const GiFrame& frame, std::vector<gpu::ViewUniforms>& views, FrameData& data) override;
+    void recordLightViews(const PassRecorder& rec, const FrameData& data) override;
+    void recordVolumes(const PassRecorder& rec, const FrameData& data) override;
+    // The resolve (unless setResolveEnabled(false)).
+    void recordIndirect(const PassRecorder& rec, const FrameData& data) override;
+    // The LPV debug views (DEBUG_VIEW_RSM_* and the slices).
+    void recordDebugView(const PassRecorder& rec, const FrameData& data, uint32_t debugView) override;
+    uint64_t memoryBytes() const override { return info_.memoryBytes; }
+    // The "lpv" block: what the LPV chose (auto mode's cascades and iterations) and what it holds.
+    void addStats(nlohmann::json& stats) const override;
 
     const LpvFrameInfo& info() const { return info_; }
     const std::vector<LpvVolume>& volumes() const { return volumes_; }
@@ -111,5 +110,8 @@ private:
     double fluxBound_ = 0.0;
     bool resolveEnabled_ = true;
 };
+
+// gi.method = lpv or radiance_hints alone: the resolve writes RenderTargets::indirectLight.
+std::unique_ptr<IndirectLighting> createLpvGi(const GiSetup& setup);
 
 }  // namespace lpv

@@ -10,6 +10,7 @@
 #include "core/vk_check.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
+#include "renderer/lpv_screen_space_gi.h"
 #include "scene/camera.h"
 
 namespace lpv {
@@ -54,10 +55,8 @@ Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config,
     : ctx_(ctx), scene_(scene), config_(config) {
     uint32_t shadowLayers = 0, pointLights = 0;
     countShadowMaps(scene, shadowLayers, pointLights);
-    const GiMethod method = parseGiMethod(config.giMethod);
-    const bool useLpv = method.lpv;
-    uint32_t maxViews = 1 + shadowLayers + 6 * pointLights + (useLpv ? LpvGi::viewCount(scene) : 0) +
-                        (method.vplGather ? VplGatherGi::viewCount(scene) : 0);
+    const GiMethodInfo& method = findGiMethod(config.giMethod);
+    uint32_t maxViews = 1 + shadowLayers + 6 * pointLights + (method.create ? giViewCount(scene) : 0);
     pool_ = createDescriptorPool(ctx, uint32_t(scene.materials.size()) + 20);
     gpuScene_ = uploadScene(ctx, scene, pool_, maxViews, config.textureAnisotropy);
     targets_ = createRenderTargets(ctx, config.width, config.height, shadowLayers, config.shadowResolution, pointLights,
@@ -78,25 +77,19 @@ Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config,
     lightPrepass_.create(ctx, pool_, gpuScene_, targets_, lightsBuffer_);
     composePass_.create(ctx, pool_, gpuScene_, targets_);
     tonemapPass_.create(ctx, pool_, targets_);
-    if (ScreenSpaceGi::needed(config)) {
-        auto wanted = [&](const char* name) { return std::find(aovs.begin(), aovs.end(), name) != aovs.end(); };
-        screenSpace_ = std::make_unique<ScreenSpaceGi>(ctx, pool_, config, targets_, wanted("ssdo_direct") || wanted("ssdo_bounce"));
-    }
-    if (useLpv) {
-        // Alone, the LPV resolve writes the indirect light itself; combined, the GI combine pass does.
+    if (method.create) {
         const Camera& cam = scene.cameras.at(size_t(config.cameraIndex));
-        lpv_ = std::make_unique<LpvGi>(ctx, pool_, scene, config, gpuScene_, targets_, gpuScene_.views, lightsBuffer_,
-                                       cam.eye(), cam.viewDirection(),
-                                       screenSpace_ ? screenSpace_->lpvLight() : targets_.indirectLight,
-                                       screenSpace_ ? screenSpace_->lpvBentCone() : nullptr);
-        if (screenSpace_) {
-            screenSpace_->bindLpv(*lpv_);
-            lpv_->setResolveEnabled(!screenSpace_->gathersLpv());
-        }
+        gi_ = method.create(GiSetup{.ctx = ctx,
+                                    .pool = pool_,
+                                    .scene = scene_,
+                                    .config = config_,
+                                    .gpuScene = gpuScene_,
+                                    .targets = targets_,
+                                    .lights = lightsBuffer_,
+                                    .aovs = aovs,
+                                    .eye = cam.eye(),
+                                    .viewDirection = cam.viewDirection()});
     }
-
-    if (method.vplGather)
-        vplGather_ = std::make_unique<VplGatherGi>(ctx, pool_, scene, config_, gpuScene_, targets_, gpuScene_.views, lightsBuffer_);
 
     frame_.scene = &scene_;
     frame_.gpuScene = &gpuScene_;
@@ -117,9 +110,7 @@ Renderer::~Renderer() {
     vkDeviceWaitIdle(ctx_.device);
     vkDestroyFence(ctx_.device, fence_, nullptr);
     vkFreeCommandBuffers(ctx_.device, ctx_.commandPool, 1, &cmd_);
-    vplGather_.reset();
-    lpv_.reset();
-    screenSpace_.reset();
+    gi_.reset();
     tonemapPass_.destroy(ctx_);
     composePass_.destroy(ctx_);
     lightPrepass_.destroy(ctx_);
@@ -149,9 +140,10 @@ void Renderer::prepareFrame() {
     LightSetup lights = buildLightSetup(scene_, config_, 1);
     views.insert(views.end(), lights.shadowViews.begin(), lights.shadowViews.end());
     frame_.cameraYfov = camera_.yfov;
-    if (lpv_) lpv_->prepare(eye, cam.viewDirection(), views, frame_);
-    if (vplGather_) vplGather_->prepare(views, frame_);
-    if (screenSpace_) screenSpace_->prepare(views[0]);
+    if (gi_) {
+        const gpu::ViewUniforms camera = views[0];
+        gi_->prepare(GiFrame{.eye = eye, .viewDirection = cam.viewDirection(), .camera = &camera}, views, frame_);
+    }
     std::memcpy(gpuScene_.views.mapped, views.data(), views.size() * sizeof(gpu::ViewUniforms));
     if (!lights.lights.empty())
         std::memcpy(lightsBuffer_.mapped, lights.lights.data(), lights.lights.size() * sizeof(gpu::LightParams));
@@ -185,21 +177,17 @@ void Renderer::recordFrame(VkCommandBuffer cmd) {
         auto scope = rec.scope("shadow");
         shadowPass_.record(rec, frame_);
     }
-    if (lpv_) lpv_->recordRsm(rec, frame_);
-    if (vplGather_) vplGather_->recordRsm(rec, frame_);
+    if (gi_) gi_->recordLightViews(rec, frame_);
     {
         auto scope = rec.scope("gbuffer");
         gbufferPass_.record(rec, frame_);
     }
-    if (lpv_) lpv_->recordVolumes(rec, frame_);
+    if (gi_) gi_->recordVolumes(rec, frame_);
     {
         auto scope = rec.scope("light_prepass");
         lightPrepass_.record(rec, frame_);
     }
-    if (screenSpace_) screenSpace_->recordOcclusion(rec, frame_);
-    if (lpv_) lpv_->recordResolve(rec, frame_);
-    if (vplGather_) vplGather_->recordGather(rec, frame_);
-    if (screenSpace_) screenSpace_->recordCombine(rec, frame_);
+    if (gi_) gi_->recordIndirect(rec, frame_);
     {
         auto scope = rec.scope("compose");
         composePass_.record(rec, frame_);
@@ -212,8 +200,7 @@ void Renderer::recordFrame(VkCommandBuffer cmd) {
         auto scope = rec.scope("tonemap");
         tonemapPass_.recordTonemap(rec, frame_, tonemapParams_);
     }
-    if (lpv_) lpv_->recordDebugView(rec, frame_, tonemapParams_.debugView);
-    if (screenSpace_) screenSpace_->recordDebugView(rec, frame_, tonemapParams_.debugView);
+    if (gi_) gi_->recordDebugView(rec, frame_, tonemapParams_.debugView);
 }
 
 void Renderer::renderFrame(bool countTimings) {
@@ -248,37 +235,12 @@ HostImage Renderer::readback(const std::string& name) {
     if (name == "albedo") return readbackImageAs(targets_.albedo, 3);
     if (name == "normal") return readbackImageAs(targets_.normalSpecPower, 3);
     if (name == "depth") return readbackImageAs(targets_.depth, 1);
+    HostImage aov;
+    const ImageReader read = [this](const Image& image, uint32_t channels) { return readbackImageAs(image, channels); };
+    if (gi_ && gi_->readAov(name, read, aov)) return aov;
     if (name == "ao" || name == "bent_normal" || name == "ssdo_direct" || name == "ssdo_bounce")
-        return readbackScreenSpace(name);
-    throw InputError("unknown image '" + name + "'");
-}
-
-HostImage Renderer::readbackScreenSpace(const std::string& name) {
-    if (!screenSpace_ || !screenSpace_->hasOcclusion())
         throw InputError("the " + name + " image needs a gi.method with ssao or ssdo (it is " + config_.giMethod + ")");
-    const bool term = name == "ssdo_direct" || name == "ssdo_bounce";
-    if (term && !screenSpace_->hasTermImages())
-        throw InputError("the " + name + " image was not asked for when the renderer was created");
-    const SsdoOutput output = name == "ao"            ? kSsdoGi
-                              : name == "bent_normal" ? kSsdoBentCone
-                              : name == "ssdo_direct" ? kSsdoDirect
-                                                      : kSsdoBounce;
-    HostImage texels = readbackImageAs(screenSpace_->result(output), 4);
-    const size_t pixels = size_t(texels.width) * texels.height;
-    HostImage out{texels.width, texels.height, name == "ao" ? 1u : 3u, {}};
-    out.pixels.resize(pixels * out.channels);
-    HostImage albedo = term ? readbackImageAs(targets_.albedo, 3) : HostImage{};
-    // The bounce AOV is what the frame adds: bounce_strength times the one-bounce term.
-    const float scale = name == "ssdo_bounce" ? screenSpace_->settings().bounceStrength : 1.0f;
-    for (size_t i = 0; i < pixels; ++i) {
-        if (name == "ao") {
-            out.pixels[i] = texels.pixels[i * 4 + 3];
-            continue;
-        }
-        for (uint32_t c = 0; c < 3; ++c)
-            out.pixels[i * 3 + c] = texels.pixels[i * 4 + c] * (term ? scale * albedo.pixels[i * 3 + c] : 1.0f);
-    }
-    return out;
+    throw InputError("unknown image '" + name + "'");
 }
 
 HostImage Renderer::readbackImageAs(const Image& target, uint32_t channels) {
@@ -314,8 +276,12 @@ HostImage Renderer::readbackImageAs(const Image& target, uint32_t channels) {
 
 uint64_t Renderer::gpuMemoryBytes() const {
     return renderTargetBytes(targets_) + gpuScene_.vertices.size + gpuScene_.indices.size + gpuScene_.textureBytes +
-           (lpv_ ? lpv_->info().memoryBytes : 0) + (vplGather_ ? vplGather_->memoryBytes() : 0) +
-           (screenSpace_ ? screenSpace_->memoryBytes() : 0);
+           (gi_ ? gi_->memoryBytes() : 0);
+}
+
+const LpvGi* Renderer::lpv() const {
+    if (const auto* combined = dynamic_cast<const LpvScreenSpaceGi*>(gi_.get())) return &combined->lpv();
+    return dynamic_cast<const LpvGi*>(gi_.get());
 }
 
 }  // namespace lpv

@@ -15,10 +15,11 @@
 #include "passes/light_prepass.h"
 #include "passes/shadow_pass.h"
 #include "passes/tonemap_pass.h"
+#include "renderer/host_image.h"
+#include "renderer/indirect_lighting.h"
 #include "renderer/light_setup.h"
 #include "renderer/lpv_gi.h"
 #include "renderer/vpl_gather_gi.h"
-#include "renderer/screen_space_gi.h"
 
 namespace lpv {
 
@@ -29,11 +30,6 @@ class VulkanContext;
 struct CameraState {
     glm::mat4 worldFromView{1.0f};
     float yfov = 0.8f, aspect = 1.0f, znear = 0.05f, zfar = 100.0f;
-};
-
-struct HostImage {
-    uint32_t width = 0, height = 0, channels = 0;
-    std::vector<float> pixels;  // row 0 = top
 };
 
 class Renderer {
@@ -65,16 +61,15 @@ public:
     gpu::LuminanceStats luminanceStats() const { return tonemapPass_.lastStats(); }
     uint64_t gpuMemoryBytes() const;
     const FrameData& frameData() const { return frame_; }
-    // The LPV, when gi.method uses it (else null).
-    const LpvGi* lpv() const { return lpv_.get(); }
-    // The brute-force VPL gather, when gi.method is vpl_gather (else null).
-    const VplGatherGi* vplGather() const { return vplGather_.get(); }
-    // The ambient / SSAO / SSDO part, when gi.method uses it (else null).
-    const ScreenSpaceGi* screenSpace() const { return screenSpace_.get(); }
+    // The GI method (null for gi.method = none).
+    const IndirectLighting* gi() const { return gi_.get(); }
+    // For the tests: the LPV, when gi.method uses it (else null), and the brute-force VPL gather,
+    // when gi.method is vpl_gather (else null).
+    const LpvGi* lpv() const;
+    const VplGatherGi* vplGather() const { return dynamic_cast<const VplGatherGi*>(gi_.get()); }
 
 private:
     HostImage readbackImageAs(const Image& image, uint32_t channels);
-    HostImage readbackScreenSpace(const std::string& name);
 
     VulkanContext& ctx_;
     const Scene& scene_;
@@ -90,9 +85,7 @@ private:
     LightPrepass lightPrepass_;
     ComposePass composePass_;
     TonemapPass tonemapPass_;
-    std::unique_ptr<ScreenSpaceGi> screenSpace_;  // before lpv_: the LPV resolve reads its images
-    std::unique_ptr<LpvGi> lpv_;
-    std::unique_ptr<VplGatherGi> vplGather_;
+    std::unique_ptr<IndirectLighting> gi_;
     FrameData frame_;
     CameraState camera_;
     gpu::TonemapParams tonemapParams_{};

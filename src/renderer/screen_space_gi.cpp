@@ -18,14 +18,19 @@ std::string resolveEnvironmentPath(const std::string& configured) {
     return (std::filesystem::path(root && *root ? root : LPV_SOURCE_DIR) / path).lexically_normal().string();
 }
 
-bool ScreenSpaceGi::needed(const Config& config) {
-    GiMethod method = parseGiMethod(config.giMethod);
-    return method.ambient || method.occlusion != GiOcclusion::None;
+std::unique_ptr<IndirectLighting> createScreenSpaceGi(const GiSetup& s) {
+    return std::make_unique<ScreenSpaceGi>(s.ctx, s.pool, s.config, s.targets, wantsSsdoTermImages(s.aovs));
+}
+
+bool wantsSsdoTermImages(const std::vector<std::string>& aovs) {
+    for (const std::string& name : aovs)
+        if (name == "ssdo_direct" || name == "ssdo_bounce") return true;
+    return false;
 }
 
 ScreenSpaceGi::ScreenSpaceGi(VulkanContext& ctx, VkDescriptorPool pool, const Config& config, const RenderTargets& t,
                              bool termImages)
-    : ctx_(ctx), config_(config), method_(parseGiMethod(config.giMethod)) {
+    : ctx_(ctx), config_(config), targets_(t), method_(parseGiMethod(config.giMethod)) {
     if (method_.ambient && config.ambientEnabled) {
         try {
             ambient_ = loadEnvironmentSh(resolveEnvironmentPath(config.ambientEnvironment));
@@ -99,9 +104,14 @@ const Image* ScreenSpaceGi::lpvBentCone() const {
     return method_.lpv && method_.bentCone ? &chain_.targets.result(kSsdoBentCone) : nullptr;
 }
 
-void ScreenSpaceGi::prepare(const gpu::ViewUniforms& camera) {
+void ScreenSpaceGi::prepare(const GiFrame& frame, std::vector<gpu::ViewUniforms>&, FrameData&) {
     previousCamera_ = camera_;
-    camera_ = camera;
+    camera_ = *frame.camera;
+}
+
+void ScreenSpaceGi::recordIndirect(const PassRecorder& rec, const FrameData& frame) {
+    recordOcclusion(rec, frame);
+    recordCombine(rec, frame);
 }
 
 void ScreenSpaceGi::recordOcclusion(const PassRecorder& rec, const FrameData& frame) {
@@ -136,6 +146,35 @@ void ScreenSpaceGi::recordDebugView(const PassRecorder& rec, const FrameData& fr
     if (!hasOcclusion() || (debugView != DEBUG_VIEW_AO && debugView != DEBUG_VIEW_BENT_NORMAL)) return;
     auto scope = rec.scope("ssdo_debug");
     debugPass_.record(rec, *frame.targets, debugView);
+}
+
+bool ScreenSpaceGi::readAov(const std::string& name, const ImageReader& read, HostImage& out) const {
+    if (name != "ao" && name != "bent_normal" && name != "ssdo_direct" && name != "ssdo_bounce") return false;
+    if (!hasOcclusion())
+        throw InputError("the " + name + " image needs a gi.method with ssao or ssdo (it is " + config_.giMethod + ")");
+    const bool term = name == "ssdo_direct" || name == "ssdo_bounce";
+    if (term && !hasTermImages())
+        throw InputError("the " + name + " image was not asked for when the renderer was created");
+    const SsdoOutput output = name == "ao"            ? kSsdoGi
+                              : name == "bent_normal" ? kSsdoBentCone
+                              : name == "ssdo_direct" ? kSsdoDirect
+                                                      : kSsdoBounce;
+    HostImage texels = read(result(output), 4);
+    const size_t pixels = size_t(texels.width) * texels.height;
+    out = HostImage{texels.width, texels.height, name == "ao" ? 1u : 3u, {}};
+    out.pixels.resize(pixels * out.channels);
+    HostImage albedo = term ? read(targets_.albedo, 3) : HostImage{};
+    // The bounce AOV is what the frame adds: bounce_strength times the one-bounce term.
+    const float scale = name == "ssdo_bounce" ? settings_.bounceStrength : 1.0f;
+    for (size_t i = 0; i < pixels; ++i) {
+        if (name == "ao") {
+            out.pixels[i] = texels.pixels[i * 4 + 3];
+            continue;
+        }
+        for (uint32_t c = 0; c < 3; ++c)
+            out.pixels[i * 3 + c] = texels.pixels[i * 4 + c] * (term ? scale * albedo.pixels[i * 3 + c] : 1.0f);
+    }
+    return true;
 }
 
 uint64_t ScreenSpaceGi::memoryBytes() const {

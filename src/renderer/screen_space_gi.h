@@ -1,14 +1,17 @@
-// The SH ambient light, the screen-space occlusion (SSAO or SSDO, bent cones) and the GI combine,
-// for every gi.method but none and lpv (docs/SSDO.md). Owns the environment's SH9, the SSDO chain
+// gi.method = ambient, ssao, ssdo (and the screen-space half of lpv+ss*,
+// renderer/lpv_screen_space_gi.h): the SH ambient light, the screen-space occlusion (SSAO or
+// SSDO, bent cones) and the GI combine (docs/SSDO.md). Owns the environment's SH9, the SSDO chain
 // (src/ssdo/ssdo_chain), the optional temporal accumulation, the LPV light image the LPV resolve
-// writes when it is combined with the rest, and the GI combine pass. The renderer calls:
-//   prepare (CPU, before recording): this frame's camera
-//   recordOcclusion (after the light pre-pass, which the bounce reads; before the LPV resolve,
-//     which reads the bent cone): ssdo_downsample, ssao or ssdo, ssdo_blur, ssdo_upsample,
-//     ssdo_temporal (each when used)
-//   recordCombine (after the LPV resolve, before compose): gi_combine, into
-//     RenderTargets::indirectLight
-//   recordDebugView (after the tone map): the ao and bent_normal debug views, when selected
+// writes when it is combined with the rest, and the GI combine pass. Its stages
+// (renderer/indirect_lighting.h):
+//   prepare: this frame's camera
+//   recordIndirect = recordOcclusion, then recordCombine:
+//     recordOcclusion (after the light pre-pass, which the bounce reads; before the LPV resolve,
+//       which reads the bent cone): ssdo_downsample, ssao or ssdo, ssdo_blur, ssdo_upsample,
+//       ssdo_temporal (each when used)
+//     recordCombine (after the LPV resolve, before compose): gi_combine, into
+//       RenderTargets::indirectLight
+//   recordDebugView: ssdo_debug, the ao and bent_normal debug views, when selected
 #pragma once
 
 #include <memory>
@@ -19,13 +22,13 @@
 #include "passes/ssdo_debug_pass.h"
 #include "passes/ssdo_temporal_pass.h"
 #include "renderer/frame_data.h"
+#include "renderer/indirect_lighting.h"
 #include "sh.h"
 #include "ssdo/ssdo_chain.h"
 
 namespace lpv {
 
 class LpvGi;
-class PassRecorder;
 
 class VulkanContext;
 
@@ -33,17 +36,17 @@ class VulkanContext;
 // root (the LPV_DATA_DIR environment variable overrides the root compiled into the build).
 std::string resolveEnvironmentPath(const std::string& configured);
 
-class ScreenSpaceGi {
-public:
-    // Whether gi.method needs this module (anything but none and lpv).
-    static bool needed(const Config& config);
+// Whether the AOVs asked for need the SSDO direct and bounce terms at full resolution.
+bool wantsSsdoTermImages(const std::vector<std::string>& aovs);
 
+class ScreenSpaceGi : public IndirectLighting {
+public:
     // termImages: keep the SSDO direct and bounce terms at full resolution (for their AOVs).
     // Loads the environment when the method uses the ambient light and ambient.enabled is on
     // (InputError naming ambient.environment and the file when it is missing or malformed).
     ScreenSpaceGi(VulkanContext& ctx, VkDescriptorPool pool, const Config& config, const RenderTargets& targets,
                   bool termImages);
-    ~ScreenSpaceGi();
+    ~ScreenSpaceGi() override;
     ScreenSpaceGi(const ScreenSpaceGi&) = delete;
     ScreenSpaceGi& operator=(const ScreenSpaceGi&) = delete;
 
@@ -52,11 +55,16 @@ public:
     // The bent cone for the LPV resolve: null unless gi.method is lpv+ssdo+bentcone.
     const Image* lpvBentCone() const;
 
-    void prepare(const gpu::ViewUniforms& camera);
-    void recordOcclusion(const PassRecorder& rec, const FrameData& frame);
-    void recordCombine(const PassRecorder& rec, const FrameData& frame);
-    // Draws DEBUG_VIEW_AO / DEBUG_VIEW_BENT_NORMAL over the output; other views: nothing.
-    void recordDebugView(const PassRecorder& rec, const FrameData& frame, uint32_t debugView);
+    void prepare(const GiFrame& frame, std::vector<gpu::ViewUniforms>& views, FrameData& data) override;
+    void recordIndirect(const PassRecorder& rec, const FrameData& data) override;
+    void recordOcclusion(const PassRecorder& rec, const FrameData& data);
+    void recordCombine(const PassRecorder& rec, const FrameData& data);
+    // DEBUG_VIEW_AO / DEBUG_VIEW_BENT_NORMAL.
+    void recordDebugView(const PassRecorder& rec, const FrameData& data, uint32_t debugView) override;
+    uint64_t memoryBytes() const override;
+    // ao (1 channel, visibility V), bent_normal (3, world), ssdo_direct and ssdo_bounce (radiance:
+    // albedo times the term; only with termImages).
+    bool readAov(const std::string& name, const ImageReader& read, HostImage& out) const override;
 
     // Whether SSAO/SSDO runs (else the results below do not exist).
     bool hasOcclusion() const { return method_.occlusion != GiOcclusion::None; }
@@ -70,11 +78,11 @@ public:
     const Image& result(SsdoOutput output) const { return chain_.targets.result(output); }
     const gpu::SH9Color& ambientSh() const { return ambient_; }
     const SsdoSettings& settings() const { return settings_; }
-    uint64_t memoryBytes() const;
 
 private:
     VulkanContext& ctx_;
     Config config_;
+    const RenderTargets& targets_;
     GiMethod method_;
     bool termImages_ = false;
     gpu::SH9Color ambient_{};  // SH9 radiance of the environment (zero when the ambient is off)
@@ -88,5 +96,8 @@ private:
     SsdoDebugPass debugPass_;  // created with the occlusion only
     gpu::ViewUniforms camera_{}, previousCamera_{};
 };
+
+// gi.method = ambient, ssao or ssdo.
+std::unique_ptr<IndirectLighting> createScreenSpaceGi(const GiSetup& setup);
 
 }  // namespace lpv

@@ -9,7 +9,9 @@
 
 namespace lpv {
 
-uint32_t VplGatherGi::viewCount(const Scene& scene) { return countRsmLayers(scene); }
+std::unique_ptr<IndirectLighting> createVplGatherGi(const GiSetup& s) {
+    return std::make_unique<VplGatherGi>(s.ctx, s.pool, s.scene, s.config, s.gpuScene, s.targets, s.gpuScene.views, s.lights);
+}
 
 VplGatherGi::VplGatherGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, const Config& config,
                          const GpuScene& gpuScene, const RenderTargets& targets, const Buffer& views, const Buffer& lights)
@@ -44,17 +46,17 @@ VplGatherGi::~VplGatherGi() {
     destroyRsmTargets(ctx_, rsm_);
 }
 
-void VplGatherGi::prepare(std::vector<gpu::ViewUniforms>& views, FrameData& frame) {
+void VplGatherGi::prepare(const GiFrame&, std::vector<gpu::ViewUniforms>& views, FrameData& frame) {
     rsmPass_.prepare(scene_, config_.vplGatherRsmResolution, config_.lpvRsmSnap, views, frame);
 }
 
-void VplGatherGi::recordRsm(const PassRecorder& rec, const FrameData& frame) {
+void VplGatherGi::recordLightViews(const PassRecorder& rec, const FrameData& frame) {
     if (rsmLayers_ == 0) return;
     auto scope = rec.scope("rsm");
     rsmPass_.record(rec, frame, rsm_);
 }
 
-void VplGatherGi::recordGather(const PassRecorder& rec, const FrameData& frame) {
+void VplGatherGi::recordIndirect(const PassRecorder& rec, const FrameData& frame) {
     // The extraction's descriptor set also names the G-buffer (for the LPV's G-buffer surfels),
     // so it runs after the G-buffer pass, like the LPV's.
     if (rsmLayers_ > 0) {
@@ -63,6 +65,12 @@ void VplGatherGi::recordGather(const PassRecorder& rec, const FrameData& frame) 
     }
     auto scope = rec.scope("vpl_gather");
     gatherPass_.record(rec, *frame.targets, rsmLayers_ == 0 ? 0u : vplCount_);
+}
+
+void VplGatherGi::addStats(nlohmann::json& stats) const {
+    stats["vpl_gather"] = {{"rsm_resolution", config_.vplGatherRsmResolution},
+                           {"vpls", vplCount_},
+                           {"memory_bytes", memoryBytes()}};
 }
 
 }  // namespace lpv

@@ -1,0 +1,42 @@
+// The GI method registry: one line per gi.method value (config.h, GiMethodInfo). Everything that
+// lists or picks methods reads this table: config validation, --help, `lpv methods --json` (the
+// toolkit's sweeps and its tests), the renderer and the stats JSON.
+#include "config/config.h"
+#include "renderer/light_setup.h"
+#include "renderer/lpv_gi.h"
+#include "renderer/lpv_screen_space_gi.h"
+#include "renderer/screen_space_gi.h"
+#include "renderer/vpl_gather_gi.h"
+
+namespace lpv {
+
+const std::vector<GiMethodInfo>& giMethods() {
+    using O = GiOcclusion;
+    static const std::vector<GiMethodInfo> methods = {
+        {"none", {}, "direct light only", nullptr},
+        {"ambient", {.ambient = true}, "the SH ambient light (ambient.*; none unless ambient.enabled)", createScreenSpaceGi},
+        {"ssao", {.ambient = true, .occlusion = O::Ssao}, "the ambient light with screen-space ambient occlusion (ssdo.*)",
+         createScreenSpaceGi},
+        {"ssdo", {.ambient = true, .occlusion = O::Ssdo},
+         "the ambient light with screen-space directional occlusion and its one-bounce term (ssdo.*, docs/SSDO.md)",
+         createScreenSpaceGi},
+        {"lpv", {.lpv = true}, "the cascaded light propagation volume (lpv.*, docs/LPV.md)", createLpvGi},
+        {"lpv+ssao", {.lpv = true, .ambient = true, .occlusion = O::Ssao}, "the LPV and the ambient light, times SSAO",
+         createLpvScreenSpaceGi},
+        {"lpv+ssdo", {.lpv = true, .ambient = true, .occlusion = O::Ssdo},
+         "the LPV gathered per SSDO sample, the ambient light and the SSDO bounce", createLpvScreenSpaceGi},
+        {"lpv+ssdo+bentcone", {.lpv = true, .ambient = true, .occlusion = O::Ssdo, .bentCone = true},
+         "lpv+ssdo with the LPV and the ambient light looked up through the bent cone", createLpvScreenSpaceGi},
+        {"vpl_gather", {.vplGather = true},
+         "every VPL to every pixel: the exact transport of the LPV's VPLs, seconds per frame (docs/VPL_GATHER.md)",
+         createVplGatherGi},
+        {"radiance_hints", {.lpv = true, .radianceHints = true},
+         "the LPV's grid gathered at its cell centres, no propagation (radiance_hints.*, docs/RADIANCE_HINTS.md)",
+         createLpvGi},
+    };
+    return methods;
+}
+
+uint32_t giViewCount(const Scene& scene) { return countRsmLayers(scene); }
+
+}  // namespace lpv
