@@ -46,8 +46,9 @@ TEST_F(GiMethods, TheRendererBuildsWhatTheEntryNames) {
                              if (gi) gi->addStats(stats);
                              EXPECT_EQ(!stats["lpv"].is_null(), parts.lpv);
                              EXPECT_EQ(!stats["vpl_gather"].is_null(), parts.vplGather);
-                             if (parts.lpv)
+                             if (parts.lpv) {
                                  EXPECT_EQ(stats["lpv"]["transport"], parts.radianceHints ? "radiance_hints" : "propagation");
+                             }
                          });
     }
 }

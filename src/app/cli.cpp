@@ -11,8 +11,11 @@
 namespace lpv {
 
 const std::vector<std::string>& knownAovs() {
-    static const std::vector<std::string> names = {"direct", "indirect", "albedo", "normal", "depth",
-                                                   "ao", "bent_normal", "ssdo_direct", "ssdo_bounce"};
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> list;
+        for (const AovInfo& aov : aovs()) list.emplace_back(aov.name);
+        return list;
+    }();
     return names;
 }
 
@@ -110,10 +113,11 @@ RenderOptions parseRenderArguments(const std::vector<std::string>& args) {
             while (std::getline(list, name, ',')) {
                 if (name.empty()) continue;
                 const auto& known = knownAovs();
-                if (std::find(known.begin(), known.end(), name) == known.end())
-                    throw InputError("--aov: unknown AOV '" + name +
-                                     "' (known: direct, indirect, albedo, normal, depth, ao, bent_normal, ssdo_direct, "
-                                     "ssdo_bounce)");
+                if (std::find(known.begin(), known.end(), name) == known.end()) {
+                    std::string list;
+                    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+                    throw InputError("--aov: unknown AOV '" + name + "' (known: " + list + ")");
+                }
                 if (std::find(options.aovs.begin(), options.aovs.end(), name) == options.aovs.end())
                     options.aovs.push_back(name);
             }
@@ -125,10 +129,13 @@ RenderOptions parseRenderArguments(const std::vector<std::string>& args) {
     if (!configPath.empty()) applyConfigFile(options.config, configPath);
     for (const std::string& o : overrides) applyOverride(options.config, o);
     validateConfig(options.config);
-    const bool occlusion = parseGiMethod(options.config.giMethod).occlusion != GiOcclusion::None;
-    for (const std::string& aov : options.aovs)
-        if (!occlusion && (aov == "ao" || aov == "bent_normal" || aov == "ssdo_direct" || aov == "ssdo_bounce"))
-            throw InputError("--aov " + aov + " needs a gi.method with ssao or ssdo (it is " + options.config.giMethod + ")");
+    for (const std::string& aov : options.aovs) {
+        try {
+            checkAovAvailable(aov, options.config.giMethod);
+        } catch (const InputError& e) {
+            throw InputError("--aov " + aov + ": " + e.text);
+        }
+    }
     return options;
 }
 

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/json_limits.h"
+#include "gpu_types.h"
 
 namespace lpv {
 
@@ -37,11 +38,24 @@ struct KeyDescriptor {
     std::vector<std::string_view> allowed = {};
 };
 
-// The gi.method values, for the key table.
+// The gi.method and render.debug_view values, for the key table.
 std::vector<std::string_view> giMethodNames() {
     std::vector<std::string_view> names;
     for (const GiMethodInfo& method : giMethods()) names.push_back(method.name);
     return names;
+}
+
+std::vector<std::string_view> debugViewNames() {
+    std::vector<std::string_view> names;
+    for (const DebugViewInfo& view : debugViews()) names.push_back(view.name);
+    return names;
+}
+
+// Whether gi.method gives what a debug view or an AOV needs; else the error's reason.
+const char* missingFor(GiNeed need, const GiMethod& method) {
+    if (need == GiNeed::Lpv && !method.lpv) return "needs a gi.method with the LPV";
+    if (need == GiNeed::Occlusion && method.occlusion == GiOcclusion::None) return "needs a gi.method with ssao or ssdo";
+    return nullptr;
 }
 
 const std::vector<KeyDescriptor>& keyTable() {
@@ -56,8 +70,7 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "render.animate_light_deg", .member = &Config::animateLightDeg, .minValue = -45, .maxValue = 45},
         {.name = "render.debug_view",
          .member = &Config::debugView,
-         .allowed = {"final", "albedo", "normal", "depth", "diffuse_light", "specular_light", "indirect_light", "rsm_flux",
-                     "rsm_normal", "rsm_position", "lpv_slice", "geometry_slice", "ao", "bent_normal"}},
+         .allowed = debugViewNames()},
         {.name = "camera.fit_fov_deg", .member = &Config::fitFovDeg, .minValue = 1, .maxValue = 170},
         {.name = "sun.elevation_deg", .member = &Config::sunElevationDeg, .minValue = -90, .maxValue = 90},
         {.name = "sun.azimuth_deg", .member = &Config::sunAzimuthDeg, .minValue = -360, .maxValue = 360},
@@ -491,18 +504,11 @@ void validateConfig(const Config& config) {
         assignValue(scratch, key, valueToJson(config, key));
     }
     // Cross-key rules go here.
-    const bool lpvView = config.debugView.rfind("rsm_", 0) == 0 || config.debugView == "lpv_slice" ||
-                         config.debugView == "geometry_slice";
-    const GiMethod method = parseGiMethod(config.giMethod);
-    if (lpvView && !method.lpv) {
-        throw InputError("render.debug_view = " + config.debugView + " needs a gi.method with the LPV (it is " +
-                         config.giMethod + ")");
-    }
-    const bool occlusionView = config.debugView == "ao" || config.debugView == "bent_normal";
-    if (occlusionView && method.occlusion == GiOcclusion::None) {
-        throw InputError("render.debug_view = " + config.debugView + " needs a gi.method with ssao or ssdo (it is " +
-                         config.giMethod + ")");
-    }
+    for (const DebugViewInfo& view : debugViews())
+        if (view.name == config.debugView)
+            if (const char* missing = missingFor(view.needs, parseGiMethod(config.giMethod)))
+                throw InputError("render.debug_view = " + config.debugView + " " + missing + " (it is " + config.giMethod +
+                                 ")");
     if (config.ambientEnvironment.empty()) {
         throw InputError("ambient.environment is empty (give a lat-long EXR path)");
     }
@@ -524,6 +530,53 @@ const GiMethodInfo& findGiMethod(const std::string& name) {
 }
 
 GiMethod parseGiMethod(const std::string& name) { return findGiMethod(name).parts; }
+
+const std::vector<DebugViewInfo>& debugViews() {
+    static const std::vector<DebugViewInfo> views = {
+        {"final", DEBUG_VIEW_FINAL},
+        {"albedo", DEBUG_VIEW_ALBEDO},
+        {"normal", DEBUG_VIEW_NORMAL},
+        {"depth", DEBUG_VIEW_DEPTH},
+        {"diffuse_light", DEBUG_VIEW_DIFFUSE_LIGHT},
+        {"specular_light", DEBUG_VIEW_SPECULAR_LIGHT},
+        {"indirect_light", DEBUG_VIEW_INDIRECT_LIGHT},
+        {"rsm_flux", DEBUG_VIEW_RSM_FLUX, GiNeed::Lpv},
+        {"rsm_normal", DEBUG_VIEW_RSM_NORMAL, GiNeed::Lpv},
+        {"rsm_position", DEBUG_VIEW_RSM_POSITION, GiNeed::Lpv},
+        {"lpv_slice", DEBUG_VIEW_LPV_SLICE, GiNeed::Lpv},
+        {"geometry_slice", DEBUG_VIEW_GEOMETRY_SLICE, GiNeed::Lpv},
+        {"ao", DEBUG_VIEW_AO, GiNeed::Occlusion},
+        {"bent_normal", DEBUG_VIEW_BENT_NORMAL, GiNeed::Occlusion},
+    };
+    return views;
+}
+
+uint32_t debugViewId(const std::string& name) {
+    for (const DebugViewInfo& view : debugViews())
+        if (view.name == name) return view.id;
+    throw InputError("render.debug_view = \"" + name + "\" is not a known view");
+}
+
+const std::vector<AovInfo>& aovs() {
+    static const std::vector<AovInfo> list = {
+        {"direct"}, {"indirect"}, {"albedo"}, {"normal"}, {"depth"},
+        {"ao", GiNeed::Occlusion}, {"bent_normal", GiNeed::Occlusion},
+        {"ssdo_direct", GiNeed::Occlusion}, {"ssdo_bounce", GiNeed::Occlusion},
+    };
+    return list;
+}
+
+void checkAovAvailable(const std::string& name, const std::string& giMethod) {
+    for (const AovInfo& aov : aovs()) {
+        if (aov.name != name) continue;
+        if (const char* missing = missingFor(aov.needs, parseGiMethod(giMethod)))
+            throw InputError("the " + name + " image " + missing + " (it is " + giMethod + ")");
+        return;
+    }
+    std::string known;
+    for (const AovInfo& aov : aovs()) known += (known.empty() ? "" : ", ") + std::string(aov.name);
+    throw InputError("unknown AOV '" + name + "' (known: " + known + ")");
+}
 
 uint32_t ssdoResolutionFactor(const std::string& resolution) {
     return resolution == "half" ? 2u : resolution == "quarter" ? 4u : 1u;

@@ -157,6 +157,28 @@ const GiMethodInfo& findGiMethod(const std::string& name);
 // Throws InputError for a name the gi.method key does not allow.
 GiMethod parseGiMethod(const std::string& name);
 
+// What a debug view or an AOV needs from gi.method.
+enum class GiNeed { Nothing, Lpv, Occlusion };
+
+// The render.debug_view values: name, shader id (DEBUG_VIEW_* in gpu_types.h), what it needs.
+struct DebugViewInfo {
+    std::string_view name;
+    uint32_t id;
+    GiNeed needs = GiNeed::Nothing;
+};
+const std::vector<DebugViewInfo>& debugViews();
+// The id of a render.debug_view value (the config validation allows no other names).
+uint32_t debugViewId(const std::string& name);
+
+// The images --aov can write besides frame.png and frame.exr, and what each needs.
+struct AovInfo {
+    std::string_view name;
+    GiNeed needs = GiNeed::Nothing;
+};
+const std::vector<AovInfo>& aovs();
+// Throws InputError naming the AOV when gi.method lacks what it needs (or when it is unknown).
+void checkAovAvailable(const std::string& name, const std::string& giMethod);
+
 // ssdo.resolution as a downsampling factor: full 1, half 2, quarter 4.
 uint32_t ssdoResolutionFactor(const std::string& resolution);
 

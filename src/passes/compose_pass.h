@@ -1,7 +1,8 @@
 // Material compose (the second geometry pass of deferred lighting): redraws the visible
 // geometry with depth EQUAL against the G-buffer depth and writes linear scene radiance
 // = diffuse albedo * diffuse light + specular colour * specular light.
-// Inputs: depth, diffuseLight, specularLight, materials. Output: hdr (SHADER_READ_ONLY_OPTIMAL).
+// Inputs: depth, diffuseLight, specularLight, indirectLight, materials. Outputs: hdr and
+// indirectRadiance (albedo * indirectLight, the indirect AOV).
 #pragma once
 
 #include "renderer/draw_geometry.h"

@@ -1,6 +1,6 @@
 // G-buffer (the first geometry pass of deferred lighting): depth, world normal with specular
-// power, diffuse albedo. Inputs: scene, camera draws. Outputs: RenderTargets::depth
-// (DEPTH_READ_ONLY_OPTIMAL), normalSpecPower and albedo (SHADER_READ_ONLY_OPTIMAL).
+// power, diffuse albedo. Inputs: scene, camera draws. Outputs: RenderTargets::depth,
+// normalSpecPower and albedo (attachments).
 #pragma once
 
 #include "renderer/draw_geometry.h"

@@ -2,7 +2,7 @@
 // scissored to the light's screen bounds, additively accumulating diffuse (E/pi) and
 // normalised Blinn-Phong specular light into two RGBA16F buffers.
 // Inputs: depth, normalSpecPower, shadow maps, the lights buffer. Outputs: diffuseLight and
-// specularLight (SHADER_READ_ONLY_OPTIMAL).
+// specularLight (colour attachments).
 #pragma once
 
 #include "core/vk_resources.h"

@@ -17,23 +17,6 @@ namespace lpv {
 
 namespace {
 
-uint32_t debugViewId(const std::string& name) {
-    if (name == "albedo") return DEBUG_VIEW_ALBEDO;
-    if (name == "normal") return DEBUG_VIEW_NORMAL;
-    if (name == "depth") return DEBUG_VIEW_DEPTH;
-    if (name == "diffuse_light") return DEBUG_VIEW_DIFFUSE_LIGHT;
-    if (name == "specular_light") return DEBUG_VIEW_SPECULAR_LIGHT;
-    if (name == "indirect_light") return DEBUG_VIEW_INDIRECT_LIGHT;
-    if (name == "rsm_flux") return DEBUG_VIEW_RSM_FLUX;
-    if (name == "rsm_normal") return DEBUG_VIEW_RSM_NORMAL;
-    if (name == "rsm_position") return DEBUG_VIEW_RSM_POSITION;
-    if (name == "lpv_slice") return DEBUG_VIEW_LPV_SLICE;
-    if (name == "geometry_slice") return DEBUG_VIEW_GEOMETRY_SLICE;
-    if (name == "ao") return DEBUG_VIEW_AO;
-    if (name == "bent_normal") return DEBUG_VIEW_BENT_NORMAL;
-    return DEBUG_VIEW_FINAL;
-}
-
 std::vector<uint32_t> cullDraws(const Scene& scene, const glm::mat4& clipFromWorld, bool enabled) {
     std::vector<uint32_t> visible;
     visible.reserve(scene.draws.size());
@@ -238,8 +221,7 @@ HostImage Renderer::readback(const std::string& name) {
     HostImage aov;
     const ImageReader read = [this](const Image& image, uint32_t channels) { return readbackImageAs(image, channels); };
     if (gi_ && gi_->readAov(name, read, aov)) return aov;
-    if (name == "ao" || name == "bent_normal" || name == "ssdo_direct" || name == "ssdo_bounce")
-        throw InputError("the " + name + " image needs a gi.method with ssao or ssdo (it is " + config_.giMethod + ")");
+    checkAovAvailable(name, config_.giMethod);  // throws for what this method lacks
     throw InputError("unknown image '" + name + "'");
 }
 

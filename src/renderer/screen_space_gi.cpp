@@ -114,7 +114,7 @@ void ScreenSpaceGi::recordIndirect(const PassRecorder& rec, const FrameData& fra
     recordCombine(rec, frame);
 }
 
-void ScreenSpaceGi::recordOcclusion(const PassRecorder& rec, const FrameData& frame) {
+void ScreenSpaceGi::recordOcclusion(const PassRecorder& rec, const FrameData&) {
     if (!hasOcclusion()) return;
     chain_.record(rec, camera_, settings_);
     if (!temporal_) return;
