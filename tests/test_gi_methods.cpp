@@ -9,6 +9,8 @@
 
 #include "render_test_util.h"
 #include "renderer/lpv_screen_space_gi.h"
+#include "scene/gltf_loader.h"
+#include "scene/scene_defaults.h"
 
 namespace lpv::test {
 namespace {
@@ -51,6 +53,42 @@ TEST_F(GiMethods, TheRendererBuildsWhatTheEntryNames) {
                              }
                          });
     }
+}
+
+// A resize rebuilds the targets, the passes bound to them and the method: the frame after it is
+// the frame a renderer made at that size gives, for a grid and a screen-space method together.
+TEST_F(GiMethods, ResizeGivesTheFrameOfARendererMadeAtThatSize) {
+    Config config;
+    applyOverride(config, "render.width=64");
+    applyOverride(config, "render.height=48");
+    applyOverride(config, "gi.method=lpv+ssdo");
+    Scene scene = loadGltfScene(std::string(LPV_SCENES_DIR) + "/cornell_box.gltf");
+    addDefaultCameraAndLights(scene, config, 64.0f / 48.0f);
+
+    Renderer resized(*ctx_, scene, config, {"ao"});
+    resized.renderFrame(false);
+    const HostImage before = resized.readback("hdr");
+    resized.resize(40, 30);
+    resized.renderFrame(false);
+    const HostImage after = resized.readback("hdr");
+    const HostImage afterAo = resized.readback("ao");
+
+    config.width = 40;
+    config.height = 30;
+    Renderer fresh(*ctx_, scene, config, {"ao"});
+    fresh.renderFrame(false);
+    const HostImage expected = fresh.readback("hdr");
+    const HostImage expectedAo = fresh.readback("ao");
+
+    EXPECT_EQ(before.width, 64u);
+    ASSERT_EQ(after.width, 40u);
+    ASSERT_EQ(after.height, 30u);
+    EXPECT_EQ(after.pixels, expected.pixels);
+    EXPECT_EQ(afterAo.pixels, expectedAo.pixels);
+    double sum = 0.0;
+    for (float v : after.pixels) sum += v;
+    EXPECT_GT(sum, 0.0);  // a lit frame, not two empty ones
+    EXPECT_THROW(resized.resize(0, 30), InputError);
 }
 
 }  // namespace

@@ -174,20 +174,23 @@ ComputeProgram createComputeProgram(VulkanContext& ctx, const std::string& shade
     return program;
 }
 
-void dispatchCompute2D(VkCommandBuffer cmd, const ComputeProgram& program, VkDescriptorSet set, uint32_t width,
-                       uint32_t height, uint32_t groupSize, const void* push, uint32_t pushBytes) {
+void dispatchCompute(VkCommandBuffer cmd, const ComputeProgram& program, VkDescriptorSet set, const glm::uvec3& invocations,
+                     const glm::uvec3& groupSize, const void* push, uint32_t pushBytes) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
     if (pushBytes > 0) vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes, push);
-    vkCmdDispatch(cmd, (width + groupSize - 1) / groupSize, (height + groupSize - 1) / groupSize, 1);
+    const glm::uvec3 groups = (invocations + groupSize - 1u) / groupSize;
+    vkCmdDispatch(cmd, groups.x, groups.y, groups.z);
+}
+
+void dispatchCompute2D(VkCommandBuffer cmd, const ComputeProgram& program, VkDescriptorSet set, uint32_t width,
+                       uint32_t height, uint32_t groupSize, const void* push, uint32_t pushBytes) {
+    dispatchCompute(cmd, program, set, {width, height, 1}, {groupSize, groupSize, 1}, push, pushBytes);
 }
 
 void dispatchCompute1D(VkCommandBuffer cmd, const ComputeProgram& program, VkDescriptorSet set, uint32_t count,
                        uint32_t groupSize, const void* push, uint32_t pushBytes) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
-    if (pushBytes > 0) vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes, push);
-    vkCmdDispatch(cmd, (count + groupSize - 1) / groupSize, 1, 1);
+    dispatchCompute(cmd, program, set, {count, 1, 1}, {groupSize, 1, 1}, push, pushBytes);
 }
 
 void destroyComputeProgram(VulkanContext& ctx, ComputeProgram& program) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/glm.hpp>
 #include <vulkan/vulkan.h>
 
 namespace lpv {
@@ -55,11 +56,13 @@ struct ComputeProgram {
 
 ComputeProgram createComputeProgram(VulkanContext& ctx, const std::string& shader, const std::vector<BindingDesc>& bindings,
                                     uint32_t pushConstantBytes = 0);
-// Binds the program and `set`, pushes `pushBytes` of `push` (if any) and dispatches enough
-// groupSize x groupSize groups to cover width x height.
+// The one dispatch helper: binds the program and `set`, pushes `pushBytes` of `push` (if any) and
+// dispatches enough groups of `groupSize` (the shader's local size) to cover `invocations`.
+void dispatchCompute(VkCommandBuffer cmd, const ComputeProgram& program, VkDescriptorSet set, const glm::uvec3& invocations,
+                     const glm::uvec3& groupSize, const void* push = nullptr, uint32_t pushBytes = 0);
+// Its 2-D (groupSize x groupSize groups over width x height) and 1-D forms.
 void dispatchCompute2D(VkCommandBuffer cmd, const ComputeProgram& program, VkDescriptorSet set, uint32_t width,
                        uint32_t height, uint32_t groupSize = 8, const void* push = nullptr, uint32_t pushBytes = 0);
-// The same for a 1-D grid of `count` invocations in groups of groupSize.
 void dispatchCompute1D(VkCommandBuffer cmd, const ComputeProgram& program, VkDescriptorSet set, uint32_t count,
                        uint32_t groupSize, const void* push = nullptr, uint32_t pushBytes = 0);
 void destroyComputeProgram(VulkanContext& ctx, ComputeProgram& program);

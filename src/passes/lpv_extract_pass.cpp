@@ -11,8 +11,6 @@ namespace {
 
 constexpr uint32_t kGroup = 8;  // local size of lpv_vpls.comp in x and y
 
-uint32_t groups(uint32_t n) { return (n + kGroup - 1) / kGroup; }
-
 }  // namespace
 
 uint32_t gbufferSurfelCount(uint32_t width, uint32_t height, uint32_t stride) {
@@ -46,10 +44,7 @@ void LpvExtractPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Rsm
 }
 
 void LpvExtractPass::recordRsm(const PassRecorder& rec, const RsmTargets& rsm, uint32_t layers) const {
-    const VkCommandBuffer cmd = rec.cmd();
     rec.use(io);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
     const uint32_t res = rsm.resolution;
     for (uint32_t layer = 0; layer < layers; ++layer) {
         gpu::LpvExtractParams params{.mode = LPV_EXTRACT_RSM,
@@ -60,18 +55,14 @@ void LpvExtractPass::recordRsm(const PassRecorder& rec, const RsmTargets& rsm, u
                                      .stride = 1,
                                      .texelMeasure = 0.0f,
                                      .pad0 = 0};
-        vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-        vkCmdDispatch(cmd, groups(res), groups(res), 1);
+        dispatchCompute2D(rec.cmd(), program, set, res, res, kGroup, &params, sizeof(params));
     }
 }
 
 uint32_t LpvExtractPass::recordGbuffer(const PassRecorder& rec, const RenderTargets& t, uint32_t stride, float pixelAngle,
                                        uint32_t firstRecord) const {
-    const VkCommandBuffer cmd = rec.cmd();
     rec.use(io);
     const uint32_t w = (t.width + stride - 1) / stride, h = (t.height + stride - 1) / stride;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
     gpu::LpvExtractParams params{.mode = LPV_EXTRACT_GBUFFER,
                                  .layer = 0,
                                  .firstRecord = firstRecord,
@@ -80,8 +71,7 @@ uint32_t LpvExtractPass::recordGbuffer(const PassRecorder& rec, const RenderTarg
                                  .stride = stride,
                                  .texelMeasure = pixelAngle,
                                  .pad0 = 0};
-    vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-    vkCmdDispatch(cmd, groups(w), groups(h), 1);
+    dispatchCompute2D(rec.cmd(), program, set, w, h, kGroup, &params, sizeof(params));
     return w * h;
 }
 

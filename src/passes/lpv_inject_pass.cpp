@@ -38,8 +38,6 @@ enum Binding : uint32_t {
     kAccumulated = 7,
 };
 
-uint32_t groupsFor(uint32_t items) { return (items + kGroupSize - 1) / kGroupSize; }
-
 gpu::LpvInjectParams paramsFor(const GridPlacement& placement, const LpvVolume& volume, uint32_t mode) {
     gpu::LpvInjectParams params{};
     params.origin = placement.origin;
@@ -115,12 +113,8 @@ void dispatch(const PassRecorder& rec, const LpvInjectPass& pass, const LpvInjec
                  {&volume.reflectance, uses::kStorageReadWrite},
                  {&volume.propagation[0], uses::kStorageReadWrite},
                  {&volume.accumulated, uses::kStorageReadWrite}});
-    const VkCommandBuffer cmd = rec.cmd();
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass.program.pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pass.program.layout, 0, 1, &bindings.set, 0, nullptr);
     params.mode = mode;
-    vkCmdPushConstants(cmd, pass.program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-    vkCmdDispatch(cmd, groupsFor(invocations), 1, 1);
+    dispatchCompute1D(rec.cmd(), pass.program, bindings.set, invocations, kGroupSize, &params, sizeof(params));
 }
 
 }  // namespace

@@ -57,9 +57,7 @@ LpvPropagatePass::Bindings LpvPropagatePass::bind(VulkanContext& ctx, const LpvV
 void LpvPropagatePass::record(const PassRecorder& rec, const LpvVolume& volume, const Bindings& bindings, int steps,
                               int occlusionFromStep, bool bounces, int propagation) const {
     assert(steps >= 0);
-    const VkCommandBuffer cmd = rec.cmd();
     const uint32_t n = uint32_t(volume.size);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
     for (int step = 1; step <= steps; ++step) {
         // Step k reads what the step before it (or the injection) wrote and overwrites what the
         // step before that read.
@@ -69,16 +67,14 @@ void LpvPropagatePass::record(const PassRecorder& rec, const LpvVolume& volume, 
                      {&volume.accumulated, uses::kStorageReadWrite},
                      {&volume.geometry, uses::kStorageRead},
                      {&volume.reflectance, uses::kStorageRead}});
-        const VkDescriptorSet set = bindings.sets[source];
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
         gpu::LpvPropagateParams params{};
         params.gridSize = volume.size;
         params.applyOcclusion = step >= occlusionFromStep ? 1u : 0u;
         params.applyBounces = bounces ? 1u : 0u;
         params.propagation = uint32_t(propagation);
         params.bins = uint32_t(volume.bins);
-        vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-        vkCmdDispatch(cmd, (n + kGroupX - 1) / kGroupX, (n + kGroupY - 1) / kGroupY, (n + kGroupZ - 1) / kGroupZ);
+        dispatchCompute(rec.cmd(), program, bindings.sets[source], {n, n, n}, {kGroupX, kGroupY, kGroupZ}, &params,
+                        sizeof(params));
     }
 }
 

@@ -62,18 +62,14 @@ SsdoBlurPass::Job SsdoBlurPass::bind(VulkanContext& ctx, const Image& depth, con
 }
 
 void SsdoBlurPass::record(const PassRecorder& rec, const Job& job, const gpu::SsdoFilterParams& params) const {
-    const VkCommandBuffer cmd = rec.cmd();
     gpu::SsdoFilterParams p = params;
     p.imageCount = uint32_t(job.destinations.size());
     const VkExtent3D e = job.destinations[0]->extent;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
     for (uint32_t direction = 0; direction < 2; ++direction) {
-        VkDescriptorSet set = direction == 0 ? job.horizontal : job.vertical;
         rec.use(direction == 0 ? job.horizontalIo : job.verticalIo);
         p.direction = direction;
-        vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &set, 0, nullptr);
-        vkCmdDispatch(cmd, (e.width + kGroupSize - 1) / kGroupSize, (e.height + kGroupSize - 1) / kGroupSize, 1);
+        dispatchCompute2D(rec.cmd(), program, direction == 0 ? job.horizontal : job.vertical, e.width, e.height, kGroupSize,
+                          &p, sizeof(p));
     }
 }
 

@@ -48,14 +48,10 @@ SsdoDownsamplePass::Job SsdoDownsamplePass::bind(VulkanContext& ctx, const SsdoS
 }
 
 void SsdoDownsamplePass::record(const PassRecorder& rec, const Job& job, const SsdoTargets& t) const {
-    const VkCommandBuffer cmd = rec.cmd();
     rec.use(job.io);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &job.set, 0, nullptr);
     gpu::SsdoFilterParams params{};
     params.factor = t.factor;
-    vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), &params);
-    vkCmdDispatch(cmd, (t.lowWidth + kGroupSize - 1) / kGroupSize, (t.lowHeight + kGroupSize - 1) / kGroupSize, 1);
+    dispatchCompute2D(rec.cmd(), program, job.set, t.lowWidth, t.lowHeight, kGroupSize, &params, sizeof(params));
 }
 
 void SsdoDownsamplePass::destroy(VulkanContext& ctx) {

@@ -108,12 +108,9 @@ void SsdoPass::bindLpv(VulkanContext& ctx, Bindings& b, const Buffer* resolvePar
 
 void SsdoPass::record(const PassRecorder& rec, const Bindings& b, const gpu::SsdoUniforms& uniforms) const {
     std::memcpy(b.uniforms.mapped, &uniforms, sizeof(uniforms));
-    const VkCommandBuffer cmd = rec.cmd();
     rec.use(b.io);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &b.set, 0, nullptr);
     const VkExtent3D extent = b.outputs[0]->extent;
-    vkCmdDispatch(cmd, (extent.width + kGroupSize - 1) / kGroupSize, (extent.height + kGroupSize - 1) / kGroupSize, 1);
+    dispatchCompute2D(rec.cmd(), program, b.set, extent.width, extent.height, kGroupSize);
 }
 
 void SsdoPass::destroyBindings(VulkanContext& ctx, Bindings& b) const {

@@ -101,12 +101,9 @@ void SsdoTemporalPass::record(const PassRecorder& rec, const gpu::ViewUniforms& 
     u.historyValid = historyValid ? 1u : 0u;
     std::memcpy(uniforms[current].mapped, &u, sizeof(u));
 
-    const VkCommandBuffer cmd = rec.cmd();
     rec.use(io[current]);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &sets[current], 0, nullptr);
     const VkExtent3D e = depth[current].extent;
-    vkCmdDispatch(cmd, (e.width + kGroupSize - 1) / kGroupSize, (e.height + kGroupSize - 1) / kGroupSize, 1);
+    dispatchCompute2D(rec.cmd(), program, sets[current], e.width, e.height, kGroupSize);
     current = 1 - current;
     historyValid = true;
 }

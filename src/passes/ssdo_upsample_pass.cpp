@@ -52,15 +52,11 @@ SsdoUpsamplePass::Job SsdoUpsamplePass::bind(VulkanContext& ctx, const Image& de
 }
 
 void SsdoUpsamplePass::record(const PassRecorder& rec, const Job& job, const gpu::SsdoFilterParams& params) const {
-    const VkCommandBuffer cmd = rec.cmd();
     gpu::SsdoFilterParams p = params;
     p.imageCount = uint32_t(job.destinations.size());
     rec.use(job.io);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.pipeline);
-    vkCmdPushConstants(cmd, program.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(p), &p);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, program.layout, 0, 1, &job.set, 0, nullptr);
     const VkExtent3D e = job.destinations[0]->extent;
-    vkCmdDispatch(cmd, (e.width + kGroupSize - 1) / kGroupSize, (e.height + kGroupSize - 1) / kGroupSize, 1);
+    dispatchCompute2D(rec.cmd(), program, job.set, e.width, e.height, kGroupSize, &p, sizeof(p));
 }
 
 void SsdoUpsamplePass::destroy(VulkanContext& ctx) {

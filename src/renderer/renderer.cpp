@@ -35,44 +35,19 @@ std::vector<uint32_t> cullDraws(const Scene& scene, const glm::mat4& clipFromWor
 }  // namespace
 
 Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config, const std::vector<std::string>& aovs)
-    : ctx_(ctx), scene_(scene), config_(config) {
+    : ctx_(ctx), scene_(scene), config_(config), aovs_(aovs) {
     uint32_t shadowLayers = 0, pointLights = 0;
     countShadowMaps(scene, shadowLayers, pointLights);
     const GiMethodInfo& method = findGiMethod(config.giMethod);
     uint32_t maxViews = 1 + shadowLayers + 6 * pointLights + (method.create ? giViewCount(scene) : 0);
-    pool_ = createDescriptorPool(ctx, uint32_t(scene.materials.size()) + 20);
-    gpuScene_ = uploadScene(ctx, scene, pool_, maxViews, config.textureAnisotropy);
-    targets_ = createRenderTargets(ctx, config.width, config.height, shadowLayers, config.shadowResolution, pointLights,
-                                   config.pointShadowResolution);
+    scenePool_ = createDescriptorPool(ctx, uint32_t(scene.materials.size()) + 4);
+    gpuScene_ = uploadScene(ctx, scene, scenePool_, maxViews, config.textureAnisotropy);
     lightsBuffer_ = createBuffer(ctx, std::max<size_t>(scene.lights.size(), 1) * sizeof(gpu::LightParams),
                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
     timer_ = std::make_unique<GpuTimer>(ctx);
-    // Without a GI pass nothing writes the indirect light: it stays zero.
-    ctx.submitAndWait([&](VkCommandBuffer cmd) {
-        PassRecorder rec(cmd, sync_);
-        rec.use({{&targets_.indirectLight, uses::kTransferDestination}});
-        const VkClearColorValue zero{};
-        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        vkCmdClearColorImage(cmd, targets_.indirectLight.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
-    });
     shadowPass_.create(ctx, gpuScene_);
     gbufferPass_.create(ctx, gpuScene_);
-    lightPrepass_.create(ctx, pool_, gpuScene_, targets_, lightsBuffer_);
-    composePass_.create(ctx, pool_, gpuScene_, targets_);
-    tonemapPass_.create(ctx, pool_, targets_);
-    if (method.create) {
-        const Camera& cam = scene.cameras.at(size_t(config.cameraIndex));
-        gi_ = method.create(GiSetup{.ctx = ctx,
-                                    .pool = pool_,
-                                    .scene = scene_,
-                                    .config = config_,
-                                    .gpuScene = gpuScene_,
-                                    .targets = targets_,
-                                    .lights = lightsBuffer_,
-                                    .aovs = aovs,
-                                    .eye = cam.eye(),
-                                    .viewDirection = cam.viewDirection()});
-    }
+    createSizedResources();
 
     frame_.scene = &scene_;
     frame_.gpuScene = &gpuScene_;
@@ -93,17 +68,70 @@ Renderer::~Renderer() {
     vkDeviceWaitIdle(ctx_.device);
     vkDestroyFence(ctx_.device, fence_, nullptr);
     vkFreeCommandBuffers(ctx_.device, ctx_.commandPool, 1, &cmd_);
-    gi_.reset();
-    tonemapPass_.destroy(ctx_);
-    composePass_.destroy(ctx_);
-    lightPrepass_.destroy(ctx_);
+    destroySizedResources();
     gbufferPass_.destroy(ctx_);
     shadowPass_.destroy(ctx_);
     timer_.reset();
     destroyBuffer(ctx_, lightsBuffer_);
-    destroyRenderTargets(ctx_, targets_);
     destroyGpuScene(ctx_, gpuScene_);
-    vkDestroyDescriptorPool(ctx_.device, pool_, nullptr);
+    vkDestroyDescriptorPool(ctx_.device, scenePool_, nullptr);
+}
+
+void Renderer::createSizedResources() {
+    uint32_t shadowLayers = 0, pointLights = 0;
+    countShadowMaps(scene_, shadowLayers, pointLights);
+    // The passes' and the GI method's sets (a dozen at most); the scene's material sets live in
+    // their own pool, which a resize keeps.
+    framePool_ = createDescriptorPool(ctx_, 32);
+    targets_ = createRenderTargets(ctx_, config_.width, config_.height, shadowLayers, config_.shadowResolution, pointLights,
+                                   config_.pointShadowResolution);
+    // Without a GI pass nothing writes the indirect light: it stays zero.
+    ctx_.submitAndWait([&](VkCommandBuffer cmd) {
+        PassRecorder rec(cmd, sync_);
+        rec.use({{&targets_.indirectLight, uses::kTransferDestination}});
+        const VkClearColorValue zero{};
+        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vkCmdClearColorImage(cmd, targets_.indirectLight.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
+    });
+    lightPrepass_.create(ctx_, framePool_, gpuScene_, targets_, lightsBuffer_);
+    composePass_.create(ctx_, framePool_, gpuScene_, targets_);
+    tonemapPass_.create(ctx_, framePool_, targets_);
+    const GiMethodInfo& method = findGiMethod(config_.giMethod);
+    if (method.create) {
+        const Camera& cam = scene_.cameras.at(size_t(config_.cameraIndex));
+        gi_ = method.create(GiSetup{.ctx = ctx_,
+                                    .pool = framePool_,
+                                    .scene = scene_,
+                                    .config = config_,
+                                    .gpuScene = gpuScene_,
+                                    .targets = targets_,
+                                    .lights = lightsBuffer_,
+                                    .aovs = aovs_,
+                                    .eye = cam.eye(),
+                                    .viewDirection = cam.viewDirection()});
+    }
+}
+
+void Renderer::destroySizedResources() {
+    gi_.reset();
+    tonemapPass_.destroy(ctx_);
+    composePass_.destroy(ctx_);
+    lightPrepass_.destroy(ctx_);
+    destroyRenderTargets(ctx_, targets_);
+    vkDestroyDescriptorPool(ctx_.device, framePool_, nullptr);
+    framePool_ = VK_NULL_HANDLE;
+}
+
+void Renderer::resize(uint32_t width, uint32_t height) {
+    Config resized = config_;
+    resized.width = width;
+    resized.height = height;
+    validateConfig(resized);  // the render.width / render.height ranges
+    vkDeviceWaitIdle(ctx_.device);
+    destroySizedResources();
+    config_ = resized;
+    sync_ = ResourceSync{};  // every resource it tracked is gone
+    createSizedResources();
 }
 
 void Renderer::prepareFrame() {

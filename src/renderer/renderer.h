@@ -41,6 +41,11 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
+    // A new output size: recreates the render targets, the passes bound to them and the GI method
+    // (the GPU scene, its pipelines and the timer's history stay). Throws InputError for a size
+    // outside render.width / render.height's range.
+    void resize(uint32_t width, uint32_t height);
+
     // CPU work before recording: camera, culling, shadow views, light bounds.
     void prepareFrame();
     // The frame: only chains the passes.
@@ -70,11 +75,15 @@ public:
 
 private:
     HostImage readbackImageAs(const Image& image, uint32_t channels);
+    void createSizedResources();
+    void destroySizedResources();
 
     VulkanContext& ctx_;
     const Scene& scene_;
     Config config_;
-    VkDescriptorPool pool_ = VK_NULL_HANDLE;
+    std::vector<std::string> aovs_;
+    VkDescriptorPool scenePool_ = VK_NULL_HANDLE;  // the GPU scene's material sets
+    VkDescriptorPool framePool_ = VK_NULL_HANDLE;  // the sets of the passes and the GI method
     GpuScene gpuScene_;
     RenderTargets targets_;
     Buffer lightsBuffer_;
