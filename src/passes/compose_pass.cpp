@@ -3,7 +3,6 @@
 #include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
-#include "passes/gbuffer_pass.h"
 
 namespace lpv {
 
@@ -16,20 +15,15 @@ void ComposePass::create(VulkanContext& ctx, VkDescriptorPool pool, const GpuSce
     writeImageDescriptor(ctx, lightSet, 0, sampled, t.diffuseLight.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     writeImageDescriptor(ctx, lightSet, 1, sampled, t.specularLight.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     writeImageDescriptor(ctx, lightSet, 2, sampled, t.indirectLight.view, t.pointSampler, VK_IMAGE_LAYOUT_GENERAL);
-    pipelines.layout = createPipelineLayout(ctx, {scene.sceneSetLayout, scene.materialSetLayout, lightSetLayout},
-                                            sizeof(gpu::DrawPushConstants), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
-    GraphicsPipelineDesc desc{.vertexShader = "geometry.vert",
-                              .fragmentShader = "compose.frag",
-                              .layout = pipelines.layout,
-                              .colorFormats = {kHdrFormat, kHdrFormat},
-                              .depthFormat = kDepthFormat,
-                              .depthTest = true,
-                              .depthWrite = false,
-                              .depthCompare = VK_COMPARE_OP_EQUAL,
-                              .cullMode = VK_CULL_MODE_BACK_BIT};
-    pipelines.singleSided = createGraphicsPipeline(ctx, desc);
-    desc.cullMode = VK_CULL_MODE_NONE;
-    pipelines.doubleSided = createGraphicsPipeline(ctx, desc);
+    pipelines = createGeometryPipelines(ctx, scene,
+                                        GraphicsPipelineDesc{.vertexShader = "geometry.vert",
+                                                             .fragmentShader = "compose.frag",
+                                                             .colorFormats = {kHdrFormat, kHdrFormat},
+                                                             .depthFormat = kDepthFormat,
+                                                             .depthTest = true,
+                                                             .depthWrite = false,
+                                                             .depthCompare = VK_COMPARE_OP_EQUAL},
+                                        lightSetLayout);
 }
 
 void ComposePass::record(const PassRecorder& rec, const FrameData& frame) const {
@@ -61,9 +55,7 @@ void ComposePass::record(const PassRecorder& rec, const FrameData& frame) const 
 }
 
 void ComposePass::destroy(VulkanContext& ctx) {
-    vkDestroyPipeline(ctx.device, pipelines.singleSided, nullptr);
-    vkDestroyPipeline(ctx.device, pipelines.doubleSided, nullptr);
-    vkDestroyPipelineLayout(ctx.device, pipelines.layout, nullptr);
+    destroyGeometryPipelines(ctx, pipelines);
     vkDestroyDescriptorSetLayout(ctx.device, lightSetLayout, nullptr);
 }
 

@@ -6,30 +6,15 @@
 
 namespace lpv {
 
-VkRenderingAttachmentInfo colorAttachment(const Image& image, bool clear) {
-    return VkRenderingAttachmentInfo{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
-                                     .imageView = image.view,
-                                     .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                     .loadOp = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD,
-                                     .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
-                                     .clearValue = {.color = {{0.0f, 0.0f, 0.0f, 0.0f}}}};
-}
-
 void GBufferPass::create(VulkanContext& ctx, const GpuScene& scene) {
-    pipelines.layout = createPipelineLayout(ctx, {scene.sceneSetLayout, scene.materialSetLayout}, sizeof(gpu::DrawPushConstants),
-                                            VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
-    GraphicsPipelineDesc desc{.vertexShader = "geometry.vert",
-                              .fragmentShader = "gbuffer.frag",
-                              .layout = pipelines.layout,
-                              .colorFormats = {kNormalFormat, kAlbedoFormat},
-                              .depthFormat = kDepthFormat,
-                              .depthTest = true,
-                              .depthWrite = true,
-                              .depthCompare = VK_COMPARE_OP_LESS,
-                              .cullMode = VK_CULL_MODE_BACK_BIT};
-    pipelines.singleSided = createGraphicsPipeline(ctx, desc);
-    desc.cullMode = VK_CULL_MODE_NONE;
-    pipelines.doubleSided = createGraphicsPipeline(ctx, desc);
+    pipelines = createGeometryPipelines(ctx, scene,
+                                        GraphicsPipelineDesc{.vertexShader = "geometry.vert",
+                                                             .fragmentShader = "gbuffer.frag",
+                                                             .colorFormats = {kNormalFormat, kAlbedoFormat},
+                                                             .depthFormat = kDepthFormat,
+                                                             .depthTest = true,
+                                                             .depthWrite = true,
+                                                             .depthCompare = VK_COMPARE_OP_LESS});
 }
 
 void GBufferPass::record(const PassRecorder& rec, const FrameData& frame) const {
@@ -55,11 +40,6 @@ void GBufferPass::record(const PassRecorder& rec, const FrameData& frame) const 
     vkCmdEndRendering(cmd);
 }
 
-void GBufferPass::destroy(VulkanContext& ctx) {
-    vkDestroyPipeline(ctx.device, pipelines.singleSided, nullptr);
-    vkDestroyPipeline(ctx.device, pipelines.doubleSided, nullptr);
-    vkDestroyPipelineLayout(ctx.device, pipelines.layout, nullptr);
-    pipelines = {};
-}
+void GBufferPass::destroy(VulkanContext& ctx) { destroyGeometryPipelines(ctx, pipelines); }
 
 }  // namespace lpv

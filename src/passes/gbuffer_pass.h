@@ -18,7 +18,4 @@ struct GBufferPass {
     void destroy(VulkanContext& ctx);
 };
 
-// Shared with the compose pass: colour attachment info that clears (or loads) a target.
-VkRenderingAttachmentInfo colorAttachment(const Image& image, bool clear);
-
 }  // namespace lpv

@@ -3,7 +3,6 @@
 #include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
-#include "passes/gbuffer_pass.h"
 #include "renderer/draw_geometry.h"
 
 namespace lpv {

@@ -8,7 +8,6 @@
 #include "renderer/light_setup.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
-#include "passes/gbuffer_pass.h"
 #include "renderer/render_targets.h"
 
 namespace lpv {
@@ -73,18 +72,16 @@ void RsmPass::create(VulkanContext& ctx, VkDescriptorPool pool, const GpuScene& 
     layerParams = createBuffer(ctx, std::max(layers, 1u) * sizeof(gpu::RsmLayerParams), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
     writeBufferDescriptor(ctx, lightSet, 0, storage, lights.buffer);
     writeBufferDescriptor(ctx, lightSet, 1, storage, layerParams.buffer);
-    pipelines.layout = createPipelineLayout(ctx, {scene.sceneSetLayout, scene.materialSetLayout, lightSetLayout},
-                                            sizeof(gpu::DrawPushConstants), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
     // Two-sided like the shadow casters: the light sees whichever side faces it.
-    pipelines.singleSided = createGraphicsPipeline(ctx, GraphicsPipelineDesc{.vertexShader = "geometry.vert",
-                                                                             .fragmentShader = "rsm.frag",
-                                                                             .layout = pipelines.layout,
-                                                                             .colorFormats = {std::begin(kColorFormats), std::end(kColorFormats)},
-                                                                             .depthFormat = kDepthFormat,
-                                                                             .depthTest = true,
-                                                                             .depthWrite = true,
-                                                                             .depthCompare = VK_COMPARE_OP_LESS});
-    pipelines.doubleSided = pipelines.singleSided;
+    pipelines = createGeometryPipelines(ctx, scene,
+                                        GraphicsPipelineDesc{.vertexShader = "geometry.vert",
+                                                             .fragmentShader = "rsm.frag",
+                                                             .colorFormats = {std::begin(kColorFormats), std::end(kColorFormats)},
+                                                             .depthFormat = kDepthFormat,
+                                                             .depthTest = true,
+                                                             .depthWrite = true,
+                                                             .depthCompare = VK_COMPARE_OP_LESS},
+                                        lightSetLayout, false);
 }
 
 void RsmPass::prepare(const Scene& scene, uint32_t resolution, bool snap, std::vector<gpu::ViewUniforms>& views,
@@ -130,8 +127,7 @@ void RsmPass::record(const PassRecorder& rec, const FrameData& frame, const RsmT
 }
 
 void RsmPass::destroy(VulkanContext& ctx) {
-    vkDestroyPipeline(ctx.device, pipelines.singleSided, nullptr);
-    vkDestroyPipelineLayout(ctx.device, pipelines.layout, nullptr);
+    destroyGeometryPipelines(ctx, pipelines);
     vkDestroyDescriptorSetLayout(ctx.device, lightSetLayout, nullptr);
     destroyBuffer(ctx, layerParams);
     pipelines = {};

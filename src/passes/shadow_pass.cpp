@@ -7,18 +7,16 @@
 namespace lpv {
 
 void ShadowPass::create(VulkanContext& ctx, const GpuScene& scene) {
-    pipelines.layout = createPipelineLayout(ctx, {scene.sceneSetLayout, scene.materialSetLayout}, sizeof(gpu::DrawPushConstants),
-                                            VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
     // Casters are drawn two-sided: culling either face lets light leak through thin or open geometry.
-    pipelines.singleSided = createGraphicsPipeline(ctx, GraphicsPipelineDesc{.vertexShader = "shadow.vert",
-                                                                             .fragmentShader = "shadow.frag",
-                                                                             .layout = pipelines.layout,
-                                                                             .depthFormat = kDepthFormat,
-                                                                             .depthTest = true,
-                                                                             .depthWrite = true,
-                                                                             .depthCompare = VK_COMPARE_OP_LESS,
-                                                                             .depthBias = true});
-    pipelines.doubleSided = pipelines.singleSided;
+    pipelines = createGeometryPipelines(ctx, scene,
+                                        GraphicsPipelineDesc{.vertexShader = "shadow.vert",
+                                                             .fragmentShader = "shadow.frag",
+                                                             .depthFormat = kDepthFormat,
+                                                             .depthTest = true,
+                                                             .depthWrite = true,
+                                                             .depthCompare = VK_COMPARE_OP_LESS,
+                                                             .depthBias = true},
+                                        VK_NULL_HANDLE, false);
 }
 
 void ShadowPass::record(const PassRecorder& rec, const FrameData& frame) const {
@@ -47,10 +45,6 @@ void ShadowPass::record(const PassRecorder& rec, const FrameData& frame) const {
     }
 }
 
-void ShadowPass::destroy(VulkanContext& ctx) {
-    vkDestroyPipeline(ctx.device, pipelines.singleSided, nullptr);
-    vkDestroyPipelineLayout(ctx.device, pipelines.layout, nullptr);
-    pipelines = {};
-}
+void ShadowPass::destroy(VulkanContext& ctx) { destroyGeometryPipelines(ctx, pipelines); }
 
 }  // namespace lpv

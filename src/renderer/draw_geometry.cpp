@@ -1,6 +1,43 @@
 #include "renderer/draw_geometry.h"
 
+#include "core/vk_context.h"
+
 namespace lpv {
+
+GeometryPipelines createGeometryPipelines(VulkanContext& ctx, const GpuScene& scene, GraphicsPipelineDesc desc,
+                                          VkDescriptorSetLayout extraSet, bool cullBackFaces) {
+    std::vector<VkDescriptorSetLayout> sets = {scene.sceneSetLayout, scene.materialSetLayout};
+    if (extraSet) sets.push_back(extraSet);
+    GeometryPipelines p;
+    p.layout = createPipelineLayout(ctx, sets, sizeof(gpu::DrawPushConstants),
+                                    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
+    desc.layout = p.layout;
+    desc.cullMode = cullBackFaces ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
+    p.singleSided = createGraphicsPipeline(ctx, desc);
+    if (!cullBackFaces) {
+        p.doubleSided = p.singleSided;
+        return p;
+    }
+    desc.cullMode = VK_CULL_MODE_NONE;
+    p.doubleSided = createGraphicsPipeline(ctx, desc);
+    return p;
+}
+
+void destroyGeometryPipelines(VulkanContext& ctx, GeometryPipelines& p) {
+    if (p.doubleSided != p.singleSided) vkDestroyPipeline(ctx.device, p.doubleSided, nullptr);
+    vkDestroyPipeline(ctx.device, p.singleSided, nullptr);
+    vkDestroyPipelineLayout(ctx.device, p.layout, nullptr);
+    p = {};
+}
+
+VkRenderingAttachmentInfo colorAttachment(const Image& image, bool clear) {
+    return VkRenderingAttachmentInfo{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+                                     .imageView = image.view,
+                                     .imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                     .loadOp = clear ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD,
+                                     .storeOp = VK_ATTACHMENT_STORE_OP_STORE,
+                                     .clearValue = {.color = {{0.0f, 0.0f, 0.0f, 0.0f}}}};
+}
 
 void setViewportAndScissor(VkCommandBuffer cmd, uint32_t width, uint32_t height) {
     VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};

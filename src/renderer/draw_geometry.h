@@ -1,12 +1,14 @@
-// Records the draws of one view with the right pipeline per material (culled or double-sided),
-// binding the scene set (0) and each material's set (1). Shared by the shadow, G-buffer and
-// compose passes so that their draw loops cannot drift apart.
+// What the passes that draw the scene's geometry share (shadow, RSM, G-buffer, compose), so that
+// their pipelines and draw loops cannot drift apart: the pipeline pair, the draw loop (the right
+// pipeline per material, culled or double-sided, binding the scene set (0) and each material's
+// set (1)), the viewport and a colour attachment.
 #pragma once
 
 #include <vector>
 
 #include <vulkan/vulkan.h>
 
+#include "core/vk_pipeline.h"
 #include "renderer/frame_data.h"
 
 namespace lpv {
@@ -17,10 +19,20 @@ struct GeometryPipelines {
     VkPipeline doubleSided = VK_NULL_HANDLE;
 };
 
+// The layout (scene set, material set, `extraSet` when given; DrawPushConstants for the vertex and
+// fragment stages) and the pipeline of `desc` (its layout is filled in): back faces culled and
+// double-sided, or one pipeline for both when `cullBackFaces` is false.
+GeometryPipelines createGeometryPipelines(VulkanContext& ctx, const GpuScene& scene, GraphicsPipelineDesc desc,
+                                          VkDescriptorSetLayout extraSet = VK_NULL_HANDLE, bool cullBackFaces = true);
+void destroyGeometryPipelines(VulkanContext& ctx, GeometryPipelines& pipelines);
+
 // passIndex goes to DrawPushConstants::passIndex (the RSM layer in the RSM pass).
 void drawGeometry(VkCommandBuffer cmd, const FrameData& frame, const GeometryPipelines& pipelines,
                   const std::vector<uint32_t>& draws, uint32_t viewIndex, uint32_t passIndex = 0);
 
 void setViewportAndScissor(VkCommandBuffer cmd, uint32_t width, uint32_t height);
+
+// A colour attachment in COLOR_ATTACHMENT_OPTIMAL, stored; cleared to zero or loaded.
+VkRenderingAttachmentInfo colorAttachment(const Image& image, bool clear);
 
 }  // namespace lpv
