@@ -10,6 +10,14 @@ import statistics
 import sys
 
 
+def host_line(host):
+    """One line naming the machine: CPU model, cores, SIMD extensions."""
+    if not host:
+        return "machine: not recorded"
+    return f"machine: {host.get('cpu_model') or 'unknown CPU'}, {host.get('cores')} cores, " \
+           f"SIMD {' '.join(host.get('simd') or []) or 'none listed'}"
+
+
 def main(argv):
     if len(argv) < 3:
         print(__doc__.strip(), file=sys.stderr)
@@ -27,7 +35,8 @@ def main(argv):
     frame = [r["frame_gpu_ms_median"] for r in runs]
     cpu = [r["frame_cpu_ms_median"] for r in runs]
     first = runs[0]
-    result = {"device": first["device"], "driver": first["driver"], "resolution": first["resolution"],
+    result = {"device": first["device"], "driver": first["driver"], "host": first.get("host"),
+              "resolution": first["resolution"],
               "frames": first["frames"], "warmup": first["warmup"], "runs": len(runs),
               "scene": first["scene"]["path"], "passes": rows,
               "frame_gpu_ms_median": statistics.median(frame), "frame_cpu_ms_median": statistics.median(cpu)}
@@ -35,6 +44,7 @@ def main(argv):
         json.dump(result, f, indent=2)
     print(f"{result['device']} ({result['driver']}), {result['resolution'][0]}x{result['resolution'][1]}, "
           f"{result['scene']}, {len(runs)} runs x {result['frames']} frames (+{result['warmup']} warm-up)")
+    print(host_line(result["host"]))
     print()
     print("| pass | median ms | run medians min..max |")
     print("|---|---:|---:|")

@@ -12,6 +12,9 @@ import os
 import statistics
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench_table import host_line  # noqa: E402
+
 # Passes the direct-lighting frame has without any GI; everything else counts as GI cost.
 DIRECT_PASSES = ("shadow", "gbuffer", "light_prepass", "compose", "exposure", "tonemap")
 
@@ -60,12 +63,14 @@ def main(argv):
                 runs.append(json.load(f))
         results.append({"variant": name, **summarise(runs)})
     first = json.load(open(glob.glob(os.path.join(out, "v0_run*.json"))[0]))
-    meta = {"device": first["device"], "driver": first["driver"], "resolution": first["resolution"],
+    meta = {"device": first["device"], "driver": first["driver"], "host": first.get("host"),
+            "resolution": first["resolution"],
             "frames": first["frames"], "warmup": first["warmup"], "scene": first["scene"]["path"]}
     with open(os.path.join(out, "bench.json"), "w") as f:
         json.dump({**meta, "variants": results}, f, indent=2)
     print(f"{meta['device']} ({meta['driver']}), {meta['resolution'][0]}x{meta['resolution'][1]}, {meta['scene']}, "
           f"{results[0]['runs']} runs x {meta['frames']} frames (+{meta['warmup']} warm-up), medians in ms")
+    print(host_line(meta["host"]))
     print()
     # Columns: the GI passes any variant has, in first-seen order; propagation summed over cascades.
     columns = []

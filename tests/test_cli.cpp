@@ -461,6 +461,12 @@ TEST_F(Cli, GoodRenderWritesImagesAndStats) {
     }
     EXPECT_GT(s.at("frame_gpu_ms_median").get<double>(), 0.0);
     EXPECT_FALSE(s.at("device").get<std::string>().empty());
+    // The machine: lavapipe times mean nothing without the CPU they ran on.
+    const nlohmann::json& host = s.at("host");
+    ASSERT_TRUE(host.at("cpu_model").is_string());
+    EXPECT_FALSE(host["cpu_model"].get<std::string>().empty());
+    EXPECT_GE(host.at("cores").get<int>(), 1);
+    EXPECT_TRUE(host.at("simd").is_array());
     // The resolved config: every key, with the command line's values applied.
     const nlohmann::json& config = s.at("config");
     for (const std::string& key : configKeys()) EXPECT_TRUE(config.contains(key)) << key;

@@ -3,6 +3,10 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
 
 #include "core/vk_context.h"
 
@@ -57,6 +61,27 @@ double indirectOfDirect(const HostImage& hdr, const HostImage& indirect) {
     return direct > 0.0 ? added / direct : 0.0;
 }
 
+nlohmann::json hostJson() {
+    std::ifstream cpuinfo("/proc/cpuinfo");
+    std::string line, model;
+    std::set<std::string> flags;
+    while (std::getline(cpuinfo, line) && (model.empty() || flags.empty())) {
+        const size_t colon = line.find(':');
+        if (colon == std::string::npos) continue;
+        std::istringstream value(line.substr(colon + 1));
+        if (model.empty() && line.rfind("model name", 0) == 0) std::getline(value >> std::ws, model);
+        // x86 lists "flags", ARM "Features".
+        if (flags.empty() && (line.rfind("flags", 0) == 0 || line.rfind("Features", 0) == 0))
+            for (std::string flag; value >> flag;) flags.insert(flag);
+    }
+    nlohmann::json simd = nlohmann::json::array();
+    for (const char* f : {"sse4_2", "avx", "avx2", "fma", "avx512f", "avx512bw", "avx512vl", "asimd", "sve"})
+        if (flags.count(f)) simd.push_back(f);
+    return {{"cpu_model", model.empty() ? nlohmann::json(nullptr) : nlohmann::json(model)},
+            {"cores", std::thread::hardware_concurrency()},
+            {"simd", simd}};
+}
+
 double residentMegabytes() {
     std::ifstream statm("/proc/self/statm");
     unsigned long long sizePages = 0, residentPages = 0;
@@ -81,6 +106,7 @@ nlohmann::json buildStatsJson(const RenderOptions& options, const VulkanContext&
     nlohmann::json stats = {
         {"device", ctx.deviceName},
         {"driver", ctx.driverName},
+        {"host", hostJson()},
         {"resolution", {c.width, c.height}},
         {"frames", c.frames},
         {"warmup", c.warmup},

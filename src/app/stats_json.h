@@ -36,6 +36,10 @@ double indirectOfDirect(const HostImage& hdr, const HostImage& indirect);
 // The process's resident set in MiB (0 where /proc is not available).
 double residentMegabytes();
 
+// The machine the run measured (lavapipe speed is CPU speed: machines of one kind differ several
+// times): the CPU model, the cores this process may use and the SIMD extensions the CPU has.
+nlohmann::json hostJson();
+
 nlohmann::json buildStatsJson(const RenderOptions& options, const VulkanContext& ctx, const Scene& scene,
                               const Renderer& renderer, const std::vector<double>& cpuFrameMs, const RunFootprint& run);
 

@@ -8,15 +8,19 @@ namespace lpv {
 
 void ShadowPass::create(VulkanContext& ctx, const GpuScene& scene) {
     // Casters are drawn two-sided: culling either face lets light leak through thin or open geometry.
-    pipelines = createGeometryPipelines(ctx, scene,
-                                        GraphicsPipelineDesc{.vertexShader = "shadow.vert",
-                                                             .fragmentShader = "shadow.frag",
-                                                             .depthFormat = kDepthFormat,
-                                                             .depthTest = true,
-                                                             .depthWrite = true,
-                                                             .depthCompare = VK_COMPARE_OP_LESS,
-                                                             .depthBias = true},
-                                        VK_NULL_HANDLE, false);
+    GraphicsPipelineDesc desc{.vertexShader = "shadow.vert",
+                              .fragmentShader = "shadow.frag",
+                              .depthFormat = kDepthFormat,
+                              .depthTest = true,
+                              .depthWrite = true,
+                              .depthCompare = VK_COMPARE_OP_LESS,
+                              .depthBias = true};
+    pipelines = createGeometryPipelines(ctx, scene, desc, VK_NULL_HANDLE, false);
+    // Opaque casters need no fragment shader: without the alpha test's discard the rasterizer
+    // only writes depth (docs/BENCHMARKS.md, "Depth-only shadow casters").
+    desc.fragmentShader = "";
+    desc.layout = pipelines.layout;
+    pipelines.unmasked = createGraphicsPipeline(ctx, desc);
 }
 
 void ShadowPass::record(const PassRecorder& rec, const FrameData& frame) const {

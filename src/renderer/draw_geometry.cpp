@@ -25,6 +25,7 @@ GeometryPipelines createGeometryPipelines(VulkanContext& ctx, const GpuScene& sc
 
 void destroyGeometryPipelines(VulkanContext& ctx, GeometryPipelines& p) {
     if (p.doubleSided != p.singleSided) vkDestroyPipeline(ctx.device, p.doubleSided, nullptr);
+    if (p.unmasked) vkDestroyPipeline(ctx.device, p.unmasked, nullptr);
     vkDestroyPipeline(ctx.device, p.singleSided, nullptr);
     vkDestroyPipelineLayout(ctx.device, p.layout, nullptr);
     p = {};
@@ -56,6 +57,7 @@ void drawGeometry(VkCommandBuffer cmd, const FrameData& frame, const GeometryPip
     for (uint32_t drawIndex : draws) {
         const Draw& d = frame.scene->draws[drawIndex];
         VkPipeline pipeline = g.materialDoubleSided[d.materialIndex] ? pipelines.doubleSided : pipelines.singleSided;
+        if (pipelines.unmasked && !g.materialMasked[d.materialIndex]) pipeline = pipelines.unmasked;
         if (pipeline != bound) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             bound = pipeline;

@@ -17,6 +17,9 @@ struct GeometryPipelines {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkPipeline singleSided = VK_NULL_HANDLE;  // back faces culled (glTF default)
     VkPipeline doubleSided = VK_NULL_HANDLE;
+    // When set, the draws of unmasked materials use it: a variant without the alpha test (the
+    // shadow pass's depth-only pipeline, which needs no fragment shader at all).
+    VkPipeline unmasked = VK_NULL_HANDLE;
 };
 
 // The layout (scene set, material set, `extraSet` when given; DrawPushConstants for the vertex and
