@@ -21,6 +21,7 @@
 #include "lpv/lpv_volume.h"
 #include "lpv_types.h"
 #include "passes/lpv_inject_pass.h"
+#include "passes/lpv_exclusion_pass.h"
 #include "passes/lpv_propagate_pass.h"
 #include "sh.h"
 #include "render_test_util.h"
@@ -307,6 +308,35 @@ TEST_F(LpvGpu, BinnedPropagationWithBouncesMatchesReference) {
         }
         lpv::destroyLpvVolume(*ctx_, v.volume);
     }
+}
+
+// Self-exclusion lookup grids: slot b holds the sum minus bin b, the subtraction each lookup used
+// to make at every corner, to the bit.
+TEST_F(LpvGpu, ExclusionGridsAreTheSumMinusEachBin) {
+    lpv::GridPlacement p = placement(8);
+    std::vector<lpv::ShGrid> slots;
+    for (int s = 0; s < 1 + LPV_NORMAL_BINS; ++s) slots.push_back(randomShGrid(p, 83 + unsigned(s)));
+    Volume v = makeVolume(8, LPV_NORMAL_BINS);
+    lpv::uploadShGrids(*ctx_, v.volume.accumulated, slots);
+    lpv::LpvExclusionPass pass;
+    pass.create(*ctx_, 1);
+    lpv::LpvExclusionPass::Bindings bindings = pass.bind(*ctx_, v.volume);
+    record([&](const lpv::PassRecorder& rec) { pass.record(rec, v.volume, bindings); });
+    EXPECT_EQ(&v.volume.lookup(), &v.volume.exclusive);
+    for (int b = 0; b < LPV_NORMAL_BINS; ++b) {
+        lpv::ShGrid got = lpv::readbackShGrid(*ctx_, v.volume.exclusive, p, b);
+        size_t differing = 0;
+        for (int c = 0; c < 3; ++c)
+            for (size_t i = 0; i < got.channels[c].size(); ++i)
+                differing += got.channels[c][i] != slots[0].channels[c][i] - slots[size_t(1 + b)].channels[c][i];
+        EXPECT_EQ(differing, 0u) << "bin " << b;
+    }
+    pass.destroy(*ctx_);
+    lpv::destroyLpvVolume(*ctx_, v.volume);
+    // Without bins the lookups read the accumulated grid itself.
+    Volume single = makeVolume(8);
+    EXPECT_EQ(&single.volume.lookup(), &single.volume.accumulated);
+    lpv::destroyLpvVolume(*ctx_, single.volume);
 }
 
 // ---- the reference's oracles, on the GPU

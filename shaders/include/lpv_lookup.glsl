@@ -1,7 +1,8 @@
 // Radiance of the cascaded LPV at a surface point (Kaplanyan and Dachsbacher 2010; docs/LPV.md), shared by the LPV
 // resolve and the SSDO gather. The including shader declares, before including this file,
 //   LpvResolveParams lpvParams;                        (the cascades and the blend settings)
-//   buffer { vec4 sh[]; } lpvAccumulated[LPV_MAX_CASCADES];   ([cell][channel] accumulated SH)
+//   buffer { vec4 sh[]; } lpvAccumulated[LPV_MAX_CASCADES];   (each cascade's LpvVolume::lookup():
+//                                                               [slot][cell][channel] SH)
 //
 // lpvRadianceAt returns, per colour channel, the 2-band SH of the radiance I(w) / s^2 of the
 // light travelling in direction w, trilinear in each cascade (clamped to the outermost cell
@@ -13,18 +14,18 @@
 // cut. Irradiance is then E(n) = dot(radiance, clampedCosine(-n)); both uses are linear in the SH,
 // so blending the radiance is blending the irradiance. lpvParams.intensity is applied.
 // With self-exclusion (lpvParams.bins > 1) the light of the bin of the point's own normal is left
-// out: surfaces that face the same way cannot light each other (lpv_constants.h).
+// out: surfaces that face the same way cannot light each other (lpv_constants.h). The lookup
+// grids hold that already (slot b = all bins but b, lpv_exclusion.comp).
 #ifndef LPV_LOOKUP_GLSL
 #define LPV_LOOKUP_GLSL
 
 #include "lpv_constants.h"
 #include "lpv_types.h"
 
-// excludedSlot: 0 for none, else 1 + b to leave bin b out of the sum of all bins (slot 0);
-// self-exclusion, lpv_volume.h. Both slots are read at the same trilinear corners.
-void lpvCascadeIntensity(int cascade, int excludedSlot, vec3 u, out vec4 intensity[3]) {
+// slot: 0 without bins, else the receiver's normal bin b (the grid of all bins but b).
+void lpvCascadeIntensity(int cascade, int slot, vec3 u, out vec4 intensity[3]) {
     int n = lpvParams.gridSize;
-    int excludedBase = excludedSlot * n * n * n;
+    int slotBase = slot * n * n * n * 3;
     vec3 t = clamp(u - 0.5, vec3(0.0), vec3(float(n - 1)));
     ivec3 i0 = min(ivec3(floor(t)), ivec3(n - 2));
     vec3 f = t - vec3(i0);
@@ -34,12 +35,8 @@ void lpvCascadeIntensity(int cascade, int excludedSlot, vec3 u, out vec4 intensi
         vec3 w3 = mix(1.0 - f, f, vec3(offset));
         float weight = w3.x * w3.y * w3.z;
         ivec3 cell = i0 + offset;
-        int base = (cell.x + n * (cell.y + n * cell.z)) * 3;
-        for (int c = 0; c < 3; ++c) {
-            vec4 sh = lpvAccumulated[cascade].sh[base + c];
-            if (excludedSlot > 0) sh -= lpvAccumulated[cascade].sh[excludedBase * 3 + base + c];
-            intensity[c] += weight * sh;
-        }
+        int base = slotBase + (cell.x + n * (cell.y + n * cell.z)) * 3;
+        for (int c = 0; c < 3; ++c) intensity[c] += weight * lpvAccumulated[cascade].sh[base + c];
     }
 }
 
@@ -60,7 +57,7 @@ void lpvRadianceAt(vec3 position, vec3 normal, out vec4 radiance[3]) {
         float weight = keep || lpvParams.blendBand <= 0.0 ? 1.0 : clamp(margin / lpvParams.blendBand, 0.0, 1.0);
         vec4 intensity[3];
         // Self-exclusion: not the light of surfaces facing the way this one does.
-        lpvCascadeIntensity(i, lpvParams.bins > 1u ? 1 + lpvNormalBin(normal) : 0, u, intensity);
+        lpvCascadeIntensity(i, lpvParams.bins > 1u ? lpvNormalBin(normal) : 0, u, intensity);
         float scale = remaining * weight * lpvParams.intensity / (cascade.cellSize * cascade.cellSize);
         for (int c = 0; c < 3; ++c) radiance[c] += scale * intensity[c];
         remaining *= 1.0 - weight;

@@ -48,7 +48,9 @@ std::vector<std::vector<glm::vec4>> readback(VulkanContext& ctx, const std::vect
 
 }  // namespace
 
-uint64_t LpvVolume::shBytes() const { return propagation[0].size + propagation[1].size + accumulated.size; }
+uint64_t LpvVolume::shBytes() const {
+    return propagation[0].size + propagation[1].size + accumulated.size + exclusive.size;
+}
 
 uint64_t LpvVolume::geometryBytes() const { return geometry.size + reflectance.size; }
 
@@ -67,24 +69,25 @@ LpvVolume createLpvVolume(VulkanContext& ctx, int size, int bins) {
                              std::to_string(bins) + " normal bins)";
     for (Buffer& b : volume.propagation) b = createBuffer(ctx, bins * cells * 3 * sizeof(glm::vec4), kUsage, false, what);
     volume.accumulated = createBuffer(ctx, volume.accumulatedSlots() * cells * 3 * sizeof(glm::vec4), kUsage, false, what);
+    if (bins > 1) volume.exclusive = createBuffer(ctx, bins * cells * 3 * sizeof(glm::vec4), kUsage, false, what);
     volume.geometry = createBuffer(ctx, cells * sizeof(gpu::LpvBlocking), kUsage, false);
     volume.reflectance = createBuffer(ctx, cells * sizeof(glm::vec4), kUsage, false);
     volume.lightInjection = createBuffer(ctx, bins * cells * 3 * 4 * sizeof(int64_t), kUsage, false);
     volume.geometryInjection =
         createBuffer(ctx, LPV_SURFEL_SOURCES * cells * LPV_GEOMETRY_SUM_VALUES * sizeof(int64_t), kUsage, false);
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
-        for (const Buffer* b : {&volume.propagation[0], &volume.propagation[1], &volume.accumulated, &volume.geometry,
-                                &volume.reflectance, &volume.lightInjection, &volume.geometryInjection})
-            vkCmdFillBuffer(cmd, b->buffer, 0, VK_WHOLE_SIZE, 0);
+        for (const Buffer* b : {&volume.propagation[0], &volume.propagation[1], &volume.accumulated, &volume.exclusive,
+                                &volume.geometry, &volume.reflectance, &volume.lightInjection, &volume.geometryInjection})
+            if (b->buffer) vkCmdFillBuffer(cmd, b->buffer, 0, VK_WHOLE_SIZE, 0);
         barrierAfterTransfer(cmd);
     });
     return volume;
 }
 
 void destroyLpvVolume(VulkanContext& ctx, LpvVolume& volume) {
-    for (Buffer* b : {&volume.propagation[0], &volume.propagation[1], &volume.accumulated, &volume.geometry,
-                      &volume.reflectance, &volume.lightInjection, &volume.geometryInjection})
-        destroyBuffer(ctx, *b);
+    for (Buffer* b : {&volume.propagation[0], &volume.propagation[1], &volume.accumulated, &volume.exclusive,
+                      &volume.geometry, &volume.reflectance, &volume.lightInjection, &volume.geometryInjection})
+        if (b->buffer) destroyBuffer(ctx, *b);
     volume = {};
 }
 

@@ -41,6 +41,9 @@ struct LpvVolume {
     // Injected grid + every step's output: what lighting reads. Slot 0 is the sum of all bins;
     // with bins, slot 1 + b holds bin b alone ([slot][cell][channel]).
     Buffer accumulated;
+    // With bins only: what a receiver of each normal bin looks up, slot b = the sum minus bin b
+    // ([bin][cell][channel]; LpvExclusionPass fills it after every frame's propagation or gather).
+    Buffer exclusive;
     Buffer geometry;     // [cell] gpu::LpvBlocking (lpv_blocking.h), mean clamped to at most 1
     Buffer reflectance;  // albedo * mean blocking
     // Injection sums in 64-bit fixed point (lpv_inject.comp): light [cell][channel] 4 values;
@@ -51,6 +54,8 @@ struct LpvVolume {
 
     uint32_t cellCount() const { return uint32_t(size) * uint32_t(size) * uint32_t(size); }
     int accumulatedSlots() const { return bins > 1 ? 1 + bins : 1; }
+    // The buffer the lookups read (lpv_lookup.glsl): `exclusive` with bins, else `accumulated`.
+    const Buffer& lookup() const { return bins > 1 ? exclusive : accumulated; }
     // Bytes of the three SH grids, of geometry + reflectance, of the injection sums.
     uint64_t shBytes() const;
     uint64_t geometryBytes() const;

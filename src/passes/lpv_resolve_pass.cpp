@@ -32,7 +32,7 @@ void LpvResolvePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Ren
     writeBufferDescriptor(ctx, set, 3, storage, params.buffer);
     // Slots of absent cascades repeat the last one; the shader never reads past cascadeCount.
     std::vector<VkBuffer> accumulated;
-    for (const LpvVolume& v : volumes) accumulated.push_back(v.accumulated.buffer);
+    for (const LpvVolume& v : volumes) accumulated.push_back(v.lookup().buffer);
     writeBufferArrayDescriptor(ctx, set, 4, storage, accumulated, LPV_MAX_CASCADES);
     writeImageDescriptor(ctx, set, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, output.view, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
@@ -42,7 +42,7 @@ void LpvResolvePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Ren
                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     io.images = {{&t.depth, uses::kDepthReadOnly}, {&t.normalSpecPower, uses::kSampled}, {&output, uses::kStorageImageWrite}};
     if (bentCone) io.images.push_back({bentConeImage, uses::kSampled});
-    for (const LpvVolume& v : volumes) io.buffers.push_back({&v.accumulated, uses::kStorageRead});
+    for (const LpvVolume& v : volumes) io.buffers.push_back({&v.lookup(), uses::kStorageRead});
 }
 
 void LpvResolvePass::update(const gpu::LpvResolveParams& resolveParams) {

@@ -68,8 +68,10 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
     else
         propagatePass_.create(ctx, cascades);
     const int bins = config.lpvSelfExclusion ? LPV_NORMAL_BINS : 1;
+    if (bins > 1) exclusionPass_.create(ctx, cascades);
     for (uint32_t i = 0; i < cascades; ++i) {
         volumes_.push_back(createLpvVolume(ctx, int(config.lpvCells), bins));
+        if (bins > 1) exclusionBindings_.push_back(exclusionPass_.bind(ctx, volumes_.back()));
         injectBindings_.push_back(injectPass_.bind(ctx, volumes_.back(), &vpls_, &surfels_));
         if (info_.radianceHints)
             radianceHintsBindings_.push_back(radianceHintsPass_.bind(ctx, volumes_.back(), vpls_, surfels_));
@@ -96,6 +98,7 @@ LpvGi::~LpvGi() {
     debugPass_.destroy(ctx_);
     resolvePass_.destroy(ctx_);
     radianceHintsPass_.destroy(ctx_);
+    exclusionPass_.destroy(ctx_);
     propagatePass_.destroy(ctx_);
     injectPass_.destroy(ctx_);
     for (LpvVolume& v : volumes_) destroyLpvVolume(ctx_, v);
@@ -163,6 +166,13 @@ void LpvGi::recordRadianceHints(const PassRecorder& rec, const FrameData& frame)
         radianceHintsPass_.record(rec, volumes_[i], radianceHintsBindings_[i], info_.plan.cascades[i].placement,
                                   info_.vplCount, config_.radianceHintsOcclusion);
     }
+    recordExclusion(rec);
+}
+
+void LpvGi::recordExclusion(const PassRecorder& rec) {
+    if (exclusionBindings_.empty()) return;
+    auto scope = rec.scope("lpv_exclusion");
+    for (size_t i = 0; i < volumes_.size(); ++i) exclusionPass_.record(rec, volumes_[i], exclusionBindings_[i]);
 }
 
 void LpvGi::recordVolumes(const PassRecorder& rec, const FrameData& frame) {
@@ -187,6 +197,7 @@ void LpvGi::recordVolumes(const PassRecorder& rec, const FrameData& frame) {
         propagatePass_.record(rec, volumes_[i], propagateBindings_[i], info_.plan.cascades[i].iterations,
                               occlusionFromStep, info_.multipleBounces, propagationKernel(config_));
     }
+    recordExclusion(rec);
 }
 
 void LpvGi::recordIndirect(const PassRecorder& rec, const FrameData& frame) {
@@ -195,9 +206,9 @@ void LpvGi::recordIndirect(const PassRecorder& rec, const FrameData& frame) {
     resolvePass_.record(rec, *frame.targets);
 }
 
-std::vector<const Buffer*> LpvGi::accumulatedBuffers() const {
+std::vector<const Buffer*> LpvGi::lookupBuffers() const {
     std::vector<const Buffer*> buffers;
-    for (const LpvVolume& v : volumes_) buffers.push_back(&v.accumulated);
+    for (const LpvVolume& v : volumes_) buffers.push_back(&v.lookup());
     return buffers;
 }
 void LpvGi::recordDebugView(const PassRecorder& rec, const FrameData& frame, uint32_t debugView) {

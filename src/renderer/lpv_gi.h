@@ -4,7 +4,8 @@
 // (renderer/indirect_lighting.h) and their timer scopes:
 //   recordLightViews: rsm
 //   recordVolumes: lpv_inject (VPLs into every cascade), lpv_geometry (RSM and G-buffer surfels
-//     into every geometry volume), lpv_propagate_c<i> (per cascade)
+//     into every geometry volume), lpv_propagate_c<i> (per cascade), with lpv.self_exclusion
+//     lpv_exclusion (the lookup grid of each normal bin, LpvExclusionPass)
 //   recordIndirect: lpv_resolve, into RenderTargets::indirectLight or, combined with screen-space
 //     GI (renderer/lpv_screen_space_gi.h), into the image the GI combine pass reads
 //   recordDebugView: lpv_debug, the LPV debug views, when one is selected.
@@ -21,6 +22,7 @@
 #include "lpv/lpv_cascades.h"
 #include "lpv/lpv_volume.h"
 #include "passes/lpv_debug_pass.h"
+#include "passes/lpv_exclusion_pass.h"
 #include "passes/lpv_extract_pass.h"
 #include "passes/lpv_inject_pass.h"
 #include "passes/lpv_propagate_pass.h"
@@ -77,9 +79,10 @@ public:
     const std::vector<LpvVolume>& volumes() const { return volumes_; }
     const RsmTargets& rsm() const { return rsm_; }
     const Buffer& vplBuffer() const { return vpls_; }
-    // For the SSDO gather: the cascades' lookup parameters and accumulated buffers.
+    // For the SSDO gather: the cascades' lookup parameters and the grids it looks up
+    // (LpvVolume::lookup()).
     const Buffer& resolveParams() const { return resolvePass_.params; }
-    std::vector<const Buffer*> accumulatedBuffers() const;
+    std::vector<const Buffer*> lookupBuffers() const;
     // Off when another pass reads the LPV itself (lpv+ssdo gathers it per sample).
     void setResolveEnabled(bool enabled) { resolveEnabled_ = enabled; }
 
@@ -87,6 +90,7 @@ private:
     uint32_t rsmResolution() const;
     void recordGeometry(const PassRecorder& rec, const FrameData& frame);
     void recordRadianceHints(const PassRecorder& rec, const FrameData& frame);
+    void recordExclusion(const PassRecorder& rec);
 
     VulkanContext& ctx_;
     const Scene& scene_;
@@ -101,6 +105,8 @@ private:
     std::vector<LpvInjectPass::Bindings> injectBindings_;
     LpvPropagatePass propagatePass_;
     std::vector<LpvPropagatePass::Bindings> propagateBindings_;
+    LpvExclusionPass exclusionPass_;
+    std::vector<LpvExclusionPass::Bindings> exclusionBindings_;
     RadianceHintsPass radianceHintsPass_;
     std::vector<RadianceHintsPass::Bindings> radianceHintsBindings_;
     LpvResolvePass resolvePass_;

@@ -97,7 +97,7 @@ ScreenSpaceGi::~ScreenSpaceGi() {
 }
 
 void ScreenSpaceGi::bindLpv(const LpvGi& lpv) {
-    if (gatherLpv_) chain_.bindLpv(ctx_, lpv.resolveParams(), lpv.accumulatedBuffers());
+    if (gatherLpv_) chain_.bindLpv(ctx_, lpv.resolveParams(), lpv.lookupBuffers());
 }
 
 const Image* ScreenSpaceGi::lpvBentCone() const {
