@@ -19,6 +19,21 @@ const std::vector<std::string>& knownAovs() {
     return names;
 }
 
+namespace {
+
+// The AOV names that need `need` from gi.method, comma-separated (from the one AOV table).
+std::string aovNamesNeeding(GiNeed need) {
+    std::string names;
+    for (const AovInfo& aov : aovs()) {
+        if (aov.needs != need) continue;
+        if (!names.empty()) names += ", ";
+        names += aov.name;
+    }
+    return names;
+}
+
+}  // namespace
+
 std::string usageText() {
     std::ostringstream s;
     s << "lpv: research renderer for light propagation volumes and screen-space GI (Vulkan, headless)\n"
@@ -39,8 +54,8 @@ std::string usageText() {
          "  --camera I            glTF camera index (render.camera)\n"
          "  --out DIR             output folder (default out/): frame.png, frame.exr, <aov>.exr\n"
          "  --stats FILE.json     write device, config, per-pass GPU times and scene stats\n"
-         "  --aov LIST            comma-separated extra EXR outputs: direct, indirect, albedo, normal, depth;\n"
-         "                        with ssao or ssdo in gi.method: ao, bent_normal, ssdo_direct, ssdo_bounce\n"
+         "  --aov LIST            comma-separated extra EXR outputs: " << aovNamesNeeding(GiNeed::Nothing) << ";\n"
+         "                        with ssao or ssdo in gi.method: " << aovNamesNeeding(GiNeed::Occlusion) << "\n"
          "  --device NAME|INDEX   pick a Vulkan device (default: a discrete GPU, else the first one)\n"
          "  --validate            enable the Vulkan validation layer; any message fails the run (exit 2)\n"
          "  --timeout S           stop a run that takes longer than S seconds (one error line, exit 1, no output)\n"

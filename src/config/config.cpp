@@ -574,7 +574,10 @@ void checkAovAvailable(const std::string& name, const std::string& giMethod) {
         return;
     }
     std::string known;
-    for (const AovInfo& aov : aovs()) known += (known.empty() ? "" : ", ") + std::string(aov.name);
+    for (const AovInfo& aov : aovs()) {
+        if (!known.empty()) known += ", ";
+        known += aov.name;
+    }
     throw InputError("unknown AOV '" + name + "' (known: " + known + ")");
 }
 
