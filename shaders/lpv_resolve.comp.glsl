@@ -9,7 +9,9 @@
 // albedo / pi * E). With lpvParams.bentCone the irradiance is looked up through the SSDO bent cone
 // instead of the normal's hemisphere (shConeIrradianceFromIntensity2 with a unit cell, the
 // radiance being already divided by s^2; docs/SSDO.md); the lookup point still moves
-// along the normal.
+// along the normal. With lpvParams.factor > 1 it runs on the G-buffer ssdo_downsample.comp made
+// (each texel the pixel of its block that the downsample chose, include/ssdo_filter.glsl), and
+// ssdo_upsample.comp brings the result to full resolution.
 #include "gpu_types.h"
 #include "lpv_types.h"
 #include "sh.h"
@@ -28,6 +30,7 @@ layout(set = 0, binding = 6) uniform sampler2D bentConeTexture;
 
 #include "include/lpv_lookup.glsl"
 #include "include/screen_position.glsl"
+#include "include/ssdo_filter.glsl"
 
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -38,8 +41,11 @@ void main() {
         return;
     }
     ViewUniforms view = views[0];
-    vec3 position = worldPositionAt(view.worldFromClip, vec2(pixel) + 0.5, view.viewport.xy, depth);
-    vec3 normal = normalize(texelFetch(gbufferNormalSpecPower, pixel, 0).xyz);
+    vec4 normalTexel = texelFetch(gbufferNormalSpecPower, pixel, 0);
+    // Full resolution: the texel's centre; downsampled: the chosen pixel's (its offset in w).
+    vec2 centre = ssdoPixelCentre(pixel, lpvParams.factor, normalTexel.w);
+    vec3 position = worldPositionAt(view.worldFromClip, centre, view.viewport.xy, depth);
+    vec3 normal = normalize(normalTexel.xyz);
     vec4 cone = lpvParams.bentCone != 0u ? texelFetch(bentConeTexture, pixel, 0) : vec4(normal, 0.0);
 
     vec4 radiance[3];

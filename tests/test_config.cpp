@@ -53,7 +53,7 @@ std::string overrideError(const std::string& keyEqualsValue) {
 
 TEST(Config, KeysAreUniqueDottedAndInDeclarationOrder) {
     std::vector<std::string> keys = lpv::configKeys();
-    EXPECT_EQ(keys.size(), 64u);
+    EXPECT_EQ(keys.size(), 65u);
     EXPECT_EQ(keys.front(), "render.width");
     EXPECT_EQ(keys.back(), "lpv.debug_slice");
     std::set<std::string> unique(keys.begin(), keys.end());
@@ -248,6 +248,20 @@ TEST(ConfigOverride, UnknownEnumListsAllowedValues) {
     std::string message = overrideError("render.debug_view=sparkles");
     EXPECT_TRUE(contains(message, "render.debug_view")) << message;
     EXPECT_TRUE(contains(message, "final, albedo, normal, depth, diffuse_light, specular_light")) << message;
+}
+
+TEST(Config, LowResolutionResolveIsRefusedWithTheBentCone) {
+    lpv::Config config;
+    lpv::applyOverride(config, "lpv.resolve_resolution=half");
+    EXPECT_NO_THROW(lpv::validateConfig(config));
+    lpv::applyOverride(config, "gi.method=lpv+ssdo+bentcone");
+    try {
+        lpv::validateConfig(config);
+        ADD_FAILURE() << "lpv+ssdo+bentcone with a half-resolution resolve was accepted";
+    } catch (const lpv::InputError& e) {
+        EXPECT_NE(e.text.find("lpv.resolve_resolution"), std::string::npos) << e.text;
+    }
+    EXPECT_THROW(lpv::applyOverride(config, "lpv.resolve_resolution=eighth"), lpv::InputError);
 }
 
 TEST(ConfigGiMethod, EveryMethodNamesItsParts) {

@@ -291,4 +291,35 @@ TEST_F(LpvFrame, CascadeBordersBlendWithoutSeams) {
     }
 }
 
+// lpv.resolve_resolution: the resolve on the downsampled G-buffer, upsampled by depth and normal,
+// keeps the indirect light of the full-resolution resolve: its mean within 2 %, its per-pixel error
+// (RMSE over the full resolve's mean) under 0.1 at half and 0.25 at quarter resolution (measured
+// at 320x240 in the Cornell box: 0.4 % and 0.8 % energy, 0.047 and 0.148).
+TEST_F(LpvFrame, LowResolutionResolveKeepsTheIndirectLight) {
+    auto indirect = [&](const std::string& resolution) {
+        return renderSmallFrame(*ctx_, scenePath("cornell_box.gltf"),
+                                {"render.width=320", "render.height=240", "lpv.resolve_resolution=" + resolution})
+            .indirect;
+    };
+    const HostImage full = indirect("full");
+    double fullSum = 0.0;
+    for (float v : full.pixels) fullSum += v;
+    ASSERT_GT(fullSum, 0.0);
+    const double fullMean = fullSum / double(full.pixels.size());
+    for (const auto& [resolution, maxError] : {std::pair<std::string, double>{"half", 0.1}, {"quarter", 0.25}}) {
+        const HostImage low = indirect(resolution);
+        ASSERT_EQ(low.pixels.size(), full.pixels.size());
+        double sum = 0.0, squared = 0.0;
+        for (size_t i = 0; i < low.pixels.size(); ++i) {
+            sum += low.pixels[i];
+            squared += double(low.pixels[i] - full.pixels[i]) * double(low.pixels[i] - full.pixels[i]);
+        }
+        const double energy = sum / fullSum;
+        const double nrmse = std::sqrt(squared / double(low.pixels.size())) / fullMean;
+        EXPECT_NEAR(energy, 1.0, 0.02) << resolution;
+        EXPECT_LT(nrmse, maxError) << resolution;
+        EXPECT_GT(nrmse, 0.0) << resolution << ": the same image as the full resolve (was the key applied?)";
+    }
+}
+
 }  // namespace lpv::test

@@ -133,12 +133,12 @@ struct LpvResolveParams {
     float sampleOffsetCells;  // lookup point moved this many cells along the normal
     float blendBand;          // blend band width, in cells of the inner cascade of each pair
     float intensity;          // 1 = physical
-    uint width;               // output size
+    uint width;               // output size (the G-buffer it reads: full, or downsampled by factor)
     uint height;
     uint fadeOutermost;       // 0 when the outermost cascade holds the whole scene
     uint bentCone;            // 1: look up through the bent cone image (xyz axis, w cos aperture)
     uint bins;                // light volumes per cascade: 1, or LPV_NORMAL_BINS (self-exclusion)
-    uint pad1;
+    uint factor;              // 1, or 2 / 4 on the downsampled G-buffer (lpv.resolve_resolution)
     uint pad2;
 };
 

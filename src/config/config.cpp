@@ -132,6 +132,9 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "lpv.propagation", .member = &Config::lpvPropagation, .allowed = {"classic", "directional"}},
         {.name = "lpv.injection_offset", .member = &Config::lpvInjectionOffset, .minValue = 0, .maxValue = 2},
         {.name = "lpv.sample_offset", .member = &Config::lpvSampleOffset, .minValue = 0, .maxValue = 2},
+        {.name = "lpv.resolve_resolution",
+         .member = &Config::lpvResolveResolution,
+         .allowed = {"full", "half", "quarter"}},
         {.name = "lpv.blend", .member = &Config::lpvBlend, .minValue = 0, .maxValue = 0.5},
         {.name = "lpv.intensity", .member = &Config::lpvIntensity, .minValue = 0, .maxValue = 100},
         {.name = "lpv.debug_cascade", .member = &Config::lpvDebugCascade, .minValue = 0, .maxValue = 5},
@@ -509,6 +512,9 @@ void validateConfig(const Config& config) {
             if (const char* missing = missingFor(view.needs, parseGiMethod(config.giMethod)))
                 throw InputError("render.debug_view = " + config.debugView + " " + missing + " (it is " + config.giMethod +
                                  ")");
+    if (config.lpvResolveResolution != "full" && parseGiMethod(config.giMethod).bentCone)
+        throw InputError("lpv.resolve_resolution = " + config.lpvResolveResolution + " does not combine with gi.method = " +
+                         config.giMethod + " (the bent cone is at full resolution); use full");
     if (config.ambientEnvironment.empty()) {
         throw InputError("ambient.environment is empty (give a lat-long EXR path)");
     }

@@ -116,6 +116,7 @@ struct Config {
     std::string lpvPropagation = "directional";  // lpv.propagation: classic, directional (docs/LPV_CALIBRATION.md)
     float lpvInjectionOffset = 0.5f;     // lpv.injection_offset [0, 2] VPLs move this many cells along their normal
     float lpvSampleOffset = 0.5f;        // lpv.sample_offset   [0, 2] lookup this many cells along the surface normal
+    std::string lpvResolveResolution = "full";  // lpv.resolve_resolution full, half, quarter: the resolve on a downsampled G-buffer, upsampled by depth and normal
     float lpvBlend = 0.25f;              // lpv.blend           [0, 0.5] cascade blend band, in inner-cascade extents
     float lpvIntensity = 1.0f;           // lpv.intensity       [0, 100] scale of the indirect light (1 = physical)
     uint32_t lpvDebugCascade = 0;        // lpv.debug_cascade   [0, 5] cascade shown by the LPV debug views

@@ -11,7 +11,8 @@
 namespace lpv {
 
 void LpvResolvePass::create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& t, const Buffer& views,
-                            const std::vector<LpvVolume>& volumes, const Image& output, const Image* bentConeImage) {
+                            const std::vector<LpvVolume>& volumes, const Image& output, const Image* bentConeImage,
+                            const SsdoTargets* downsampled) {
     assert(!volumes.empty() && volumes.size() <= LPV_MAX_CASCADES);
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
@@ -26,8 +27,13 @@ void LpvResolvePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Ren
                                     {6, sampled, comp}});
     set = allocateSet(ctx, pool, program.setLayout);
     params = createBuffer(ctx, sizeof(gpu::LpvResolveParams), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-    writeImageDescriptor(ctx, set, 0, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
-    writeImageDescriptor(ctx, set, 1, sampled, t.normalSpecPower.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    const Image& depth = downsampled ? downsampled->depth : t.depth;
+    const Image& normal = downsampled ? downsampled->normal : t.normalSpecPower;
+    factor = downsampled ? downsampled->factor : 1;
+    width = output.extent.width;
+    height = output.extent.height;
+    writeImageDescriptor(ctx, set, 0, sampled, depth.view, t.pointSampler, uses::sampled(depth).layout);
+    writeImageDescriptor(ctx, set, 1, sampled, normal.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     writeBufferDescriptor(ctx, set, 2, storage, views.buffer);
     writeBufferDescriptor(ctx, set, 3, storage, params.buffer);
     // Slots of absent cascades repeat the last one; the shader never reads past cascadeCount.
@@ -40,7 +46,7 @@ void LpvResolvePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Ren
     bentCone = bentConeImage != nullptr;
     writeImageDescriptor(ctx, set, 6, sampled, bentCone ? bentConeImage->view : t.normalSpecPower.view, t.pointSampler,
                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    io.images = {{&t.depth, uses::kDepthReadOnly}, {&t.normalSpecPower, uses::kSampled}, {&output, uses::kStorageImageWrite}};
+    io.images = {{&depth, uses::sampled(depth)}, {&normal, uses::kSampled}, {&output, uses::kStorageImageWrite}};
     if (bentCone) io.images.push_back({bentConeImage, uses::kSampled});
     for (const LpvVolume& v : volumes) io.buffers.push_back({&v.lookup(), uses::kStorageRead});
 }
@@ -48,12 +54,15 @@ void LpvResolvePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Ren
 void LpvResolvePass::update(const gpu::LpvResolveParams& resolveParams) {
     gpu::LpvResolveParams withCone = resolveParams;
     withCone.bentCone = bentCone ? 1u : 0u;
+    withCone.width = width;
+    withCone.height = height;
+    withCone.factor = factor;
     std::memcpy(params.mapped, &withCone, sizeof(withCone));
 }
 
-void LpvResolvePass::record(const PassRecorder& rec, const RenderTargets& t) const {
+void LpvResolvePass::record(const PassRecorder& rec) const {
     rec.use(io);
-    dispatchCompute2D(rec.cmd(), program, set, t.width, t.height);
+    dispatchCompute2D(rec.cmd(), program, set, width, height);
 }
 
 void LpvResolvePass::destroy(VulkanContext& ctx) {

@@ -14,6 +14,7 @@
 #include "lpv/lpv_volume.h"
 #include "lpv_types.h"
 #include "renderer/render_targets.h"
+#include "ssdo/ssdo_targets.h"
 
 namespace lpv {
 
@@ -25,14 +26,19 @@ struct LpvResolvePass {
     VkDescriptorSet set = VK_NULL_HANDLE;
     Buffer params;  // host-visible LpvResolveParams
     bool bentCone = false;
+    uint32_t width = 0, height = 0, factor = 1;
     PassIo io;
 
     // volumes: the cascades, innermost first (at most LPV_MAX_CASCADES).
-    // output: the image written; bentCone: null for the plain normal lookup.
+    // output: the image written (the size it runs at); bentCone: null for the plain normal
+    // lookup; downsampled: null to read the full-resolution G-buffer, else the downsampled one
+    // (ssdo_downsample_pass) whose size the output has.
     void create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& targets, const Buffer& views,
-                const std::vector<LpvVolume>& volumes, const Image& output, const Image* bentCone = nullptr);
+                const std::vector<LpvVolume>& volumes, const Image& output, const Image* bentCone = nullptr,
+                const SsdoTargets* downsampled = nullptr);
+    // resolveParams.width, height and factor are the pass's own (its output's size).
     void update(const gpu::LpvResolveParams& resolveParams);
-    void record(const PassRecorder& rec, const RenderTargets& targets) const;
+    void record(const PassRecorder& rec) const;
     void destroy(VulkanContext& ctx);
 };
 

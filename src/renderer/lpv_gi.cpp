@@ -78,7 +78,25 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
         else
             propagateBindings_.push_back(propagatePass_.bind(ctx, volumes_.back()));
     }
-    resolvePass_.create(ctx, pool, targets, views, volumes_, resolveOutput, bentCone);
+    const uint32_t factor = ssdoResolutionFactor(config.lpvResolveResolution);
+    if (factor > 1) {
+        // The resolve on a downsampled G-buffer, then a depth- and normal-aware upsample into the
+        // output (the SSDO chain's passes; indirect light is low-frequency).
+        lowGbuffer_ = createDownsampledGbuffer(ctx, targets.width, targets.height, factor);
+        lowLight_ = createImage(ctx, ImageDesc{.format = kLightFormat,
+                                               .extent = {lowGbuffer_.lowWidth, lowGbuffer_.lowHeight, 1},
+                                               .usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                                               .name = "the low-resolution LPV resolve image"});
+        downsamplePass_.create(ctx, 1);
+        upsamplePass_.create(ctx, 1);
+        downsampleJob_ = downsamplePass_.bind(
+            ctx, SsdoSources{&targets.depth, &targets.normalSpecPower, &targets.diffuseLight, &targets.albedo}, lowGbuffer_);
+        upsampleJob_ = upsamplePass_.bind(ctx, targets.depth, targets.normalSpecPower, lowGbuffer_.depth, lowGbuffer_.normal,
+                                          {&lowLight_}, {&resolveOutput});
+        resolvePass_.create(ctx, pool, targets, views, volumes_, lowLight_, bentCone, &lowGbuffer_);
+    } else {
+        resolvePass_.create(ctx, pool, targets, views, volumes_, resolveOutput, bentCone);
+    }
     debugPass_.create(ctx, pool, rsm_, volumes_[std::min<size_t>(config.lpvDebugCascade, volumes_.size() - 1)], targets);
 
     // An upper bound of the VPLs' total flux (fixed-point range of the injection sums): all the
@@ -97,6 +115,12 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
 LpvGi::~LpvGi() {
     debugPass_.destroy(ctx_);
     resolvePass_.destroy(ctx_);
+    if (lowGbuffer_.factor > 1) {
+        upsamplePass_.destroy(ctx_);
+        downsamplePass_.destroy(ctx_);
+        destroyImage(ctx_, lowLight_);
+        destroySsdoTargets(ctx_, lowGbuffer_);
+    }
     radianceHintsPass_.destroy(ctx_);
     exclusionPass_.destroy(ctx_);
     propagatePass_.destroy(ctx_);
@@ -124,13 +148,12 @@ void LpvGi::prepare(const GiFrame& camera, std::vector<gpu::ViewUniforms>& views
     params.sampleOffsetCells = info_.radianceHints ? config_.radianceHintsSampleOffset : config_.lpvSampleOffset;
     params.blendBand = config_.lpvBlend * float(config_.lpvCells);
     params.intensity = config_.lpvIntensity;
-    params.width = frame.targets->width;
-    params.height = frame.targets->height;
     params.fadeOutermost = plan.sceneCentred ? 0u : 1u;
     params.bins = uint32_t(volumes_.front().bins);
     for (size_t i = 0; i < plan.cascades.size(); ++i)
         params.cascades[i] = {plan.cascades[i].placement.origin, plan.cascades[i].placement.cellSize};
     resolvePass_.update(params);
+    camera_ = *camera.camera;
     // One camera pixel spans this angle (for the G-buffer surfels' area).
     pixelAngle_ = 2.0f * std::tan(0.5f * frame.cameraYfov) / float(frame.targets->height);
 }
@@ -200,10 +223,22 @@ void LpvGi::recordVolumes(const PassRecorder& rec, const FrameData& frame) {
     recordExclusion(rec);
 }
 
-void LpvGi::recordIndirect(const PassRecorder& rec, const FrameData& frame) {
+void LpvGi::recordIndirect(const PassRecorder& rec, const FrameData&) {
     if (!resolveEnabled_) return;
-    auto scope = rec.scope("lpv_resolve");
-    resolvePass_.record(rec, *frame.targets);
+    if (lowGbuffer_.factor > 1) {
+        auto scope = rec.scope("lpv_downsample");
+        downsamplePass_.record(rec, downsampleJob_, lowGbuffer_);
+    }
+    {
+        auto scope = rec.scope("lpv_resolve");
+        resolvePass_.record(rec);
+    }
+    if (lowGbuffer_.factor > 1) {
+        // Neighbours within one inner cell of the receiver's tangent plane share its light.
+        auto scope = rec.scope("lpv_upsample");
+        const float radius = 4.0f * info_.plan.cascades.front().placement.cellSize;
+        upsamplePass_.record(rec, upsampleJob_, ssdoFilterParamsFor(camera_, radius, lowGbuffer_.factor));
+    }
 }
 
 std::vector<const Buffer*> LpvGi::lookupBuffers() const {

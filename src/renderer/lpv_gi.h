@@ -6,7 +6,8 @@
 //   recordVolumes: lpv_inject (VPLs into every cascade), lpv_geometry (RSM and G-buffer surfels
 //     into every geometry volume), lpv_propagate_c<i> (per cascade), with lpv.self_exclusion
 //     lpv_exclusion (the lookup grid of each normal bin, LpvExclusionPass)
-//   recordIndirect: lpv_resolve, into RenderTargets::indirectLight or, combined with screen-space
+//   recordIndirect: lpv_resolve (with lpv.resolve_resolution half or quarter between
+//     lpv_downsample and lpv_upsample), into RenderTargets::indirectLight or, combined with screen-space
 //     GI (renderer/lpv_screen_space_gi.h), into the image the GI combine pass reads
 //   recordDebugView: lpv_debug, the LPV debug views, when one is selected.
 // With gi.method = radiance_hints (Papaioannou 2011; docs/RADIANCE_HINTS.md) the same grid is filled
@@ -28,6 +29,9 @@
 #include "passes/lpv_propagate_pass.h"
 #include "passes/lpv_resolve_pass.h"
 #include "passes/radiance_hints_pass.h"
+#include "passes/ssdo_blur_pass.h"
+#include "passes/ssdo_downsample_pass.h"
+#include "passes/ssdo_upsample_pass.h"
 #include "passes/rsm_pass.h"
 #include "renderer/frame_data.h"
 #include "renderer/indirect_lighting.h"
@@ -110,6 +114,15 @@ private:
     RadianceHintsPass radianceHintsPass_;
     std::vector<RadianceHintsPass::Bindings> radianceHintsBindings_;
     LpvResolvePass resolvePass_;
+    // lpv.resolve_resolution half / quarter: the downsampled G-buffer, the low-resolution resolve
+    // image and the SSDO chain's downsample and upsample passes (factor 1 and empty otherwise).
+    SsdoTargets lowGbuffer_;
+    Image lowLight_;
+    SsdoDownsamplePass downsamplePass_;
+    SsdoDownsamplePass::Job downsampleJob_;
+    SsdoUpsamplePass upsamplePass_;
+    SsdoUpsamplePass::Job upsampleJob_;
+    gpu::ViewUniforms camera_{};
     LpvDebugPass debugPass_;
     LpvFrameInfo info_;
     float pixelAngle_ = 0.0f;

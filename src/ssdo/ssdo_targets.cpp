@@ -50,6 +50,22 @@ SsdoTargets createSsdoTargets(VulkanContext& ctx, uint32_t width, uint32_t heigh
     return t;
 }
 
+SsdoTargets createDownsampledGbuffer(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t factor) {
+    if (factor != 2 && factor != 4) throw std::invalid_argument("a downsampled G-buffer needs factor 2 or 4");
+    SsdoTargets t;
+    t.width = width;
+    t.height = height;
+    t.factor = factor;
+    t.blur = false;
+    t.lowWidth = (width + factor - 1) / factor;
+    t.lowHeight = (height + factor - 1) / factor;
+    t.depth = image2D(ctx, kSsdoDepthFormat, t.lowWidth, t.lowHeight);
+    t.normal = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
+    t.light = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
+    t.albedo = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
+    return t;
+}
+
 void destroySsdoTargets(VulkanContext& ctx, SsdoTargets& t) {
     for (Image* image : {&t.depth, &t.normal, &t.light, &t.albedo})
         if (image->image) destroyImage(ctx, *image);

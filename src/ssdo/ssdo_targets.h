@@ -44,6 +44,9 @@ struct SsdoTargets {
 
 // factor must be 1, 2 or 4 (throws std::invalid_argument otherwise: the config validates it).
 SsdoTargets createSsdoTargets(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t factor, bool blur);
+// Only the downsampled G-buffer (depth, normal, light, albedo) of a factor > 1 chain, for another
+// pass that runs at that resolution (the LPV resolve at lpv.resolve_resolution).
+SsdoTargets createDownsampledGbuffer(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t factor);
 void destroySsdoTargets(VulkanContext& ctx, SsdoTargets& targets);
 uint64_t ssdoTargetBytes(const SsdoTargets& targets);
 
