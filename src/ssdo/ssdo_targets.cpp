@@ -24,13 +24,14 @@ uint64_t bytesOf(const Image& image) {
 
 }  // namespace
 
-SsdoTargets createSsdoTargets(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t factor, bool blur) {
-    if (factor != 1 && factor != 2 && factor != 4) throw std::invalid_argument("SSDO resolution factor must be 1, 2 or 4");
+namespace {
+
+// The sizes, and with factor > 1 the downsampled G-buffer.
+SsdoTargets gbufferAt(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t factor) {
     SsdoTargets t;
     t.width = width;
     t.height = height;
     t.factor = factor;
-    t.blur = blur;
     t.lowWidth = (width + factor - 1) / factor;
     t.lowHeight = (height + factor - 1) / factor;
     if (factor > 1) {
@@ -39,6 +40,15 @@ SsdoTargets createSsdoTargets(VulkanContext& ctx, uint32_t width, uint32_t heigh
         t.light = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
         t.albedo = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
     }
+    return t;
+}
+
+}  // namespace
+
+SsdoTargets createSsdoTargets(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t factor, bool blur) {
+    if (factor != 1 && factor != 2 && factor != 4) throw std::invalid_argument("SSDO resolution factor must be 1, 2 or 4");
+    SsdoTargets t = gbufferAt(ctx, width, height, factor);
+    t.blur = blur;
     for (uint32_t i = 0; i < kSsdoOutputCount; ++i) {
         t.raw[i] = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
         if (blur) {
@@ -52,17 +62,8 @@ SsdoTargets createSsdoTargets(VulkanContext& ctx, uint32_t width, uint32_t heigh
 
 SsdoTargets createDownsampledGbuffer(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t factor) {
     if (factor != 2 && factor != 4) throw std::invalid_argument("a downsampled G-buffer needs factor 2 or 4");
-    SsdoTargets t;
-    t.width = width;
-    t.height = height;
-    t.factor = factor;
+    SsdoTargets t = gbufferAt(ctx, width, height, factor);
     t.blur = false;
-    t.lowWidth = (width + factor - 1) / factor;
-    t.lowHeight = (height + factor - 1) / factor;
-    t.depth = image2D(ctx, kSsdoDepthFormat, t.lowWidth, t.lowHeight);
-    t.normal = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
-    t.light = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
-    t.albedo = image2D(ctx, kSsdoFormat, t.lowWidth, t.lowHeight);
     return t;
 }
 
