@@ -73,7 +73,6 @@ constexpr ResourceUse kStorageReadWrite{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
 // Read by fragment or compute shaders (storage or uniform).
 constexpr ResourceUse kShaderRead{kShaders, VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_UNIFORM_READ_BIT};
 constexpr ResourceUse kFill{VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT};
-constexpr ResourceUse kCopySource{VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT};
 
 // Sampled by shaders: kDepthReadOnly for a depth image, else kSampled.
 inline ResourceUse sampled(const Image& image) { return isDepthFormat(image.format) ? kDepthReadOnly : kSampled; }
@@ -138,7 +137,6 @@ public:
     PassRecorder(VkCommandBuffer cmd, ResourceSync& sync, GpuTimer* timer = nullptr) : cmd_(cmd), sync_(sync), timer_(timer) {}
 
     VkCommandBuffer cmd() const { return cmd_; }
-    ResourceSync& sync() const { return sync_; }
     void use(std::initializer_list<ImageUse> images, std::initializer_list<BufferUse> buffers = {}) const {
         sync_.use(cmd_, images, buffers);
     }

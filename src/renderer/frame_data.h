@@ -10,8 +10,6 @@
 
 namespace lpv {
 
-class GpuTimer;
-
 struct ShadowView {
     uint32_t viewIndex = 0;     // into GpuScene::views
     uint32_t lightIndex = 0;    // into Scene::lights
@@ -32,7 +30,6 @@ struct FrameData {
     const Scene* scene = nullptr;
     const GpuScene* gpuScene = nullptr;
     RenderTargets* targets = nullptr;
-    GpuTimer* timer = nullptr;
     std::vector<uint32_t> cameraDraws;  // draws inside the camera frustum
     std::vector<ShadowView> shadowViews;
     std::vector<RsmView> rsmViews;      // empty unless the LPV runs

@@ -52,7 +52,6 @@ Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config,
     frame_.scene = &scene_;
     frame_.gpuScene = &gpuScene_;
     frame_.targets = &targets_;
-    frame_.timer = timer_.get();
     frame_.shadowDepthBiasSlope = 1.5f;
 
     VkCommandBufferAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
