@@ -9,14 +9,16 @@
 #include "gpu_types.h"
 #include "include/light_falloff.glsl"
 
-layout(set = 0, binding = 0, std430) readonly buffer Views { ViewUniforms views[]; };
-layout(set = 0, binding = 1, std430) readonly buffer Lights { LightParams lights[]; };
-layout(set = 0, binding = 2) uniform sampler2D gbufferDepth;
-layout(set = 0, binding = 3) uniform sampler2D gbufferNormalSpecPower;
-layout(set = 0, binding = 4) uniform sampler2DArrayShadow shadowMaps;
-layout(set = 0, binding = 5) uniform samplerCubeArrayShadow pointShadowMaps;
+// The camera as a uniform block and the light as flat inputs (light_prepass.vert), not storage
+// buffers: lavapipe loads a uniform once for all the lanes of a fragment batch, where a
+// storage-buffer load loops over the lanes (docs/BENCHMARKS.md).
+layout(set = 0, binding = 0, std140) uniform CameraView { ViewUniforms camera; };
+layout(set = 0, binding = 1) uniform sampler2D gbufferDepth;
+layout(set = 0, binding = 2) uniform sampler2D gbufferNormalSpecPower;
+layout(set = 0, binding = 3) uniform sampler2DArrayShadow shadowMaps;
+layout(set = 0, binding = 4) uniform samplerCubeArrayShadow pointShadowMaps;
 
-layout(push_constant) uniform Push { LightPushConstants push; };
+layout(location = 0) flat in LightParams light;
 
 layout(location = 0) out vec4 outDiffuse;
 layout(location = 1) out vec4 outSpecular;
@@ -58,14 +60,13 @@ void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     float depth = texelFetch(gbufferDepth, pixel, 0).r;
     if (depth >= 1.0) discard;  // background
-    ViewUniforms view = views[0];
+    ViewUniforms view = camera;
     vec2 ndcXy = (vec2(pixel) + 0.5) * view.viewport.zw * 2.0 - 1.0;
     vec4 world = view.worldFromClip * vec4(ndcXy, depth, 1.0);
     vec3 position = world.xyz / world.w;
     vec4 normalSpec = texelFetch(gbufferNormalSpecPower, pixel, 0);
     vec3 normal = normalize(normalSpec.xyz);
 
-    LightParams light = lights[push.lightIndex];
     uint type = uint(light.directionType.w);
     vec3 toLight;
     float attenuation = 1.0;

@@ -26,11 +26,14 @@ layout(local_size_x = 8, local_size_y = 4, local_size_z = 2) in;
 
 // Volumes are buffers of vec4, [cell][channel] for SH (lpv_volume.h).
 // [bin][cell][channel]; the accumulation [slot][cell][channel], slot 0 the sum of the bins.
-layout(set = 0, binding = 0, std430) readonly buffer Source { vec4 source[]; };  // this step's input
+// The inputs are read as uniform texel buffers: lavapipe fetches texels for all SIMD lanes at
+// once, where a storage-buffer load is a loop over the lanes (docs/BENCHMARKS.md).
+layout(set = 0, binding = 0) uniform samplerBuffer source;  // this step's input
 layout(set = 0, binding = 1, std430) writeonly buffer Destination { vec4 destination[]; };
-layout(set = 0, binding = 2, std430) buffer Accumulated { vec4 accumulated[]; };
-layout(set = 0, binding = 3, std430) readonly buffer Geometry { LpvBlocking geometry[]; };  // lpv_blocking.h
-layout(set = 0, binding = 4, std430) readonly buffer Reflectance { vec4 reflectance[]; };  // rgb: albedo * mean blocking
+layout(set = 0, binding = 2, std430) writeonly buffer Accumulated { vec4 accumulated[]; };
+layout(set = 0, binding = 5) uniform samplerBuffer accumulatedIn;  // the same buffer, read
+layout(set = 0, binding = 3) uniform samplerBuffer geometry;     // [cell] LpvBlocking: diagonal, offDiagonal
+layout(set = 0, binding = 4) uniform samplerBuffer reflectance;  // rgb: albedo * mean blocking
 
 layout(push_constant) uniform Push { LpvPropagateParams params; };
 
@@ -122,13 +125,12 @@ void main() {
         ivec3 offset = ivec3(i & 1, (i >> 1) & 1, (i >> 2) & 1);
         ivec3 g = cell - 1 + offset;
         bool present = occlusion && insideGrid(g);
-        // Member by member: a buffer struct and a local struct are different SPIR-V types.
         corner[i] = lpvBlockingZero();
         if (present) {
-            corner[i].diagonal = geometry[linearIndex(g)].diagonal;
-            corner[i].offDiagonal = geometry[linearIndex(g)].offDiagonal;
+            corner[i].diagonal = texelFetch(geometry, 2 * linearIndex(g));
+            corner[i].offDiagonal = texelFetch(geometry, 2 * linearIndex(g) + 1);
         }
-        cornerReflectance[i] = present && bounces ? reflectance[linearIndex(g)].rgb : vec3(0.0);
+        cornerReflectance[i] = present && bounces ? texelFetch(reflectance, linearIndex(g)).rgb : vec3(0.0);
     }
 
     // Per face shared with a neighbour, the same for every bin: the transmittance of the light
@@ -172,7 +174,7 @@ void main() {
     vec4 own[3] = vec4[3](vec4(0.0), vec4(0.0), vec4(0.0));
     if (bounces) {
         for (int bin = 0; bin < bins; ++bin)
-            for (int c = 0; c < 3; ++c) own[c] += source[(bin * cellCount + here) * 3 + c];
+            for (int c = 0; c < 3; ++c) own[c] += texelFetch(source, (bin * cellCount + here) * 3 + c);
     }
     vec4 total[3] = vec4[3](vec4(0.0), vec4(0.0), vec4(0.0));
     for (int bin = 0; bin < bins; ++bin) {
@@ -196,15 +198,18 @@ void main() {
             }
             if (!insideGrid(neighbour)) continue;  // cells outside the grid are empty
             vec4 intensity[3];
-            for (int c = 0; c < 3; ++c) intensity[c] = source[(bin * cellCount + linearIndex(neighbour)) * 3 + c];
+            for (int c = 0; c < 3; ++c) intensity[c] = texelFetch(source, (bin * cellCount + linearIndex(neighbour)) * 3 + c);
             gatherFromNeighbour(axis, sign, intensity, transmittance[d], reemit, out0, out1);
         }
         for (int c = 0; c < 3; ++c) {
             vec4 gathered = vec4(out0[c], out1[c].y, out1[c].z, out1[c].x);
             destination[(bin * cellCount + here) * 3 + c] = gathered;
-            if (bins > 1) accumulated[((1 + bin) * cellCount + here) * 3 + c] += gathered;
+            if (bins > 1) {
+                int slot = ((1 + bin) * cellCount + here) * 3 + c;
+                accumulated[slot] = texelFetch(accumulatedIn, slot) + gathered;
+            }
             total[c] += gathered;
         }
     }
-    for (int c = 0; c < 3; ++c) accumulated[here * 3 + c] += total[c];
+    for (int c = 0; c < 3; ++c) accumulated[here * 3 + c] = texelFetch(accumulatedIn, here * 3 + c) + total[c];
 }

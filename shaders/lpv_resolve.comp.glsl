@@ -20,10 +20,12 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(set = 0, binding = 0) uniform sampler2D gbufferDepth;
 layout(set = 0, binding = 1) uniform sampler2D gbufferNormalSpecPower;
-layout(set = 0, binding = 2, std430) readonly buffer Views { ViewUniforms views[]; };
-layout(set = 0, binding = 3, std430) readonly buffer Resolve { LpvResolveParams lpvParams; };
-// Per cascade the accumulated SH, [cell][channel] vec4 (lpv_volume.h).
-layout(set = 0, binding = 4, std430) readonly buffer Accumulated { vec4 sh[]; } lpvAccumulated[LPV_MAX_CASCADES];
+// Uniform blocks, not storage buffers: lavapipe loads a uniform once for all SIMD lanes, where a
+// storage-buffer load loops over the lanes (docs/BENCHMARKS.md).
+layout(set = 0, binding = 2, std140) uniform CameraView { ViewUniforms camera; };
+layout(set = 0, binding = 3, std140) uniform Resolve { LpvResolveParams lpvParams; };
+// Per cascade the lookup grid's SH, [slot][cell][channel] vec4 (lpv_volume.h), as texels.
+layout(set = 0, binding = 4) uniform samplerBuffer lpvAccumulated[LPV_MAX_CASCADES];
 layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D indirectLight;
 // Bent normal xyz, cos(aperture) w (read only when lpvParams.bentCone is 1).
 layout(set = 0, binding = 6) uniform sampler2D bentConeTexture;
@@ -40,7 +42,7 @@ void main() {
         imageStore(indirectLight, pixel, vec4(0.0));
         return;
     }
-    ViewUniforms view = views[0];
+    ViewUniforms view = camera;
     vec4 normalTexel = texelFetch(gbufferNormalSpecPower, pixel, 0);
     // Full resolution: the texel's centre; downsampled: the chosen pixel's (its offset in w).
     vec2 centre = ssdoPixelCentre(pixel, lpvParams.factor, normalTexel.w);

@@ -1,8 +1,8 @@
 // Radiance of the cascaded LPV at a surface point (Kaplanyan and Dachsbacher 2010; docs/LPV.md), shared by the LPV
 // resolve and the SSDO gather. The including shader declares, before including this file,
 //   LpvResolveParams lpvParams;                        (the cascades and the blend settings)
-//   buffer { vec4 sh[]; } lpvAccumulated[LPV_MAX_CASCADES];   (each cascade's LpvVolume::lookup():
-//                                                               [slot][cell][channel] SH)
+//   uniform samplerBuffer lpvAccumulated[LPV_MAX_CASCADES];   (each cascade's LpvVolume::lookup():
+//                                                               [slot][cell][channel] SH texels)
 //
 // lpvRadianceAt returns, per colour channel, the 2-band SH of the radiance I(w) / s^2 of the
 // light travelling in direction w, trilinear in each cascade (clamped to the outermost cell
@@ -22,6 +22,23 @@
 #include "lpv_constants.h"
 #include "lpv_types.h"
 
+// One texel of cascade `cascade`'s lookup grid. Array elements are indexed with constants: a
+// dynamically indexed array of texel buffers needs a feature lavapipe lacks
+// (shaderUniformTexelBufferArrayDynamicIndexing); the switch is uniform across the dispatch.
+vec4 lpvLookupTexel(int cascade, int index) {
+    switch (cascade) {
+        case 0: return texelFetch(lpvAccumulated[0], index);
+        case 1: return texelFetch(lpvAccumulated[1], index);
+        case 2: return texelFetch(lpvAccumulated[2], index);
+        case 3: return texelFetch(lpvAccumulated[3], index);
+        case 4: return texelFetch(lpvAccumulated[4], index);
+        default: return texelFetch(lpvAccumulated[5], index);
+    }
+}
+#if LPV_MAX_CASCADES != 6
+#error "lpvLookupTexel has one case per cascade"
+#endif
+
 // slot: 0 without bins, else the receiver's normal bin b (the grid of all bins but b).
 void lpvCascadeIntensity(int cascade, int slot, vec3 u, out vec4 intensity[3]) {
     int n = lpvParams.gridSize;
@@ -36,7 +53,7 @@ void lpvCascadeIntensity(int cascade, int slot, vec3 u, out vec4 intensity[3]) {
         float weight = w3.x * w3.y * w3.z;
         ivec3 cell = i0 + offset;
         int base = slotBase + (cell.x + n * (cell.y + n * cell.z)) * 3;
-        for (int c = 0; c < 3; ++c) intensity[c] += weight * lpvAccumulated[cascade].sh[base + c];
+        for (int c = 0; c < 3; ++c) intensity[c] += weight * lpvLookupTexel(cascade, base + c);
     }
 }
 

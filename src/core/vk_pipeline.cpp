@@ -256,6 +256,24 @@ void writeBufferDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t bin
     vkUpdateDescriptorSets(ctx.device, 1, &write, 0, nullptr);
 }
 
+void writeTexelBufferDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkBufferView view) {
+    writeTexelBufferArrayDescriptor(ctx, set, binding, {view}, 1);
+}
+
+void writeTexelBufferArrayDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding,
+                                     const std::vector<VkBufferView>& views, uint32_t count) {
+    assert(!views.empty());
+    std::vector<VkBufferView> filled(count);
+    for (uint32_t i = 0; i < count; ++i) filled[i] = views[std::min<size_t>(i, views.size() - 1)];
+    VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                               .dstSet = set,
+                               .dstBinding = binding,
+                               .descriptorCount = count,
+                               .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
+                               .pTexelBufferView = filled.data()};
+    vkUpdateDescriptorSets(ctx.device, 1, &write, 0, nullptr);
+}
+
 void writeImageDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
                           VkImageView view, VkSampler sampler, VkImageLayout layout) {
     VkDescriptorImageInfo info{sampler, view, layout};

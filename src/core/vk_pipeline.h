@@ -76,6 +76,11 @@ VkDescriptorSet allocateSet(VulkanContext& ctx, VkDescriptorPool pool, VkDescrip
 
 void writeBufferDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
                            VkBuffer buffer, VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE);
+// A uniform texel buffer binding through the buffer's texel view (createTexelView), and an array
+// binding of `count` of them, filled like writeBufferArrayDescriptor.
+void writeTexelBufferDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkBufferView view);
+void writeTexelBufferArrayDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding,
+                                     const std::vector<VkBufferView>& views, uint32_t count);
 void writeImageDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
                           VkImageView view, VkSampler sampler, VkImageLayout layout);
 // Fills an array binding of `count` buffers (whole ranges) from `buffers`; slots past its end

@@ -111,7 +111,22 @@ Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags us
 
 uint64_t liveDeviceAllocations() { return liveAllocations.load(); }
 
+void createTexelView(VulkanContext& ctx, Buffer& buffer, VkFormat format, uint32_t texelBytes) {
+    const VkDeviceSize texels = buffer.size / texelBytes;
+    const uint32_t limit = ctx.properties.limits.maxTexelBufferElements;
+    if (texels > limit)
+        throw InputError("a texel view of " + std::to_string(texels) + " texels: over the device's limit of " +
+                         std::to_string(limit) + " (maxTexelBufferElements)");
+    VkBufferViewCreateInfo info{.sType = VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO,
+                                .buffer = buffer.buffer,
+                                .format = format,
+                                .offset = 0,
+                                .range = VK_WHOLE_SIZE};
+    VK_CHECK(vkCreateBufferView(ctx.device, &info, nullptr, &buffer.texelView));
+}
+
 void destroyBuffer(VulkanContext& ctx, Buffer& buffer) {
+    if (buffer.texelView) vkDestroyBufferView(ctx.device, buffer.texelView, nullptr);
     if (buffer.buffer) vkDestroyBuffer(ctx.device, buffer.buffer, nullptr);
     if (buffer.memory) {
         vkFreeMemory(ctx.device, buffer.memory, nullptr);

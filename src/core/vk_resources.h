@@ -17,6 +17,9 @@ struct Buffer {
     VkDeviceMemory memory = VK_NULL_HANDLE;
     VkDeviceSize size = 0;
     void* mapped = nullptr;  // non-null for host-visible buffers (persistently mapped)
+    // A view of the whole buffer as formatted texels (createTexelView), for shaders that read it
+    // as a uniform texel buffer; destroyed with the buffer.
+    VkBufferView texelView = VK_NULL_HANDLE;
     uint64_t id = 0;         // unique per created buffer, never reused (ResourceSync's key)
 };
 
@@ -51,6 +54,10 @@ struct ImageDesc {
 // refuses for lack of memory, throws InputError naming the resource, what it needs and the limit.
 Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible,
                     const std::string& name = "a buffer");
+
+// Gives `buffer` (created with VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT) a texel view of `format`
+// over its whole size; throws InputError if it holds more texels than maxTexelBufferElements.
+void createTexelView(VulkanContext& ctx, Buffer& buffer, VkFormat format, uint32_t texelBytes);
 
 // Device memory allocations made through createBuffer / createImage and not yet freed, process
 // wide: the long-run check (stats JSON "run") watches it stay flat.

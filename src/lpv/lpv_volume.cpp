@@ -15,6 +15,14 @@ namespace {
 
 constexpr VkBufferUsageFlags kUsage =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+// The SH grids and the geometry are also read through texel views (lpv_volume.h).
+constexpr VkBufferUsageFlags kTexelUsage = kUsage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
+
+Buffer createTexelBuffer(VulkanContext& ctx, VkDeviceSize bytes, const std::string& what) {
+    Buffer buffer = createBuffer(ctx, bytes, kTexelUsage, false, what);
+    createTexelView(ctx, buffer, VK_FORMAT_R32G32B32A32_SFLOAT, sizeof(glm::vec4));
+    return buffer;
+}
 
 void upload(VulkanContext& ctx, const std::vector<std::pair<const Buffer*, std::vector<glm::vec4>>>& items) {
     std::vector<Buffer> staging;
@@ -67,11 +75,11 @@ LpvVolume createLpvVolume(VulkanContext& ctx, int size, int bins) {
     const VkDeviceSize cells = volume.cellCount();
     const std::string what = "an LPV light volume (" + std::to_string(size) + "^3 cells, lpv.cells, x " +
                              std::to_string(bins) + " normal bins)";
-    for (Buffer& b : volume.propagation) b = createBuffer(ctx, bins * cells * 3 * sizeof(glm::vec4), kUsage, false, what);
-    volume.accumulated = createBuffer(ctx, volume.accumulatedSlots() * cells * 3 * sizeof(glm::vec4), kUsage, false, what);
-    if (bins > 1) volume.exclusive = createBuffer(ctx, bins * cells * 3 * sizeof(glm::vec4), kUsage, false, what);
-    volume.geometry = createBuffer(ctx, cells * sizeof(gpu::LpvBlocking), kUsage, false);
-    volume.reflectance = createBuffer(ctx, cells * sizeof(glm::vec4), kUsage, false);
+    for (Buffer& b : volume.propagation) b = createTexelBuffer(ctx, bins * cells * 3 * sizeof(glm::vec4), what);
+    volume.accumulated = createTexelBuffer(ctx, volume.accumulatedSlots() * cells * 3 * sizeof(glm::vec4), what);
+    if (bins > 1) volume.exclusive = createTexelBuffer(ctx, bins * cells * 3 * sizeof(glm::vec4), what);
+    volume.geometry = createTexelBuffer(ctx, cells * sizeof(gpu::LpvBlocking), "an LPV geometry volume");
+    volume.reflectance = createTexelBuffer(ctx, cells * sizeof(glm::vec4), "an LPV geometry volume");
     volume.lightInjection = createBuffer(ctx, bins * cells * 3 * 4 * sizeof(int64_t), kUsage, false);
     volume.geometryInjection =
         createBuffer(ctx, LPV_SURFEL_SOURCES * cells * LPV_GEOMETRY_SUM_VALUES * sizeof(int64_t), kUsage, false);

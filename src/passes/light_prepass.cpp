@@ -11,21 +11,22 @@ void LightPrepass::create(VulkanContext& ctx, VkDescriptorPool pool, const GpuSc
                           const Buffer& lights) {
     const VkShaderStageFlags frag = VK_SHADER_STAGE_FRAGMENT_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    setLayout = createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, frag},
-                                      {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, frag},
+    setLayout = createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frag},
+                                      {1, sampled, frag},
                                       {2, sampled, frag},
                                       {3, sampled, frag},
                                       {4, sampled, frag},
-                                      {5, sampled, frag}});
+                                      {5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT}});
     set = allocateSet(ctx, pool, setLayout);
-    writeBufferDescriptor(ctx, set, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, scene.views.buffer);
-    writeBufferDescriptor(ctx, set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights.buffer);
-    writeImageDescriptor(ctx, set, 2, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
-    writeImageDescriptor(ctx, set, 3, sampled, t.normalSpecPower.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    writeImageDescriptor(ctx, set, 4, sampled, t.shadowMaps.view, t.shadowSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
-    writeImageDescriptor(ctx, set, 5, sampled, t.pointShadowMaps.view, t.shadowSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
-    layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::LightPushConstants), frag);
-    pipeline = createGraphicsPipeline(ctx, GraphicsPipelineDesc{.vertexShader = "fullscreen.vert",
+    writeBufferDescriptor(ctx, set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, scene.views.buffer, 0,
+                          sizeof(gpu::ViewUniforms));  // the camera
+    writeImageDescriptor(ctx, set, 1, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
+    writeImageDescriptor(ctx, set, 2, sampled, t.normalSpecPower.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    writeImageDescriptor(ctx, set, 3, sampled, t.shadowMaps.view, t.shadowSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
+    writeImageDescriptor(ctx, set, 4, sampled, t.pointShadowMaps.view, t.shadowSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
+    writeBufferDescriptor(ctx, set, 5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, lights.buffer);
+    layout = createPipelineLayout(ctx, {setLayout}, sizeof(gpu::LightPushConstants), VK_SHADER_STAGE_VERTEX_BIT);
+    pipeline = createGraphicsPipeline(ctx, GraphicsPipelineDesc{.vertexShader = "light_prepass.vert",
                                                                 .fragmentShader = "light_prepass.frag",
                                                                 .layout = layout,
                                                                 .colorFormats = {kLightFormat, kLightFormat},
@@ -56,7 +57,7 @@ void LightPrepass::record(const PassRecorder& rec, const FrameData& frame) const
         if (scissor.extent.width == 0 || scissor.extent.height == 0) continue;  // light off screen
         vkCmdSetScissor(cmd, 0, 1, &scissor);
         gpu::LightPushConstants push{i, 0, 0, 0};
-        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
+        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
         vkCmdDraw(cmd, 3, 1, 0, 0);
     }
     vkCmdEndRendering(cmd);

@@ -22,6 +22,7 @@ enum Binding : uint32_t {
     kAccumulated = 2,
     kGeometry = 3,
     kReflectance = 4,
+    kAccumulatedIn = 5,
 };
 
 }  // namespace
@@ -30,11 +31,13 @@ void LpvPropagatePass::create(VulkanContext& ctx, uint32_t maxVolumes) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     const uint32_t sets = 2 * maxVolumes;
-    const std::vector<BindingDesc> bindings = {{kSource, storage, comp},
+    const VkDescriptorType texels = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+    const std::vector<BindingDesc> bindings = {{kSource, texels, comp},
                                                {kDestination, storage, comp},
                                                {kAccumulated, storage, comp},
-                                               {kGeometry, storage, comp},
-                                               {kReflectance, storage, comp}};
+                                               {kGeometry, texels, comp},
+                                               {kReflectance, texels, comp},
+                                               {kAccumulatedIn, texels, comp}};
     program = createComputeProgram(ctx, "lpv_propagate.comp", bindings, sizeof(gpu::LpvPropagateParams));
     pool = createDescriptorPoolFor(ctx, bindings, sets);
 }
@@ -44,11 +47,12 @@ LpvPropagatePass::Bindings LpvPropagatePass::bind(VulkanContext& ctx, const LpvV
     Bindings bindings;
     for (int i = 0; i < 2; ++i) {
         VkDescriptorSet set = allocateSet(ctx, pool, program.setLayout);
-        writeBufferDescriptor(ctx, set, kSource, storage, volume.propagation[i].buffer);
+        writeTexelBufferDescriptor(ctx, set, kSource, volume.propagation[i].texelView);
         writeBufferDescriptor(ctx, set, kDestination, storage, volume.propagation[1 - i].buffer);
         writeBufferDescriptor(ctx, set, kAccumulated, storage, volume.accumulated.buffer);
-        writeBufferDescriptor(ctx, set, kGeometry, storage, volume.geometry.buffer);
-        writeBufferDescriptor(ctx, set, kReflectance, storage, volume.reflectance.buffer);
+        writeTexelBufferDescriptor(ctx, set, kGeometry, volume.geometry.texelView);
+        writeTexelBufferDescriptor(ctx, set, kReflectance, volume.reflectance.texelView);
+        writeTexelBufferDescriptor(ctx, set, kAccumulatedIn, volume.accumulated.texelView);
         bindings.sets[i] = set;
     }
     return bindings;
@@ -62,11 +66,11 @@ void LpvPropagatePass::record(const PassRecorder& rec, const LpvVolume& volume, 
         // Step k reads what the step before it (or the injection) wrote and overwrites what the
         // step before that read.
         const int source = (step - 1) % 2;
-        rec.use({}, {{&volume.propagation[source], uses::kStorageRead},
+        rec.use({}, {{&volume.propagation[source], uses::kTexelRead},
                      {&volume.propagation[1 - source], uses::kStorageWrite},
-                     {&volume.accumulated, uses::kStorageReadWrite},
-                     {&volume.geometry, uses::kStorageRead},
-                     {&volume.reflectance, uses::kStorageRead}});
+                     {&volume.accumulated, uses::kTexelReadStorageWrite},
+                     {&volume.geometry, uses::kTexelRead},
+                     {&volume.reflectance, uses::kTexelRead}});
         gpu::LpvPropagateParams params{};
         params.gridSize = volume.size;
         params.applyOcclusion = step >= occlusionFromStep ? 1u : 0u;

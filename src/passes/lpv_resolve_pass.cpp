@@ -16,17 +16,18 @@ void LpvResolvePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Ren
     assert(!volumes.empty() && volumes.size() <= LPV_MAX_CASCADES);
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    const VkDescriptorType uniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     program = createComputeProgram(ctx, "lpv_resolve.comp",
                                    {{0, sampled, comp},
                                     {1, sampled, comp},
-                                    {2, storage, comp},
-                                    {3, storage, comp},
-                                    {4, storage, comp, LPV_MAX_CASCADES},
+                                    {2, uniform, comp},
+                                    {3, uniform, comp},
+                                    {4, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, comp, LPV_MAX_CASCADES},
                                     {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp},
                                     {6, sampled, comp}});
     set = allocateSet(ctx, pool, program.setLayout);
-    params = createBuffer(ctx, sizeof(gpu::LpvResolveParams), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    params = createBuffer(ctx, sizeof(gpu::LpvResolveParams),
+                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
     const Image& depth = downsampled ? downsampled->depth : t.depth;
     const Image& normal = downsampled ? downsampled->normal : t.normalSpecPower;
     factor = downsampled ? downsampled->factor : 1;
@@ -34,12 +35,12 @@ void LpvResolvePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Ren
     height = output.extent.height;
     writeImageDescriptor(ctx, set, 0, sampled, depth.view, t.pointSampler, uses::sampled(depth).layout);
     writeImageDescriptor(ctx, set, 1, sampled, normal.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    writeBufferDescriptor(ctx, set, 2, storage, views.buffer);
-    writeBufferDescriptor(ctx, set, 3, storage, params.buffer);
+    writeBufferDescriptor(ctx, set, 2, uniform, views.buffer, 0, sizeof(gpu::ViewUniforms));  // the camera
+    writeBufferDescriptor(ctx, set, 3, uniform, params.buffer);
     // Slots of absent cascades repeat the last one; the shader never reads past cascadeCount.
-    std::vector<VkBuffer> accumulated;
-    for (const LpvVolume& v : volumes) accumulated.push_back(v.lookup().buffer);
-    writeBufferArrayDescriptor(ctx, set, 4, storage, accumulated, LPV_MAX_CASCADES);
+    std::vector<VkBufferView> accumulated;
+    for (const LpvVolume& v : volumes) accumulated.push_back(v.lookup().texelView);
+    writeTexelBufferArrayDescriptor(ctx, set, 4, accumulated, LPV_MAX_CASCADES);
     writeImageDescriptor(ctx, set, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, output.view, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
     // Without a bent cone the slot holds the normal image (valid, never read).
@@ -48,7 +49,7 @@ void LpvResolvePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Ren
                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     io.images = {{&depth, uses::sampled(depth)}, {&normal, uses::kSampled}, {&output, uses::kStorageImageWrite}};
     if (bentCone) io.images.push_back({bentConeImage, uses::kSampled});
-    for (const LpvVolume& v : volumes) io.buffers.push_back({&v.lookup(), uses::kStorageRead});
+    for (const LpvVolume& v : volumes) io.buffers.push_back({&v.lookup(), uses::kTexelRead});
 }
 
 void LpvResolvePass::update(const gpu::LpvResolveParams& resolveParams) {

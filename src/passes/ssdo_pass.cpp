@@ -58,8 +58,10 @@ void SsdoPass::create(VulkanContext& ctx, uint32_t maxBindings) {
     for (uint32_t i = 0; i < kSsdoOutputCount; ++i)
         bindings.push_back({kFirstOutput + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp});
     bindings.push_back({kLpvParams, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, comp});
-    bindings.push_back({kLpvAccumulated, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, comp, LPV_MAX_CASCADES});
-    placeholder = createBuffer(ctx, sizeof(gpu::LpvResolveParams), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false);
+    bindings.push_back({kLpvAccumulated, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, comp, LPV_MAX_CASCADES});
+    placeholder = createBuffer(ctx, sizeof(gpu::LpvResolveParams),
+                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, false);
+    createTexelView(ctx, placeholder, VK_FORMAT_R32G32B32A32_SFLOAT, 16);
     program = createComputeProgram(ctx, "ssdo.comp", bindings, 0);
     pool = createDescriptorPoolFor(ctx, bindings, maxBindings);
     sampler = createClampSampler(ctx, false);
@@ -96,14 +98,14 @@ void SsdoPass::bindLpv(VulkanContext& ctx, Bindings& b, const Buffer* resolvePar
     const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writeBufferDescriptor(ctx, b.set, kLpvParams, storage, resolveParams ? resolveParams->buffer : placeholder.buffer);
     // Slots past the last cascade repeat it; the shader never reads past cascadeCount.
-    std::vector<VkBuffer> cascades;
+    std::vector<VkBufferView> cascades;
     b.io.buffers.clear();
     for (const Buffer* buffer : accumulated) {
-        cascades.push_back(buffer->buffer);
-        b.io.buffers.push_back({buffer, uses::kStorageRead});
+        cascades.push_back(buffer->texelView);
+        b.io.buffers.push_back({buffer, uses::kTexelRead});
     }
-    if (cascades.empty()) cascades.push_back(placeholder.buffer);
-    writeBufferArrayDescriptor(ctx, b.set, kLpvAccumulated, storage, cascades, LPV_MAX_CASCADES);
+    if (cascades.empty()) cascades.push_back(placeholder.texelView);
+    writeTexelBufferArrayDescriptor(ctx, b.set, kLpvAccumulated, cascades, LPV_MAX_CASCADES);
 }
 
 void SsdoPass::record(const PassRecorder& rec, const Bindings& b, const gpu::SsdoUniforms& uniforms) const {

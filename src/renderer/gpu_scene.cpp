@@ -77,7 +77,8 @@ GpuScene uploadScene(VulkanContext& ctx, const Scene& scene, VkDescriptorPool po
     if (params.empty()) params.push_back(materialParams(Material{}));
     g.materials = createDeviceBufferWithData(ctx, params.data(), params.size() * sizeof(gpu::MaterialParams), storage);
     g.maxViews = maxViews;
-    g.views = createBuffer(ctx, maxViews * sizeof(gpu::ViewUniforms), storage, true);
+    // Compute passes that need only the camera read views[0] as a uniform block.
+    g.views = createBuffer(ctx, maxViews * sizeof(gpu::ViewUniforms), storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
 
     for (const Texture& t : scene.textures) {
         g.textures.push_back(createTexture(ctx, t.rgba.data(), t.width, t.height, t.srgb,
