@@ -17,9 +17,11 @@
 
 layout(local_size_x = RADIANCE_HINTS_GROUP) in;
 
-layout(set = 0, binding = 0, std430) readonly buffer Vpls { LpvVpl vpls[]; };
-layout(set = 0, binding = 1, std430) readonly buffer Surfels { LpvSurfel surfels[]; };
-layout(set = 0, binding = 2, std430) readonly buffer Geometry { LpvBlocking geometry[]; };  // lpv_blocking.h
+// Inputs as texels (LpvVpl, LpvSurfel: three vec4 each; LpvBlocking two): lavapipe loads storage
+// buffers lane by lane (docs/BENCHMARKS.md).
+layout(set = 0, binding = 0) uniform samplerBuffer vpls;      // position, normal, flux
+layout(set = 0, binding = 1) uniform samplerBuffer surfels;   // position + area, ...
+layout(set = 0, binding = 2) uniform samplerBuffer geometry;  // [cell] diagonal, offDiagonal (lpv_blocking.h)
 layout(set = 0, binding = 3, std430) buffer Accumulated { vec4 sh[]; };  // [slot][cell][channel]
 
 layout(push_constant) uniform Push { RadianceHintsParams params; };
@@ -43,9 +45,9 @@ float transmittance(vec3 vplPosition, vec3 probe) {
         ivec3 cell = ivec3(floor(u - 0.5));
         if (any(lessThan(cell, ivec3(0))) || any(greaterThanEqual(cell, ivec3(n)))) continue;
         int index = cell.x + n * (cell.y + n * cell.z);
-        LpvBlocking b;  // member by member: buffer and local structs differ in SPIR-V
-        b.diagonal = geometry[index].diagonal;
-        b.offDiagonal = geometry[index].offDiagonal;
+        LpvBlocking b;
+        b.diagonal = texelFetch(geometry, 2 * index);
+        b.offDiagonal = texelFetch(geometry, 2 * index + 1);
         result *= 1.0 - clamp(lpvBlockingAt(b, direction), 0.0, 1.0);
     }
     return result;
@@ -64,10 +66,12 @@ void main() {
     for (uint first = 0; first < params.vplCount; first += RADIANCE_HINTS_GROUP) {
         uint j = params.firstVpl + first + gl_LocalInvocationID.x;
         bool valid = first + gl_LocalInvocationID.x < params.vplCount;
-        tilePositionArea[gl_LocalInvocationID.x] = valid ? vec4(vpls[j].position, surfels[j].area) : vec4(0.0);
-        tileNormal[gl_LocalInvocationID.x] = valid ? vpls[j].normal : vec3(0.0);
-        tileFlux[gl_LocalInvocationID.x] = valid ? vpls[j].flux : vec3(0.0);
-        tileBin[gl_LocalInvocationID.x] = valid && params.bins > 1u ? lpvNormalBin(vpls[j].normal) : 0;
+        vec3 normal = valid ? texelFetch(vpls, int(3 * j + 1)).xyz : vec3(0.0);
+        tilePositionArea[gl_LocalInvocationID.x] =
+            valid ? vec4(texelFetch(vpls, int(3 * j)).xyz, texelFetch(surfels, int(3 * j)).w) : vec4(0.0);
+        tileNormal[gl_LocalInvocationID.x] = valid ? normal : vec3(0.0);
+        tileFlux[gl_LocalInvocationID.x] = valid ? texelFetch(vpls, int(3 * j + 2)).xyz : vec3(0.0);
+        tileBin[gl_LocalInvocationID.x] = valid && params.bins > 1u ? lpvNormalBin(normal) : 0;
         barrier();
         uint count = min(uint(RADIANCE_HINTS_GROUP), params.vplCount - first);
         if (inside) {

@@ -12,7 +12,8 @@ layout(set = 0, binding = 2) uniform sampler2D gbufferNormal;
 layout(set = 0, binding = 3) uniform sampler2D gbufferAlbedo;
 layout(set = 0, binding = 4) uniform sampler2D diffuseLight;
 layout(set = 0, binding = 5) uniform sampler2D specularLight;
-layout(set = 0, binding = 6, std430) readonly buffer Stats { LuminanceStats stats; };
+// A uniform block: lavapipe loads it once for all SIMD lanes (docs/BENCHMARKS.md).
+layout(set = 0, binding = 6, std140) uniform Stats { LuminanceStats stats; };
 layout(set = 0, binding = 7, rgba8) uniform writeonly image2D displayImage;
 layout(set = 0, binding = 8) uniform sampler2D indirectLight;
 

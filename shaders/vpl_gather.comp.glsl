@@ -22,9 +22,11 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(set = 0, binding = 0) uniform sampler2D gbufferDepth;
 layout(set = 0, binding = 1) uniform sampler2D gbufferNormalSpecPower;
-layout(set = 0, binding = 2, std430) readonly buffer Views { ViewUniforms views[]; };
-layout(set = 0, binding = 3, std430) readonly buffer Vpls { LpvVpl vpls[]; };
-layout(set = 0, binding = 4, std430) readonly buffer Surfels { LpvSurfel surfels[]; };
+// The camera as a uniform block, the VPLs and surfels as texels (LpvVpl, LpvSurfel: three vec4
+// each): lavapipe loads storage buffers lane by lane (docs/BENCHMARKS.md).
+layout(set = 0, binding = 2, std140) uniform CameraView { ViewUniforms camera; };
+layout(set = 0, binding = 3) uniform samplerBuffer vpls;     // position, normal, flux
+layout(set = 0, binding = 4) uniform samplerBuffer surfels;  // position + area, ...
 layout(set = 0, binding = 5, rgba16f) uniform image2D indirectLight;
 
 layout(push_constant) uniform Push { VplGatherParams params; };
@@ -39,7 +41,7 @@ void main() {
     if (inside) {
         float depth = texelFetch(gbufferDepth, pixel, 0).r;
         surface = depth < 1.0;
-        ViewUniforms view = views[0];
+        ViewUniforms view = camera;
         position = worldPositionAt(view.worldFromClip, vec2(pixel) + 0.5, view.viewport.xy, depth);
         normal = normalize(texelFetch(gbufferNormalSpecPower, pixel, 0).xyz);
     }
@@ -47,15 +49,15 @@ void main() {
     vec3 irradiance = vec3(0.0);
     if (surface) {
         for (uint j = params.firstVpl; j < params.firstVpl + params.vplCount; ++j) {
-            vec4 positionArea = vec4(vpls[j].position, surfels[j].area);
+            vec4 positionArea = vec4(texelFetch(vpls, int(3 * j)).xyz, texelFetch(surfels, int(3 * j)).w);
             if (positionArea.w <= 0.0) continue;  // an empty RSM texel
             vec3 toReceiver = position - positionArea.xyz;
             float distanceSquared = dot(toReceiver, toReceiver);
             // |d| cos at both ends, over |d|^2 (pi |d|^2 + A): the cosines without normalising d.
-            float emit = max(dot(vpls[j].normal, toReceiver), 0.0);
+            float emit = max(dot(texelFetch(vpls, int(3 * j + 1)).xyz, toReceiver), 0.0);
             float receive = max(-dot(normal, toReceiver), 0.0);
             float weight = emit * receive / (max(distanceSquared, 1e-12) * (PI * distanceSquared + positionArea.w));
-            irradiance += vpls[j].flux * weight;
+            irradiance += texelFetch(vpls, int(3 * j + 2)).xyz * weight;
         }
     }
     if (!inside) return;

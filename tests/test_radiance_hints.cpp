@@ -298,9 +298,12 @@ TEST_F(RadianceHintsGpu, MatchesTheCpuReference) {
         gpuVpls.push_back({v.vpl.position, 0.0f, v.vpl.normal, 0.0f, v.vpl.flux, 0.0f});
         gpuSurfels.push_back({v.vpl.position, v.area, v.vpl.normal, LPV_SURFEL_FROM_RSM, glm::vec3(0.0f), 0.0f});
     }
-    const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    // The pass reads both as texels (createVec4TexelBuffer).
+    const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
     Buffer vplBuffer = createDeviceBufferWithData(*ctx_, gpuVpls.data(), gpuVpls.size() * sizeof(gpu::LpvVpl), usage);
     Buffer surfelBuffer = createDeviceBufferWithData(*ctx_, gpuSurfels.data(), gpuSurfels.size() * sizeof(gpu::LpvSurfel), usage);
+    createTexelView(*ctx_, vplBuffer, VK_FORMAT_R32G32B32A32_SFLOAT, 16);
+    createTexelView(*ctx_, surfelBuffer, VK_FORMAT_R32G32B32A32_SFLOAT, 16);
     RadianceHintsPass pass;
     pass.create(*ctx_, 2);
     // The largest difference between two grids, over the largest coefficient of the expected one.

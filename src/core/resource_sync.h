@@ -70,6 +70,8 @@ constexpr ResourceUse kStorageRead{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_AC
 constexpr ResourceUse kStorageWrite{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
 constexpr ResourceUse kStorageReadWrite{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                                         VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT};
+// Read by compute shaders as a uniform block.
+constexpr ResourceUse kUniformRead{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_UNIFORM_READ_BIT};
 // Read by compute shaders as a uniform texel buffer (the buffer's texel view).
 constexpr ResourceUse kTexelRead{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
 // Read through its texel view and written as a storage buffer by the same compute pass.

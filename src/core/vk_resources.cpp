@@ -125,6 +125,12 @@ void createTexelView(VulkanContext& ctx, Buffer& buffer, VkFormat format, uint32
     VK_CHECK(vkCreateBufferView(ctx.device, &info, nullptr, &buffer.texelView));
 }
 
+Buffer createVec4TexelBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, const std::string& name) {
+    Buffer buffer = createBuffer(ctx, size, usage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, false, name);
+    createTexelView(ctx, buffer, VK_FORMAT_R32G32B32A32_SFLOAT, 16);
+    return buffer;
+}
+
 void destroyBuffer(VulkanContext& ctx, Buffer& buffer) {
     if (buffer.texelView) vkDestroyBufferView(ctx.device, buffer.texelView, nullptr);
     if (buffer.buffer) vkDestroyBuffer(ctx.device, buffer.buffer, nullptr);

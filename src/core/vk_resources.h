@@ -58,6 +58,11 @@ Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags us
 // Gives `buffer` (created with VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT) a texel view of `format`
 // over its whole size; throws InputError if it holds more texels than maxTexelBufferElements.
 void createTexelView(VulkanContext& ctx, Buffer& buffer, VkFormat format, uint32_t texelBytes);
+// A device-local buffer of vec4s that shaders also read as a uniform texel buffer (an RGBA32F
+// texel view): on lavapipe a texel fetch serves all SIMD lanes at once, where a storage-buffer
+// load loops over them (docs/BENCHMARKS.md).
+Buffer createVec4TexelBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
+                             const std::string& name = "a buffer");
 
 // Device memory allocations made through createBuffer / createImage and not yet freed, process
 // wide: the long-run check (stats JSON "run") watches it stay flat.

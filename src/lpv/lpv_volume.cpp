@@ -15,13 +15,10 @@ namespace {
 
 constexpr VkBufferUsageFlags kUsage =
     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-// The SH grids and the geometry are also read through texel views (lpv_volume.h).
-constexpr VkBufferUsageFlags kTexelUsage = kUsage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
 
+// The SH grids and the geometry are also read through texel views (lpv_volume.h).
 Buffer createTexelBuffer(VulkanContext& ctx, VkDeviceSize bytes, const std::string& what) {
-    Buffer buffer = createBuffer(ctx, bytes, kTexelUsage, false, what);
-    createTexelView(ctx, buffer, VK_FORMAT_R32G32B32A32_SFLOAT, sizeof(glm::vec4));
-    return buffer;
+    return createVec4TexelBuffer(ctx, bytes, kUsage, what);
 }
 
 void upload(VulkanContext& ctx, const std::vector<std::pair<const Buffer*, std::vector<glm::vec4>>>& items) {

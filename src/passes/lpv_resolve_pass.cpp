@@ -26,8 +26,7 @@ void LpvResolvePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Ren
                                     {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp},
                                     {6, sampled, comp}});
     set = allocateSet(ctx, pool, program.setLayout);
-    params = createBuffer(ctx, sizeof(gpu::LpvResolveParams),
-                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+    params = createBuffer(ctx, sizeof(gpu::LpvResolveParams), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
     const Image& depth = downsampled ? downsampled->depth : t.depth;
     const Image& normal = downsampled ? downsampled->normal : t.normalSpecPower;
     factor = downsampled ? downsampled->factor : 1;

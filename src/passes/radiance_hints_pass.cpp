@@ -15,7 +15,8 @@ namespace {
 const std::vector<BindingDesc>& radianceHintsBindings() {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    static const std::vector<BindingDesc> bindings = {{0, storage, comp}, {1, storage, comp}, {2, storage, comp}, {3, storage, comp}};
+    const VkDescriptorType texels = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+    static const std::vector<BindingDesc> bindings = {{0, texels, comp}, {1, texels, comp}, {2, texels, comp}, {3, storage, comp}};
     return bindings;
 }
 
@@ -30,9 +31,9 @@ RadianceHintsPass::Bindings RadianceHintsPass::bind(VulkanContext& ctx, const Lp
                                                     const Buffer& surfels) const {
     const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     Bindings b{allocateSet(ctx, pool, program.setLayout), &vpls, &surfels};
-    writeBufferDescriptor(ctx, b.set, 0, storage, vpls.buffer);
-    writeBufferDescriptor(ctx, b.set, 1, storage, surfels.buffer);
-    writeBufferDescriptor(ctx, b.set, 2, storage, volume.geometry.buffer);
+    writeTexelBufferDescriptor(ctx, b.set, 0, vpls.texelView);
+    writeTexelBufferDescriptor(ctx, b.set, 1, surfels.texelView);
+    writeTexelBufferDescriptor(ctx, b.set, 2, volume.geometry.texelView);
     writeBufferDescriptor(ctx, b.set, 3, storage, volume.accumulated.buffer);
     return b;
 }
@@ -53,9 +54,9 @@ void RadianceHintsPass::record(const PassRecorder& rec, const LpvVolume& volume,
         params.vplCount = std::min(perDispatch, vplCount - first);
         params.accumulate = first > 0 ? 1u : 0u;
         // Each chunk adds to what the one before wrote.
-        rec.use({}, {{bindings.vpls, uses::kStorageRead},
-                     {bindings.surfels, uses::kStorageRead},
-                     {&volume.geometry, uses::kStorageRead},
+        rec.use({}, {{bindings.vpls, uses::kTexelRead},
+                     {bindings.surfels, uses::kTexelRead},
+                     {&volume.geometry, uses::kTexelRead},
                      {&volume.accumulated, uses::kStorageReadWrite}});
         dispatchCompute1D(rec.cmd(), program, bindings.set, volume.cellCount(), RADIANCE_HINTS_GROUP, &params, sizeof(params));
         first += params.vplCount;

@@ -57,10 +57,10 @@ void SsdoPass::create(VulkanContext& ctx, uint32_t maxBindings) {
                                          {kAlbedo, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, comp}};
     for (uint32_t i = 0; i < kSsdoOutputCount; ++i)
         bindings.push_back({kFirstOutput + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp});
-    bindings.push_back({kLpvParams, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, comp});
+    bindings.push_back({kLpvParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, comp});
     bindings.push_back({kLpvAccumulated, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, comp, LPV_MAX_CASCADES});
     placeholder = createBuffer(ctx, sizeof(gpu::LpvResolveParams),
-                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, false);
+                               VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, false);
     createTexelView(ctx, placeholder, VK_FORMAT_R32G32B32A32_SFLOAT, 16);
     program = createComputeProgram(ctx, "ssdo.comp", bindings, 0);
     pool = createDescriptorPoolFor(ctx, bindings, maxBindings);
@@ -95,8 +95,8 @@ SsdoPass::Bindings SsdoPass::bind(VulkanContext& ctx, const SsdoSources& sources
 
 void SsdoPass::bindLpv(VulkanContext& ctx, Bindings& b, const Buffer* resolveParams,
                        const std::vector<const Buffer*>& accumulated) const {
-    const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writeBufferDescriptor(ctx, b.set, kLpvParams, storage, resolveParams ? resolveParams->buffer : placeholder.buffer);
+    writeBufferDescriptor(ctx, b.set, kLpvParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                          resolveParams ? resolveParams->buffer : placeholder.buffer);
     // Slots past the last cascade repeat it; the shader never reads past cascadeCount.
     std::vector<VkBufferView> cascades;
     b.io.buffers.clear();

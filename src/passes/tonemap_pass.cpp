@@ -13,7 +13,8 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
     const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    stats = createBuffer(ctx, sizeof(gpu::LuminanceStats), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    stats = createBuffer(ctx, sizeof(gpu::LuminanceStats),
+                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
     exposureBlocks = uint32_t((uint64_t(t.width) * t.height + EXPOSURE_BLOCK_PIXELS - 1) / EXPOSURE_BLOCK_PIXELS);
     partials = createBuffer(ctx, uint64_t(exposureBlocks) * 4 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false,
                             "exposure partial sums");
@@ -37,7 +38,7 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
                                            {3, sampled, comp},
                                            {4, sampled, comp},
                                            {5, sampled, comp},
-                                           {6, storage, comp},
+                                           {6, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, comp},
                                            {7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp},
                                            {8, sampled, comp}},
                                           sizeof(gpu::TonemapParams));
@@ -48,7 +49,7 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
     writeImageDescriptor(ctx, tonemapSet, 3, sampled, t.albedo.view, t.pointSampler, read);
     writeImageDescriptor(ctx, tonemapSet, 4, sampled, t.diffuseLight.view, t.pointSampler, read);
     writeImageDescriptor(ctx, tonemapSet, 5, sampled, t.specularLight.view, t.pointSampler, read);
-    writeBufferDescriptor(ctx, tonemapSet, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, stats.buffer);
+    writeBufferDescriptor(ctx, tonemapSet, 6, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, stats.buffer);
     writeImageDescriptor(ctx, tonemapSet, 7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, t.display.view, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
     writeImageDescriptor(ctx, tonemapSet, 8, sampled, t.indirectLight.view, t.pointSampler, VK_IMAGE_LAYOUT_GENERAL);
@@ -72,7 +73,7 @@ void TonemapPass::recordTonemap(const PassRecorder& rec, const FrameData& frame,
              {&t.specularLight, uses::kSampled},
              {&t.indirectLight, uses::kSampledGeneral},
              {&t.display, uses::kStorageImageWrite}},
-            {{&stats, uses::kStorageRead}});
+            {{&stats, uses::kUniformRead}});
     dispatchCompute2D(rec.cmd(), tonemapProgram, tonemapSet, t.width, t.height, 8, &params, sizeof(params));
 }
 

@@ -4,6 +4,7 @@
 
 #include "core/resource_sync.h"
 #include "core/vk_context.h"
+#include "gpu_types.h"
 #include "lpv_types.h"
 
 namespace lpv {
@@ -14,25 +15,25 @@ void VplGatherPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Rend
                            const Buffer& vpls, const Buffer& surfels, const Image& output) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    const VkDescriptorType texels = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
     program = createComputeProgram(ctx, "vpl_gather.comp",
                                    {{0, sampled, comp},
                                     {1, sampled, comp},
-                                    {2, storage, comp},
-                                    {3, storage, comp},
-                                    {4, storage, comp},
+                                    {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, comp},
+                                    {3, texels, comp},
+                                    {4, texels, comp},
                                     {5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp}},
                                    sizeof(gpu::VplGatherParams));
     set = allocateSet(ctx, pool, program.setLayout);
     writeImageDescriptor(ctx, set, 0, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
     writeImageDescriptor(ctx, set, 1, sampled, t.normalSpecPower.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-    writeBufferDescriptor(ctx, set, 2, storage, views.buffer);
-    writeBufferDescriptor(ctx, set, 3, storage, vpls.buffer);
-    writeBufferDescriptor(ctx, set, 4, storage, surfels.buffer);
+    writeBufferDescriptor(ctx, set, 2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, views.buffer, 0, sizeof(gpu::ViewUniforms));
+    writeTexelBufferDescriptor(ctx, set, 3, vpls.texelView);
+    writeTexelBufferDescriptor(ctx, set, 4, surfels.texelView);
     writeImageDescriptor(ctx, set, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, output.view, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);
     // Read-write: each chunk of VPLs adds to what the one before wrote.
     io.images = {{&t.depth, uses::kDepthReadOnly}, {&t.normalSpecPower, uses::kSampled}, {&output, uses::kStorageImageReadWrite}};
-    io.buffers = {{&vpls, uses::kStorageRead}, {&surfels, uses::kStorageRead}};
+    io.buffers = {{&vpls, uses::kTexelRead}, {&surfels, uses::kTexelRead}};
 }
 
 void VplGatherPass::record(const PassRecorder& rec, const RenderTargets& t, uint32_t vplCount) const {

@@ -57,8 +57,8 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
                                   : 0;
     info_.surfelCount = info_.vplCount + gbufferSurfels;
     const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
-    vpls_ = createBuffer(ctx, std::max(info_.vplCount, 1u) * sizeof(gpu::LpvVpl), usage, false);
-    surfels_ = createBuffer(ctx, std::max(info_.surfelCount, 1u) * sizeof(gpu::LpvSurfel), usage, false);
+    vpls_ = createVec4TexelBuffer(ctx, std::max(info_.vplCount, 1u) * sizeof(gpu::LpvVpl), usage);
+    surfels_ = createVec4TexelBuffer(ctx, std::max(info_.surfelCount, 1u) * sizeof(gpu::LpvSurfel), usage);
 
     rsmPass_.create(ctx, pool, gpuScene, lights, rsmLayers_);
     extractPass_.create(ctx, pool, rsm_, targets, views, vpls_, surfels_);

@@ -30,8 +30,8 @@ VplGatherGi::VplGatherGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene&
                          "; lower vpl_gather.rsm_resolution or the render size");
     rsm_ = createRsmTargets(ctx, res, rsmLayers_);
     const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
-    vpls_ = createBuffer(ctx, std::max(vplCount_, 1u) * sizeof(gpu::LpvVpl), usage, false);
-    surfels_ = createBuffer(ctx, std::max(vplCount_, 1u) * sizeof(gpu::LpvSurfel), usage, false);
+    vpls_ = createVec4TexelBuffer(ctx, std::max(vplCount_, 1u) * sizeof(gpu::LpvVpl), usage);
+    surfels_ = createVec4TexelBuffer(ctx, std::max(vplCount_, 1u) * sizeof(gpu::LpvSurfel), usage);
     rsmPass_.create(ctx, pool, gpuScene, lights, rsmLayers_);
     extractPass_.create(ctx, pool, rsm_, targets, views, vpls_, surfels_);
     gatherPass_.create(ctx, pool, targets, views, vpls_, surfels_, targets.indirectLight);
