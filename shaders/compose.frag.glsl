@@ -16,12 +16,12 @@ layout(location = 0) in vec3 inWorldPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
 layout(location = 3) in vec4 inTangent;
+layout(location = 4) flat in MaterialParams material;  // geometry.vert
 
 layout(location = 0) out vec4 outRadiance;
 layout(location = 1) out vec4 outIndirectRadiance;
 
 void main() {
-    MaterialParams material = materials[draw.materialIndex];
     vec4 baseColor = baseColorOrDiscard(material, inUv);
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec3 diffuse = texelFetch(diffuseLight, pixel, 0).rgb;

@@ -9,12 +9,12 @@ layout(location = 0) in vec3 inWorldPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
 layout(location = 3) in vec4 inTangent;
+layout(location = 4) flat in MaterialParams material;  // geometry.vert
 
 layout(location = 0) out vec4 outNormalSpecPower;
 layout(location = 1) out vec4 outAlbedo;
 
 void main() {
-    MaterialParams material = materials[draw.materialIndex];
     vec4 baseColor = baseColorOrDiscard(material, inUv);
     vec3 normal = shadingNormal(material, inNormal, inTangent, inUv, gl_FrontFacing);
     outNormalSpecPower = vec4(normal, specularPower(material.roughness));

@@ -8,6 +8,10 @@ layout(location = 0) out vec3 outWorldPosition;
 layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec2 outUv;
 layout(location = 3) out vec4 outTangent;
+// The draw's material, for the fragments: read here once per vertex, not per fragment (on
+// lavapipe a storage-buffer load in a fragment shader loops over the lanes; a flat input is one
+// broadcast, docs/BENCHMARKS.md).
+layout(location = 4) flat out MaterialParams outMaterial;
 
 void main() {
     Vertex vertex = vertices[gl_VertexIndex];
@@ -18,4 +22,5 @@ void main() {
     outUv = vec2(vertex.u, vertex.v);
     outTangent = vec4(mat3(transform.worldFromObject) * vertex.tangent.xyz, vertex.tangent.w);
     gl_Position = views[draw.viewIndex].clipFromWorld * world;
+    outMaterial = materials[draw.materialIndex];
 }

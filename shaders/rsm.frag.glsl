@@ -19,6 +19,7 @@ layout(location = 0) in vec3 inWorldPosition;
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in vec2 inUv;
 layout(location = 3) in vec4 inTangent;
+layout(location = 4) flat in MaterialParams material;  // geometry.vert
 
 layout(location = 0) out vec4 outPositionArea;
 layout(location = 1) out vec4 outNormal;
@@ -29,7 +30,6 @@ layout(location = 3) out vec4 outAlbedo;
 const float MIN_SURFEL_COSINE = 0.2;
 
 void main() {
-    MaterialParams material = materials[draw.materialIndex];
     vec4 baseColor = baseColorOrDiscard(material, inUv);
     RsmLayerParams layer = rsmLayers[draw.passIndex];
     LightParams light = lights[layer.lightIndex];

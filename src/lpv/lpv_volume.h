@@ -9,8 +9,11 @@
 //
 // Why buffers and float32 (docs/LPV.md, docs/BENCHMARKS.md): on lavapipe a propagation step over
 // three RGBA 3-D storage images spent its time in the image path (about 2.2 ms per 32^3 step,
-// 20x the bandwidth floor); plain buffer loads are several times cheaper. The 12 floats of one
-// cell sit together, so a gather reads three vec4s per neighbour. Float32 keeps the GPU within
+// 20x the bandwidth floor). The SH grids and the geometry are storage buffers that the passes
+// which gather from them (propagation, the lookups, radiance hints) read through RGBA32F texel
+// views (Buffer::texelView): lavapipe fetches a texel for all SIMD lanes at once, where it loads a
+// storage buffer lane by lane (4.3x faster propagation, bit-identical). The 12 floats of one cell
+// sit together, so a gather reads three texels per neighbour. Float32 keeps the GPU within
 // float rounding of the reference (tested at 1e-5 relative); float16 would halve the bytes but
 // needs 16-bit storage access and costs about 1e-3 relative per stored value.
 //
