@@ -5,7 +5,7 @@
 // loads of the resolve and the SSDO gather; the same float subtraction, so the same result).
 layout(local_size_x = 64) in;
 
-layout(set = 0, binding = 0, std430) readonly buffer Accumulated { vec4 accumulated[]; };  // [slot][cell][channel]
+layout(set = 0, binding = 0) uniform samplerBuffer accumulated;  // [slot][cell][channel] texels
 layout(set = 0, binding = 1, std430) writeonly buffer Exclusive { vec4 exclusive[]; };     // [bin][cell][channel]
 
 layout(push_constant) uniform Params {
@@ -18,5 +18,5 @@ void main() {
     if (i >= params.valuesPerGrid * params.bins) return;
     uint bin = i / params.valuesPerGrid;
     uint value = i - bin * params.valuesPerGrid;
-    exclusive[i] = accumulated[value] - accumulated[(1u + bin) * params.valuesPerGrid + value];
+    exclusive[i] = texelFetch(accumulated, int(value)) - texelFetch(accumulated, int((1u + bin) * params.valuesPerGrid + value));
 }

@@ -16,7 +16,7 @@ struct ExclusionParams {
 };
 
 const std::vector<BindingDesc>& exclusionBindings() {
-    static const std::vector<BindingDesc> bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+    static const std::vector<BindingDesc> bindings = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
                                                       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}};
     return bindings;
 }
@@ -31,13 +31,13 @@ void LpvExclusionPass::create(VulkanContext& ctx, uint32_t maxVolumes) {
 LpvExclusionPass::Bindings LpvExclusionPass::bind(VulkanContext& ctx, const LpvVolume& volume) const {
     assert(volume.bins > 1);
     Bindings b{allocateSet(ctx, pool, program.setLayout)};
-    writeBufferDescriptor(ctx, b.set, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, volume.accumulated.buffer);
+    writeTexelBufferDescriptor(ctx, b.set, 0, volume.accumulated.texelView);
     writeBufferDescriptor(ctx, b.set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, volume.exclusive.buffer);
     return b;
 }
 
 void LpvExclusionPass::record(const PassRecorder& rec, const LpvVolume& volume, const Bindings& bindings) const {
-    rec.use({}, {{&volume.accumulated, uses::kStorageRead}, {&volume.exclusive, uses::kStorageWrite}});
+    rec.use({}, {{&volume.accumulated, uses::kTexelRead}, {&volume.exclusive, uses::kStorageWrite}});
     const ExclusionParams params{volume.cellCount() * 3, uint32_t(volume.bins)};
     dispatchCompute1D(rec.cmd(), program, bindings.set, params.valuesPerGrid * params.bins, kGroupSize, &params,
                       sizeof(params));
