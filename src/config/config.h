@@ -106,7 +106,7 @@ struct Config {
     float lpvViewOffset = 0.0f;          // lpv.view_offset     [0, 0.5] cascade centres pushed ahead along the view, in extents
     bool lpvGridSnap = true;             // lpv.grid_snap       camera-centred cascades snap to whole cells (off: for stability studies)
     bool lpvRsmSnap = true;              // lpv.rsm_snap        RSM frusta snap to whole texels / the spot snap grid (off: ditto)
-    uint32_t lpvRsmResolution = 256;     // lpv.rsm_resolution  [64, 2048] RSM texels per side, per light
+    uint32_t lpvRsmResolution = 128;     // lpv.rsm_resolution  [64, 2048] RSM texels per side, per light (docs/BENCHMARKS.md: 256 costs 2x, within 0.03 NRMSE)
     bool lpvOcclusion = true;            // lpv.occlusion       geometry volume blocks propagation
     bool lpvGbufferOcclusion = false;    // lpv.gbuffer_occlusion camera G-buffer surfels join the geometry volume (view-dependent)
     uint32_t lpvGbufferStride = 4;       // lpv.gbuffer_stride  [1, 16] one surfel per stride x stride pixels
