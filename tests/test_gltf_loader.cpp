@@ -300,6 +300,24 @@ TEST(GltfLoader, ImageUriNamingAFolderFallsBackToWhite) {
     std::filesystem::remove_all(dir);
 }
 
+// glTF allows a URI that leaves the scene's folder: it loads with a warning naming it, and is
+// refused with strict (lpv render --strict).
+TEST(GltfLoader, FilesOutsideTheScenesFolderWarnOrAreRefused) {
+    const std::string path = fixture("outside_folder/up_one.gltf");  // its buffer is "../interleaved.bin"
+    const Scene scene = lpv::loadGltfScene(path);
+    EXPECT_FALSE(scene.draws.empty());
+    EXPECT_EQ(countWarningsContaining(scene, "'../interleaved.bin' lies outside the scene's folder"), 1u);
+    try {
+        lpv::loadGltfScene(path, {.strict = true});
+        ADD_FAILURE() << "no error with strict";
+    } catch (const lpv::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("outside the scene's folder (refused with --strict)"), std::string::npos)
+            << e.what();
+    }
+    // Inside the folder, strict changes nothing.
+    EXPECT_EQ(countWarningsContaining(lpv::loadGltfScene(fixture("interleaved.gltf"), {.strict = true}), "outside"), 0u);
+}
+
 TEST(GltfLoader, BlendIsLoadedAsMask) {
     const Scene scene = lpv::loadGltfScene(fixture("blend.gltf"));
     EXPECT_EQ(scene.materials[0].alphaMode, lpv::AlphaMode::Mask);

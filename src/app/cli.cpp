@@ -59,6 +59,8 @@ std::string usageText() {
          "  --device NAME|INDEX   pick a Vulkan device (default: a discrete GPU, else the first one)\n"
          "  --validate            enable the Vulkan validation layer; any message fails the run (exit 2)\n"
          "  --timeout S           stop a run that takes longer than S seconds (one error line, exit 1, no output)\n"
+         "  --strict              refuse a scene whose buffers or images lie outside its folder ('../', absolute\n"
+         "                        paths; glTF allows them, so without --strict they load with a warning)\n"
          "\n"
          "GI methods (--set gi.method=NAME):\n";
     for (const GiMethodInfo& method : giMethods()) {
@@ -114,6 +116,7 @@ RenderOptions parseRenderArguments(const std::vector<std::string>& args) {
         else if (a == "--stats") options.statsPath = value(i);
         else if (a == "--device") options.device = value(i);
         else if (a == "--validate") options.validate = true;
+        else if (a == "--strict") options.strict = true;
         else if (a == "--timeout") {
             const std::string& text = value(i);
             char* end = nullptr;

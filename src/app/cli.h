@@ -17,6 +17,7 @@ struct RenderOptions {
     std::vector<std::string> aovs;  // knownAovs()
     std::string device;             // "" = auto
     bool validate = false;
+    bool strict = false;            // --strict: refuse scene files outside the scene's folder
     double timeoutSeconds = 0.0;    // --timeout S; 0 = none
 };
 

@@ -70,7 +70,7 @@ int runRender(const std::vector<std::string>& args) {
     Config& config = options.config;
     watchdog.setPhase("loading " + options.scenePath);
     if (isatty(STDERR_FILENO)) std::fprintf(stderr, "lpv: loading %s\r", escapeControlCharacters(options.scenePath).c_str());
-    Scene scene = loadGltfScene(options.scenePath);
+    Scene scene = loadGltfScene(options.scenePath, {.strict = options.strict});
     if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\r\033[K");
     addDefaultCameraAndLights(scene, config, float(config.width) / float(config.height));
     if (size_t(config.cameraIndex) >= scene.cameras.size())

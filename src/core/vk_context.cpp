@@ -206,8 +206,6 @@ VulkanContext::VulkanContext(const ContextOptions& options) {
     features.features.samplerAnisotropy = supported.samplerAnisotropy;
     features.features.imageCubeArray = supported.imageCubeArray;
     features.features.shaderInt16 = supported.shaderInt16;
-    // The LPV resolve indexes its array of cascade buffers with a (dynamically uniform) loop index.
-    features.features.shaderStorageBufferArrayDynamicIndexing = supported.shaderStorageBufferArrayDynamicIndexing;
     features.features.fragmentStoresAndAtomics = supported.fragmentStoresAndAtomics;
     // LPV injection sums in 64-bit fixed point with integer atomics: the sum does not depend on the
     // order of the additions, so the LPV is bit-for-bit repeatable (docs/LPV.md).

@@ -151,20 +151,6 @@ VkPipelineLayout createPipelineLayout(VulkanContext& ctx, const std::vector<VkDe
     return layout;
 }
 
-void writeBufferArrayDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
-                                const std::vector<VkBuffer>& buffers, uint32_t count) {
-    assert(!buffers.empty());
-    std::vector<VkDescriptorBufferInfo> infos(count);
-    for (uint32_t i = 0; i < count; ++i) infos[i] = {buffers[std::min<size_t>(i, buffers.size() - 1)], 0, VK_WHOLE_SIZE};
-    VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
-                               .dstSet = set,
-                               .dstBinding = binding,
-                               .descriptorCount = count,
-                               .descriptorType = type,
-                               .pBufferInfo = infos.data()};
-    vkUpdateDescriptorSets(ctx.device, 1, &write, 0, nullptr);
-}
-
 ComputeProgram createComputeProgram(VulkanContext& ctx, const std::string& shader, const std::vector<BindingDesc>& bindings,
                                     uint32_t pushConstantBytes) {
     ComputeProgram program;

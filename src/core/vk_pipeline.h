@@ -77,15 +77,12 @@ VkDescriptorSet allocateSet(VulkanContext& ctx, VkDescriptorPool pool, VkDescrip
 void writeBufferDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
                            VkBuffer buffer, VkDeviceSize offset = 0, VkDeviceSize range = VK_WHOLE_SIZE);
 // A uniform texel buffer binding through the buffer's texel view (createTexelView), and an array
-// binding of `count` of them, filled like writeBufferArrayDescriptor.
+// binding of `count` of them from `views`; slots past its end repeat the last view, so that every
+// descriptor is valid when a shader reads fewer.
 void writeTexelBufferDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkBufferView view);
 void writeTexelBufferArrayDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding,
                                      const std::vector<VkBufferView>& views, uint32_t count);
 void writeImageDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
                           VkImageView view, VkSampler sampler, VkImageLayout layout);
-// Fills an array binding of `count` buffers (whole ranges) from `buffers`; slots past its end
-// repeat the last buffer, so that every descriptor is valid when a shader reads fewer.
-void writeBufferArrayDescriptor(VulkanContext& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
-                                const std::vector<VkBuffer>& buffers, uint32_t count);
 
 }  // namespace lpv

@@ -124,7 +124,8 @@ uint32_t readLe32(const std::vector<uint8_t>& bytes, size_t offset) {
 
 class GltfLoader {
 public:
-    GltfLoader(const std::string& path, Scene& scene) : path_(path), scene_(scene) {}
+    GltfLoader(const std::string& path, const SceneLoadOptions& options, Scene& scene)
+        : path_(path), options_(options), scene_(scene) {}
 
     void load() {
         const auto start = std::chrono::steady_clock::now();
@@ -192,6 +193,30 @@ private:
         checkVersion(json);
         checkRequiredExtensions(json);
         checkBufferFiles(json);
+        checkFilesStayInFolder(json);
+    }
+
+    // glTF allows URIs that leave the scene's folder; a scene from elsewhere should not read files
+    // its folder does not hold without saying so.
+    void checkFilesStayInFolder(const nlohmann::json& json) {
+        for (const char* kind : {"buffers", "images"}) {
+            const auto list = json.find(kind);
+            if (list == json.end() || !list->is_array()) continue;
+            for (size_t i = 0; i < list->size(); ++i) {
+                const auto& entry = (*list)[i];
+                if (!entry.is_object() || !entry.contains("uri") || !entry["uri"].is_string()) continue;
+                const std::string uri = entry["uri"];
+                if (uri.rfind("data:", 0) == 0) continue;
+                const std::filesystem::path relative = std::filesystem::path(percentDecode(uri)).lexically_normal();
+                const bool outside = relative.is_absolute() || relative.has_root_name() ||
+                                     (!relative.empty() && *relative.begin() == "..");
+                if (!outside) continue;
+                const std::string what = std::string(kind == std::string("buffers") ? "buffer " : "image ") +
+                                         std::to_string(i) + " file '" + uri + "' lies outside the scene's folder";
+                if (options_.strict) fail(what + " (refused with --strict)");
+                warn(what);
+            }
+        }
     }
 
     void checkVersion(const nlohmann::json& json) {
@@ -644,6 +669,7 @@ private:
     }
 
     std::string path_;
+    SceneLoadOptions options_;
     Scene& scene_;
     std::vector<uint8_t> bytes_;
     bool isBinary_ = false;
@@ -663,9 +689,9 @@ private:
 
 }  // namespace
 
-Scene loadGltfScene(const std::string& path) {
+Scene loadGltfScene(const std::string& path, const SceneLoadOptions& options) {
     Scene scene;
-    GltfLoader(path, scene).load();
+    GltfLoader(path, options, scene).load();
     return scene;
 }
 

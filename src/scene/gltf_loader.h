@@ -22,6 +22,9 @@
 // - KHR_lights_punctual: directional, spot and point lights; position from the node, direction
 //   = the node's local -Z in world space.
 //
+// - Files: buffer and image URIs are relative to the scene's folder (percent-decoded). One that
+//   leaves it ('../', an absolute path) loads with a warning naming it; with strict, it is refused.
+//
 // Warnings are printed to stderr once each as "warning: <file>: <text>" and kept in
 // Scene::warnings as "<file>: <text>". Errors throw InputError("<file>: <what is wrong>").
 #pragma once
@@ -32,6 +35,10 @@
 
 namespace lpv {
 
-Scene loadGltfScene(const std::string& path);
+struct SceneLoadOptions {
+    bool strict = false;  // refuse buffer and image files outside the scene's folder
+};
+
+Scene loadGltfScene(const std::string& path, const SceneLoadOptions& options = {});
 
 }  // namespace lpv
