@@ -59,9 +59,8 @@ void SsdoPass::create(VulkanContext& ctx, uint32_t maxBindings) {
         bindings.push_back({kFirstOutput + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp});
     bindings.push_back({kLpvParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, comp});
     bindings.push_back({kLpvAccumulated, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, comp, LPV_MAX_CASCADES});
-    placeholder = createBuffer(ctx, sizeof(gpu::LpvResolveParams),
-                               VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, false);
-    createTexelView(ctx, placeholder, VK_FORMAT_R32G32B32A32_SFLOAT, 16);
+    // Stands in for the parameters (a uniform block) and the cascades (texels).
+    placeholder = createVec4TexelBuffer(ctx, sizeof(gpu::LpvResolveParams), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     program = createComputeProgram(ctx, "ssdo.comp", bindings, 0);
     pool = createDescriptorPoolFor(ctx, bindings, maxBindings);
     sampler = createClampSampler(ctx, false);
