@@ -24,8 +24,8 @@ layout(set = 0, binding = 1) uniform sampler2D gbufferNormalSpecPower;
 // storage-buffer load loops over the lanes (docs/BENCHMARKS.md).
 layout(set = 0, binding = 2, std140) uniform CameraView { ViewUniforms camera; };
 layout(set = 0, binding = 3, std140) uniform Resolve { LpvResolveParams lpvParams; };
-// Per cascade the lookup grid's SH, [slot][cell][channel] vec4 (lpv_volume.h), as texels.
-layout(set = 0, binding = 4) uniform samplerBuffer lpvAccumulated[LPV_MAX_CASCADES];
+// Per cascade its lookup grid (LpvVolume::lookupGrid): half-precision SH as RGBA32UI texels.
+layout(set = 0, binding = 4) uniform usamplerBuffer lpvLookupGrid[LPV_MAX_CASCADES];
 layout(set = 0, binding = 5, rgba16f) uniform writeonly image2D indirectLight;
 // Bent normal xyz, cos(aperture) w (read only when lpvParams.bentCone is 1).
 layout(set = 0, binding = 6) uniform sampler2D bentConeTexture;

@@ -30,7 +30,7 @@ layout(set = 0, binding = 7, rgba16f) uniform writeonly image2D bounceImage;
 layout(set = 0, binding = 8, rgba16f) uniform writeonly image2D bentConeImage;
 // The LPV (read with SSDO_FLAG_LPV_GATHER; otherwise bound to placeholders).
 layout(set = 0, binding = 9, std140) uniform LpvResolve { LpvResolveParams lpvParams; };
-layout(set = 0, binding = 10) uniform samplerBuffer lpvAccumulated[LPV_MAX_CASCADES];
+layout(set = 0, binding = 10) uniform usamplerBuffer lpvLookupGrid[LPV_MAX_CASCADES];
 #include "include/lpv_lookup.glsl"
 
 // World position of G-buffer texel `pixel` (at the SSDO resolution) with the given depth and

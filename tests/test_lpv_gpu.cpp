@@ -21,7 +21,7 @@
 #include "lpv/lpv_volume.h"
 #include "lpv_types.h"
 #include "passes/lpv_inject_pass.h"
-#include "passes/lpv_exclusion_pass.h"
+#include "passes/lpv_lookup_grid_pass.h"
 #include "passes/lpv_propagate_pass.h"
 #include "sh.h"
 #include "render_test_util.h"
@@ -196,9 +196,10 @@ lpv::LpvPropagatePass LpvGpu::propagate_;
 
 TEST_F(LpvGpu, VolumeByteCountsAndRoundTrip) {
     Volume v = makeVolume(8);
-    // Three SH grids of 8^3 cells x 3 channels x vec4: 3 * 512 * 48 bytes; geometry (two vec4) and
-    // reflectance 512 * (32 + 16); 64-bit sums: light 512 * 12 values, surfels 2 sources * 512 * 10.
-    EXPECT_EQ(v.volume.shBytes(), 3u * 512u * 48u);
+    // Three SH grids of 8^3 cells x 3 channels x vec4: 3 * 512 * 48 bytes, and the half-precision
+    // lookup grid, two uvec4 per cell: 512 * 32; geometry (two vec4) and reflectance 512 * (32 + 16);
+    // 64-bit sums: light 512 * 12 values, surfels 2 sources * 512 * 10.
+    EXPECT_EQ(v.volume.shBytes(), 3u * 512u * 48u + 512u * 32u);
     EXPECT_EQ(v.volume.geometryBytes(), 512u * (32u + 16u));
     EXPECT_EQ(v.volume.injectionBufferBytes(), 512u * 12u * 8u + 2u * 512u * 10u * 8u);
     lpv::GridPlacement p = placement(8);
@@ -310,32 +311,45 @@ TEST_F(LpvGpu, BinnedPropagationWithBouncesMatchesReference) {
     }
 }
 
-// Self-exclusion lookup grids: slot b holds the sum minus bin b, the subtraction each lookup used
-// to make at every corner, to the bit.
-TEST_F(LpvGpu, ExclusionGridsAreTheSumMinusEachBin) {
+// Lookup grids: with self-exclusion bins, slot b holds the sum minus bin b (the subtraction each
+// lookup used to make at every corner), without bins the accumulated grid; both rounded to half
+// precision once, so within half a unit in the last place of the half (2^-11 relative) of the
+// float values.
+TEST_F(LpvGpu, LookupGridsAreTheSumMinusEachBinInHalfPrecision) {
     lpv::GridPlacement p = placement(8);
     std::vector<lpv::ShGrid> slots;
     for (int s = 0; s < 1 + LPV_NORMAL_BINS; ++s) slots.push_back(randomShGrid(p, 83 + unsigned(s)));
-    Volume v = makeVolume(8, LPV_NORMAL_BINS);
-    lpv::uploadShGrids(*ctx_, v.volume.accumulated, slots);
-    lpv::LpvExclusionPass pass;
-    pass.create(*ctx_, 1);
-    lpv::LpvExclusionPass::Bindings bindings = pass.bind(*ctx_, v.volume);
-    record([&](const lpv::PassRecorder& rec) { pass.record(rec, v.volume, bindings); });
-    EXPECT_EQ(&v.volume.lookup(), &v.volume.exclusive);
-    for (int b = 0; b < LPV_NORMAL_BINS; ++b) {
-        lpv::ShGrid got = lpv::readbackShGrid(*ctx_, v.volume.exclusive, p, b);
-        size_t differing = 0;
+    lpv::LpvLookupGridPass pass;
+    pass.create(*ctx_, 2);
+    // The largest difference relative to the value (or, near zero, to the smallest normal half).
+    auto worstRelative = [](const lpv::ShGrid& got, const lpv::ShGrid& sum, const lpv::ShGrid* bin) {
+        float worst = 0.0f;
         for (int c = 0; c < 3; ++c)
             for (size_t i = 0; i < got.channels[c].size(); ++i)
-                differing += got.channels[c][i] != slots[0].channels[c][i] - slots[size_t(1 + b)].channels[c][i];
-        EXPECT_EQ(differing, 0u) << "bin " << b;
-    }
-    pass.destroy(*ctx_);
+                for (int k = 0; k < 4; ++k) {
+                    const float expected = bin ? sum.channels[c][i][k] - bin->channels[c][i][k] : sum.channels[c][i][k];
+                    const float scale = std::max(std::abs(expected), 6.1e-5f);
+                    worst = std::max(worst, std::abs(got.channels[c][i][k] - expected) / scale);
+                }
+        return worst;
+    };
+    const float halfUlp = 1.0f / 2048.0f;
+    Volume v = makeVolume(8, LPV_NORMAL_BINS);
+    lpv::uploadShGrids(*ctx_, v.volume.accumulated, slots);
+    lpv::LpvLookupGridPass::Bindings bindings = pass.bind(*ctx_, v.volume);
+    record([&](const lpv::PassRecorder& rec) { pass.record(rec, v.volume, bindings); });
+    for (int b = 0; b < LPV_NORMAL_BINS; ++b)
+        EXPECT_LE(worstRelative(lpv::readbackLookupGrid(*ctx_, v.volume, p, b), slots[0], &slots[size_t(1 + b)]),
+                  halfUlp)
+            << "bin " << b;
     lpv::destroyLpvVolume(*ctx_, v.volume);
-    // Without bins the lookups read the accumulated grid itself.
+
     Volume single = makeVolume(8);
-    EXPECT_EQ(&single.volume.lookup(), &single.volume.accumulated);
+    lpv::uploadShGrid(*ctx_, single.volume.accumulated, slots[0]);
+    lpv::LpvLookupGridPass::Bindings singleBindings = pass.bind(*ctx_, single.volume);
+    record([&](const lpv::PassRecorder& rec) { pass.record(rec, single.volume, singleBindings); });
+    EXPECT_LE(worstRelative(lpv::readbackLookupGrid(*ctx_, single.volume, p, 0), slots[0], nullptr), halfUlp);
+    pass.destroy(*ctx_);
     lpv::destroyLpvVolume(*ctx_, single.volume);
 }
 

@@ -1,8 +1,8 @@
 // Radiance of the cascaded LPV at a surface point (Kaplanyan and Dachsbacher 2010; docs/LPV.md), shared by the LPV
 // resolve and the SSDO gather. The including shader declares, before including this file,
 //   LpvResolveParams lpvParams;                        (the cascades and the blend settings)
-//   uniform samplerBuffer lpvAccumulated[LPV_MAX_CASCADES];   (each cascade's LpvVolume::lookup():
-//                                                               [slot][cell][channel] SH texels)
+//   uniform usamplerBuffer lpvLookupGrid[LPV_MAX_CASCADES];  (each cascade's LpvVolume::lookupGrid:
+//                                                             [slot][cell] two texels of half SH)
 //
 // lpvRadianceAt returns, per colour channel, the 2-band SH of the radiance I(w) / s^2 of the
 // light travelling in direction w, trilinear in each cascade (clamped to the outermost cell
@@ -15,7 +15,7 @@
 // so blending the radiance is blending the irradiance. lpvParams.intensity is applied.
 // With self-exclusion (lpvParams.bins > 1) the light of the bin of the point's own normal is left
 // out: surfaces that face the same way cannot light each other (lpv_constants.h). The lookup
-// grids hold that already (slot b = all bins but b, lpv_exclusion.comp).
+// grids hold that already (slot b = all bins but b, lpv_lookup_grid.comp).
 #ifndef LPV_LOOKUP_GLSL
 #define LPV_LOOKUP_GLSL
 
@@ -25,24 +25,26 @@
 // One texel of cascade `cascade`'s lookup grid. Array elements are indexed with constants: a
 // dynamically indexed array of texel buffers needs a feature lavapipe lacks
 // (shaderUniformTexelBufferArrayDynamicIndexing); the switch is uniform across the dispatch.
-vec4 lpvLookupTexel(int cascade, int index) {
+uvec4 lpvLookupTexel(int cascade, int index) {
     switch (cascade) {
-        case 0: return texelFetch(lpvAccumulated[0], index);
-        case 1: return texelFetch(lpvAccumulated[1], index);
-        case 2: return texelFetch(lpvAccumulated[2], index);
-        case 3: return texelFetch(lpvAccumulated[3], index);
-        case 4: return texelFetch(lpvAccumulated[4], index);
-        default: return texelFetch(lpvAccumulated[5], index);
+        case 0: return texelFetch(lpvLookupGrid[0], index);
+        case 1: return texelFetch(lpvLookupGrid[1], index);
+        case 2: return texelFetch(lpvLookupGrid[2], index);
+        case 3: return texelFetch(lpvLookupGrid[3], index);
+        case 4: return texelFetch(lpvLookupGrid[4], index);
+        default: return texelFetch(lpvLookupGrid[5], index);
     }
 }
 #if LPV_MAX_CASCADES != 6
 #error "lpvLookupTexel has one case per cascade"
 #endif
 
+vec4 lpvUnpackHalves(uint xy, uint zw) { return vec4(unpackHalf2x16(xy), unpackHalf2x16(zw)); }
+
 // slot: 0 without bins, else the receiver's normal bin b (the grid of all bins but b).
 void lpvCascadeIntensity(int cascade, int slot, vec3 u, out vec4 intensity[3]) {
     int n = lpvParams.gridSize;
-    int slotBase = slot * n * n * n * 3;
+    int slotBase = slot * n * n * n * 2;
     vec3 t = clamp(u - 0.5, vec3(0.0), vec3(float(n - 1)));
     ivec3 i0 = min(ivec3(floor(t)), ivec3(n - 2));
     vec3 f = t - vec3(i0);
@@ -52,8 +54,12 @@ void lpvCascadeIntensity(int cascade, int slot, vec3 u, out vec4 intensity[3]) {
         vec3 w3 = mix(1.0 - f, f, vec3(offset));
         float weight = w3.x * w3.y * w3.z;
         ivec3 cell = i0 + offset;
-        int base = slotBase + (cell.x + n * (cell.y + n * cell.z)) * 3;
-        for (int c = 0; c < 3; ++c) intensity[c] += weight * lpvLookupTexel(cascade, base + c);
+        int base = slotBase + (cell.x + n * (cell.y + n * cell.z)) * 2;
+        uvec4 channels01 = lpvLookupTexel(cascade, base);
+        uvec2 channel2 = lpvLookupTexel(cascade, base + 1).xy;
+        intensity[0] += weight * lpvUnpackHalves(channels01.x, channels01.y);
+        intensity[1] += weight * lpvUnpackHalves(channels01.z, channels01.w);
+        intensity[2] += weight * lpvUnpackHalves(channel2.x, channel2.y);
     }
 }
 

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/gtc/packing.hpp>
+
 #include "core/input_error.h"
 #include "core/vk_context.h"
 #include "lpv_types.h"
@@ -54,7 +56,7 @@ std::vector<std::vector<glm::vec4>> readback(VulkanContext& ctx, const std::vect
 }  // namespace
 
 uint64_t LpvVolume::shBytes() const {
-    return propagation[0].size + propagation[1].size + accumulated.size + exclusive.size;
+    return propagation[0].size + propagation[1].size + accumulated.size + lookupGrid.size;
 }
 
 uint64_t LpvVolume::geometryBytes() const { return geometry.size + reflectance.size; }
@@ -74,14 +76,16 @@ LpvVolume createLpvVolume(VulkanContext& ctx, int size, int bins) {
                              std::to_string(bins) + " normal bins)";
     for (Buffer& b : volume.propagation) b = createTexelBuffer(ctx, bins * cells * 3 * sizeof(glm::vec4), what);
     volume.accumulated = createTexelBuffer(ctx, volume.accumulatedSlots() * cells * 3 * sizeof(glm::vec4), what);
-    if (bins > 1) volume.exclusive = createTexelBuffer(ctx, bins * cells * 3 * sizeof(glm::vec4), what);
+    volume.lookupGrid = createBuffer(ctx, bins * cells * 2 * sizeof(glm::uvec4),
+                                     kUsage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, false, what);
+    createTexelView(ctx, volume.lookupGrid, VK_FORMAT_R32G32B32A32_UINT, sizeof(glm::uvec4));
     volume.geometry = createTexelBuffer(ctx, cells * sizeof(gpu::LpvBlocking), "an LPV geometry volume");
     volume.reflectance = createTexelBuffer(ctx, cells * sizeof(glm::vec4), "an LPV geometry volume");
     volume.lightInjection = createBuffer(ctx, bins * cells * 3 * 4 * sizeof(int64_t), kUsage, false);
     volume.geometryInjection =
         createBuffer(ctx, LPV_SURFEL_SOURCES * cells * LPV_GEOMETRY_SUM_VALUES * sizeof(int64_t), kUsage, false);
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
-        for (const Buffer* b : {&volume.propagation[0], &volume.propagation[1], &volume.accumulated, &volume.exclusive,
+        for (const Buffer* b : {&volume.propagation[0], &volume.propagation[1], &volume.accumulated, &volume.lookupGrid,
                                 &volume.geometry, &volume.reflectance, &volume.lightInjection, &volume.geometryInjection})
             if (b->buffer) vkCmdFillBuffer(cmd, b->buffer, 0, VK_WHOLE_SIZE, 0);
         barrierAfterTransfer(cmd);
@@ -90,7 +94,7 @@ LpvVolume createLpvVolume(VulkanContext& ctx, int size, int bins) {
 }
 
 void destroyLpvVolume(VulkanContext& ctx, LpvVolume& volume) {
-    for (Buffer* b : {&volume.propagation[0], &volume.propagation[1], &volume.accumulated, &volume.exclusive,
+    for (Buffer* b : {&volume.propagation[0], &volume.propagation[1], &volume.accumulated, &volume.lookupGrid,
                       &volume.geometry, &volume.reflectance, &volume.lightInjection, &volume.geometryInjection})
         if (b->buffer) destroyBuffer(ctx, *b);
     volume = {};
@@ -115,6 +119,26 @@ ShGrid readbackShGrid(VulkanContext& ctx, const Buffer& buffer, const GridPlacem
     assert(interleaved.size() >= (size_t(slot) + 1) * cells * 3);
     for (size_t i = 0; i < cells; ++i)
         for (int c = 0; c < 3; ++c) grid.channels[c][i] = interleaved[(slot * cells + i) * 3 + c];
+    return grid;
+}
+
+ShGrid readbackLookupGrid(VulkanContext& ctx, const LpvVolume& volume, const GridPlacement& placement, int slot) {
+    assert(volume.size == placement.size && slot >= 0 && slot < volume.bins);
+    const std::vector<uint8_t> bytes = readbackBuffer(ctx, volume.lookupGrid);
+    std::vector<glm::uvec4> texels(bytes.size() / sizeof(glm::uvec4));
+    std::memcpy(texels.data(), bytes.data(), bytes.size());
+    ShGrid grid(placement);
+    const size_t cells = grid.channels[0].size();
+    auto halves = [](uint32_t lowHigh0, uint32_t lowHigh1) {
+        return glm::vec4(glm::unpackHalf2x16(lowHigh0), glm::unpackHalf2x16(lowHigh1));
+    };
+    for (size_t i = 0; i < cells; ++i) {
+        const glm::uvec4 a = texels[(size_t(slot) * cells + i) * 2];
+        const glm::uvec4 b = texels[(size_t(slot) * cells + i) * 2 + 1];
+        grid.channels[0][i] = halves(a.x, a.y);
+        grid.channels[1][i] = halves(a.z, a.w);
+        grid.channels[2][i] = halves(b.x, b.y);
+    }
     return grid;
 }
 

@@ -44,9 +44,13 @@ struct LpvVolume {
     // Injected grid + every step's output: what lighting reads. Slot 0 is the sum of all bins;
     // with bins, slot 1 + b holds bin b alone ([slot][cell][channel]).
     Buffer accumulated;
-    // With bins only: what a receiver of each normal bin looks up, slot b = the sum minus bin b
-    // ([bin][cell][channel]; LpvExclusionPass fills it after every frame's propagation or gather).
-    Buffer exclusive;
+    // What the lookups read (lpv_lookup.glsl), written by LpvLookupGridPass after every frame's
+    // propagation or gather: [slot][cell] two RGBA32UI texels of half-precision SH (channel 0
+    // then 1 in the first, channel 2 in the second's xy). Slot 0 is the accumulated light, or with
+    // bins, slot b the sum minus bin b (what a receiver of normal bin b reads). Half precision
+    // because the lookup's result is stored as RGBA16F anyway, and two fetches per corner
+    // instead of three cost a third less on lavapipe (docs/BENCHMARKS.md).
+    Buffer lookupGrid;
     Buffer geometry;     // [cell] gpu::LpvBlocking (lpv_blocking.h), mean clamped to at most 1
     Buffer reflectance;  // albedo * mean blocking
     // Injection sums in 64-bit fixed point (lpv_inject.comp): light [cell][channel] 4 values;
@@ -57,8 +61,6 @@ struct LpvVolume {
 
     uint32_t cellCount() const { return uint32_t(size) * uint32_t(size) * uint32_t(size); }
     int accumulatedSlots() const { return bins > 1 ? 1 + bins : 1; }
-    // The buffer the lookups read (lpv_lookup.glsl): `exclusive` with bins, else `accumulated`.
-    const Buffer& lookup() const { return bins > 1 ? exclusive : accumulated; }
     // Bytes of the three SH grids, of geometry + reflectance, of the injection sums.
     uint64_t shBytes() const;
     uint64_t geometryBytes() const;
@@ -81,6 +83,8 @@ void uploadShGrid(VulkanContext& ctx, const Buffer& buffer, const ShGrid& grid);
 void uploadShGrids(VulkanContext& ctx, const Buffer& buffer, const std::vector<ShGrid>& slots);
 // Grid `slot` of the buffer (0: the first, or the only one).
 ShGrid readbackShGrid(VulkanContext& ctx, const Buffer& buffer, const GridPlacement& placement, int slot = 0);
+// Slot `slot` of the lookup grid, unpacked to float.
+ShGrid readbackLookupGrid(VulkanContext& ctx, const LpvVolume& volume, const GridPlacement& placement, int slot);
 void uploadGeometryGrid(VulkanContext& ctx, const LpvVolume& volume, const GeometryGrid& geometry);
 GeometryGrid readbackGeometryGrid(VulkanContext& ctx, const LpvVolume& volume, const GridPlacement& placement);
 

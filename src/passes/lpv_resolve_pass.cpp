@@ -37,9 +37,9 @@ void LpvResolvePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Ren
     writeBufferDescriptor(ctx, set, 2, uniform, views.buffer, 0, sizeof(gpu::ViewUniforms));  // the camera
     writeBufferDescriptor(ctx, set, 3, uniform, params.buffer);
     // Slots of absent cascades repeat the last one; the shader never reads past cascadeCount.
-    std::vector<VkBufferView> accumulated;
-    for (const LpvVolume& v : volumes) accumulated.push_back(v.lookup().texelView);
-    writeTexelBufferArrayDescriptor(ctx, set, 4, accumulated, LPV_MAX_CASCADES);
+    std::vector<VkBufferView> lookupGrids;
+    for (const LpvVolume& v : volumes) lookupGrids.push_back(v.lookupGrid.texelView);
+    writeTexelBufferArrayDescriptor(ctx, set, 4, lookupGrids, LPV_MAX_CASCADES);
     writeImageDescriptor(ctx, set, 5, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, output.view, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
     // Without a bent cone the slot holds the normal image (valid, never read).
@@ -48,7 +48,7 @@ void LpvResolvePass::create(VulkanContext& ctx, VkDescriptorPool pool, const Ren
                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     io.images = {{&depth, uses::sampled(depth)}, {&normal, uses::kSampled}, {&output, uses::kStorageImageWrite}};
     if (bentCone) io.images.push_back({bentConeImage, uses::kSampled});
-    for (const LpvVolume& v : volumes) io.buffers.push_back({&v.lookup(), uses::kTexelRead});
+    for (const LpvVolume& v : volumes) io.buffers.push_back({&v.lookupGrid, uses::kTexelRead});
 }
 
 void LpvResolvePass::update(const gpu::LpvResolveParams& resolveParams) {

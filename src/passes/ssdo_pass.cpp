@@ -27,7 +27,7 @@ enum Binding : uint32_t {
     kAlbedo = 4,
     kFirstOutput = 5,
     kLpvParams = 5 + kSsdoOutputCount,
-    kLpvAccumulated = 6 + kSsdoOutputCount,
+    kLpvLookupGrids = 6 + kSsdoOutputCount,
 };
 
 }  // namespace
@@ -58,9 +58,11 @@ void SsdoPass::create(VulkanContext& ctx, uint32_t maxBindings) {
     for (uint32_t i = 0; i < kSsdoOutputCount; ++i)
         bindings.push_back({kFirstOutput + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp});
     bindings.push_back({kLpvParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, comp});
-    bindings.push_back({kLpvAccumulated, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, comp, LPV_MAX_CASCADES});
-    // Stands in for the parameters (a uniform block) and the cascades (texels).
-    placeholder = createVec4TexelBuffer(ctx, sizeof(gpu::LpvResolveParams), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    bindings.push_back({kLpvLookupGrids, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, comp, LPV_MAX_CASCADES});
+    // Stands in for the parameters (a uniform block) and the lookup grids (RGBA32UI texels).
+    placeholder = createBuffer(ctx, sizeof(gpu::LpvResolveParams),
+                               VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, false);
+    createTexelView(ctx, placeholder, VK_FORMAT_R32G32B32A32_UINT, 16);
     program = createComputeProgram(ctx, "ssdo.comp", bindings, 0);
     pool = createDescriptorPoolFor(ctx, bindings, maxBindings);
     sampler = createClampSampler(ctx, false);
@@ -93,18 +95,18 @@ SsdoPass::Bindings SsdoPass::bind(VulkanContext& ctx, const SsdoSources& sources
 }
 
 void SsdoPass::bindLpv(VulkanContext& ctx, Bindings& b, const Buffer* resolveParams,
-                       const std::vector<const Buffer*>& accumulated) const {
+                       const std::vector<const Buffer*>& lookupGrids) const {
     writeBufferDescriptor(ctx, b.set, kLpvParams, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                           resolveParams ? resolveParams->buffer : placeholder.buffer);
     // Slots past the last cascade repeat it; the shader never reads past cascadeCount.
     std::vector<VkBufferView> cascades;
     b.io.buffers.clear();
-    for (const Buffer* buffer : accumulated) {
+    for (const Buffer* buffer : lookupGrids) {
         cascades.push_back(buffer->texelView);
         b.io.buffers.push_back({buffer, uses::kTexelRead});
     }
     if (cascades.empty()) cascades.push_back(placeholder.texelView);
-    writeTexelBufferArrayDescriptor(ctx, b.set, kLpvAccumulated, cascades, LPV_MAX_CASCADES);
+    writeTexelBufferArrayDescriptor(ctx, b.set, kLpvLookupGrids, cascades, LPV_MAX_CASCADES);
 }
 
 void SsdoPass::record(const PassRecorder& rec, const Bindings& b, const gpu::SsdoUniforms& uniforms) const {

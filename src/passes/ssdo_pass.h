@@ -49,7 +49,7 @@ struct SsdoPass {
         VkDescriptorSet set = VK_NULL_HANDLE;
         Buffer uniforms;  // host-visible SsdoUniforms
         std::array<const Image*, kSsdoOutputCount> outputs{};
-        PassIo io;  // the sources, the outputs and (bindLpv) the LPV's accumulated buffers
+        PassIo io;  // the sources, the outputs and (bindLpv) the LPV's lookup grids
     };
 
     VkDescriptorPool pool = VK_NULL_HANDLE;
@@ -61,9 +61,10 @@ struct SsdoPass {
     // The LPV's buffers start as placeholders; bindLpv sets them.
     Bindings bind(VulkanContext& ctx, const SsdoSources& sources, const std::array<Image, kSsdoOutputCount>& outputs) const;
     // The LPV for SSDO_FLAG_LPV_GATHER: the resolve's LpvResolveParams buffer and the cascades'
-    // accumulated buffers, innermost first (empty: placeholders). Call before recording.
+    // lookup grids (LpvVolume::lookupGrid), innermost first (empty: placeholders). Call before
+    // recording.
     void bindLpv(VulkanContext& ctx, Bindings& bindings, const Buffer* resolveParams,
-                 const std::vector<const Buffer*>& accumulated) const;
+                 const std::vector<const Buffer*>& lookupGrids) const;
     // Writes `uniforms` into the bindings' buffer (host memory, read at submit: record one use per
     // Bindings per submission) and records the dispatch.
     void record(const PassRecorder& rec, const Bindings& bindings, const gpu::SsdoUniforms& uniforms) const;

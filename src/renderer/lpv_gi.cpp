@@ -68,10 +68,10 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
     else
         propagatePass_.create(ctx, cascades);
     const int bins = config.lpvSelfExclusion ? LPV_NORMAL_BINS : 1;
-    if (bins > 1) exclusionPass_.create(ctx, cascades);
+    lookupGridPass_.create(ctx, cascades);
     for (uint32_t i = 0; i < cascades; ++i) {
         volumes_.push_back(createLpvVolume(ctx, int(config.lpvCells), bins));
-        if (bins > 1) exclusionBindings_.push_back(exclusionPass_.bind(ctx, volumes_.back()));
+        lookupGridBindings_.push_back(lookupGridPass_.bind(ctx, volumes_.back()));
         injectBindings_.push_back(injectPass_.bind(ctx, volumes_.back(), &vpls_, &surfels_));
         if (info_.radianceHints)
             radianceHintsBindings_.push_back(radianceHintsPass_.bind(ctx, volumes_.back(), vpls_, surfels_));
@@ -122,7 +122,7 @@ LpvGi::~LpvGi() {
         destroySsdoTargets(ctx_, lowGbuffer_);
     }
     radianceHintsPass_.destroy(ctx_);
-    exclusionPass_.destroy(ctx_);
+    lookupGridPass_.destroy(ctx_);
     propagatePass_.destroy(ctx_);
     injectPass_.destroy(ctx_);
     for (LpvVolume& v : volumes_) destroyLpvVolume(ctx_, v);
@@ -189,13 +189,12 @@ void LpvGi::recordRadianceHints(const PassRecorder& rec, const FrameData& frame)
         radianceHintsPass_.record(rec, volumes_[i], radianceHintsBindings_[i], info_.plan.cascades[i].placement,
                                   info_.vplCount, config_.radianceHintsOcclusion);
     }
-    recordExclusion(rec);
+    recordLookupGrids(rec);
 }
 
-void LpvGi::recordExclusion(const PassRecorder& rec) {
-    if (exclusionBindings_.empty()) return;
-    auto scope = rec.scope("lpv_exclusion");
-    for (size_t i = 0; i < volumes_.size(); ++i) exclusionPass_.record(rec, volumes_[i], exclusionBindings_[i]);
+void LpvGi::recordLookupGrids(const PassRecorder& rec) {
+    auto scope = rec.scope("lpv_lookup_grid");
+    for (size_t i = 0; i < volumes_.size(); ++i) lookupGridPass_.record(rec, volumes_[i], lookupGridBindings_[i]);
 }
 
 void LpvGi::recordVolumes(const PassRecorder& rec, const FrameData& frame) {
@@ -220,7 +219,7 @@ void LpvGi::recordVolumes(const PassRecorder& rec, const FrameData& frame) {
         propagatePass_.record(rec, volumes_[i], propagateBindings_[i], info_.plan.cascades[i].iterations,
                               occlusionFromStep, info_.multipleBounces, propagationKernel(config_));
     }
-    recordExclusion(rec);
+    recordLookupGrids(rec);
 }
 
 void LpvGi::recordIndirect(const PassRecorder& rec, const FrameData&) {
@@ -241,10 +240,10 @@ void LpvGi::recordIndirect(const PassRecorder& rec, const FrameData&) {
     }
 }
 
-std::vector<const Buffer*> LpvGi::lookupBuffers() const {
-    std::vector<const Buffer*> buffers;
-    for (const LpvVolume& v : volumes_) buffers.push_back(&v.lookup());
-    return buffers;
+std::vector<const Buffer*> LpvGi::lookupGrids() const {
+    std::vector<const Buffer*> grids;
+    for (const LpvVolume& v : volumes_) grids.push_back(&v.lookupGrid);
+    return grids;
 }
 void LpvGi::recordDebugView(const PassRecorder& rec, const FrameData& frame, uint32_t debugView) {
     if (debugView < DEBUG_VIEW_RSM_FLUX || debugView > DEBUG_VIEW_GEOMETRY_SLICE) return;
@@ -292,7 +291,7 @@ void LpvGi::addStats(nlohmann::json& stats) const {
         result["multiple_bounces"] = info.multipleBounces;
         result["multiple_bounces_setting"] = config.lpvMultipleBounces;
         result["enclosure"] = config.lpvMultipleBounces == "auto" ? nlohmann::json(info.enclosure) : nlohmann::json(nullptr);
-        result["storage"] = "float32 buffers";
+        result["storage"] = "float32 buffers, half-precision lookup grid";
     }
     stats["lpv"] = result;
 }

@@ -4,8 +4,9 @@
 // (renderer/indirect_lighting.h) and their timer scopes:
 //   recordLightViews: rsm
 //   recordVolumes: lpv_inject (VPLs into every cascade), lpv_geometry (RSM and G-buffer surfels
-//     into every geometry volume), lpv_propagate_c<i> (per cascade), with lpv.self_exclusion
-//     lpv_exclusion (the lookup grid of each normal bin, LpvExclusionPass)
+//     into every geometry volume), lpv_propagate_c<i> (per cascade), lpv_lookup_grid (the
+//     half-precision grids the lookups read, with lpv.self_exclusion one per normal bin,
+//     LpvLookupGridPass)
 //   recordIndirect: lpv_resolve (with lpv.resolve_resolution half or quarter between
 //     lpv_downsample and lpv_upsample), into RenderTargets::indirectLight or, combined with screen-space
 //     GI (renderer/lpv_screen_space_gi.h), into the image the GI combine pass reads
@@ -23,7 +24,7 @@
 #include "lpv/lpv_cascades.h"
 #include "lpv/lpv_volume.h"
 #include "passes/lpv_debug_pass.h"
-#include "passes/lpv_exclusion_pass.h"
+#include "passes/lpv_lookup_grid_pass.h"
 #include "passes/lpv_extract_pass.h"
 #include "passes/lpv_inject_pass.h"
 #include "passes/lpv_propagate_pass.h"
@@ -84,9 +85,9 @@ public:
     const RsmTargets& rsm() const { return rsm_; }
     const Buffer& vplBuffer() const { return vpls_; }
     // For the SSDO gather: the cascades' lookup parameters and the grids it looks up
-    // (LpvVolume::lookup()).
+    // (LpvVolume::lookupGrid).
     const Buffer& resolveParams() const { return resolvePass_.params; }
-    std::vector<const Buffer*> lookupBuffers() const;
+    std::vector<const Buffer*> lookupGrids() const;
     // Off when another pass reads the LPV itself (lpv+ssdo gathers it per sample).
     void setResolveEnabled(bool enabled) { resolveEnabled_ = enabled; }
 
@@ -94,7 +95,7 @@ private:
     uint32_t rsmResolution() const;
     void recordGeometry(const PassRecorder& rec, const FrameData& frame);
     void recordRadianceHints(const PassRecorder& rec, const FrameData& frame);
-    void recordExclusion(const PassRecorder& rec);
+    void recordLookupGrids(const PassRecorder& rec);
 
     VulkanContext& ctx_;
     const Scene& scene_;
@@ -109,8 +110,8 @@ private:
     std::vector<LpvInjectPass::Bindings> injectBindings_;
     LpvPropagatePass propagatePass_;
     std::vector<LpvPropagatePass::Bindings> propagateBindings_;
-    LpvExclusionPass exclusionPass_;
-    std::vector<LpvExclusionPass::Bindings> exclusionBindings_;
+    LpvLookupGridPass lookupGridPass_;
+    std::vector<LpvLookupGridPass::Bindings> lookupGridBindings_;
     RadianceHintsPass radianceHintsPass_;
     std::vector<RadianceHintsPass::Bindings> radianceHintsBindings_;
     LpvResolvePass resolvePass_;

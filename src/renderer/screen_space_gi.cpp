@@ -97,7 +97,7 @@ ScreenSpaceGi::~ScreenSpaceGi() {
 }
 
 void ScreenSpaceGi::bindLpv(const LpvGi& lpv) {
-    if (gatherLpv_) chain_.bindLpv(ctx_, lpv.resolveParams(), lpv.lookupBuffers());
+    if (gatherLpv_) chain_.bindLpv(ctx_, lpv.resolveParams(), lpv.lookupGrids());
 }
 
 const Image* ScreenSpaceGi::lpvBentCone() const {

@@ -44,8 +44,8 @@ struct SsdoChain {
     // camera ViewUniforms do.
     void record(const PassRecorder& rec, const gpu::ViewUniforms& view, const SsdoSettings& settings) const;
     // The LPV the SSDO pass gathers with SSDO_FLAG_LPV_GATHER (SsdoPass::bindLpv).
-    void bindLpv(VulkanContext& ctx, const Buffer& resolveParams, const std::vector<const Buffer*>& accumulated) {
-        ssdo.bindLpv(ctx, ssdoBindings, &resolveParams, accumulated);
+    void bindLpv(VulkanContext& ctx, const Buffer& resolveParams, const std::vector<const Buffer*>& lookupGrids) {
+        ssdo.bindLpv(ctx, ssdoBindings, &resolveParams, lookupGrids);
     }
     void destroy(VulkanContext& ctx);
 };

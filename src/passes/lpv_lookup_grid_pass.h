@@ -1,7 +1,7 @@
-// Self-exclusion lookup grids (shaders/lpv_exclusion.comp.glsl): after a volume's light is final
-// (propagated, or gathered by radiance hints), writes LpvVolume::exclusive, slot b = the sum of all
-// bins minus bin b, which the resolve and the SSDO gather read for a receiver of normal bin b.
-// Only for volumes with bins (lpv.self_exclusion).
+// LPV lookup grids (shaders/lpv_lookup_grid.comp.glsl): after a volume's light is final
+// (propagated, or gathered by radiance hints), writes LpvVolume::lookupGrid, the half-precision
+// grid the resolve and the SSDO gather read: slot 0 the accumulated light, or with self-exclusion
+// bins, slot b the sum of all bins minus bin b (what a receiver of normal bin b reads).
 #pragma once
 
 #include "core/resource_sync.h"
@@ -12,7 +12,7 @@ namespace lpv {
 
 class VulkanContext;
 
-struct LpvExclusionPass {
+struct LpvLookupGridPass {
     struct Bindings {
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
