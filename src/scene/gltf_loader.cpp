@@ -196,26 +196,34 @@ private:
         checkFilesStayInFolder(json);
     }
 
+    // Calls visit(index, uri) for every entry of json[kind] ("buffers", "images") that names an
+    // external file: a string uri that is not a data URI.
+    template <typename Visit>
+    static void forEachFileUri(const nlohmann::json& json, const char* kind, Visit visit) {
+        const auto list = json.find(kind);
+        if (list == json.end() || !list->is_array()) return;
+        for (size_t i = 0; i < list->size(); ++i) {
+            const auto& entry = (*list)[i];
+            if (!entry.is_object() || !entry.contains("uri") || !entry["uri"].is_string()) continue;
+            const std::string uri = entry["uri"];
+            if (uri.rfind("data:", 0) != 0) visit(i, uri);
+        }
+    }
+
     // glTF allows URIs that leave the scene's folder; a scene from elsewhere should not read files
     // its folder does not hold without saying so.
     void checkFilesStayInFolder(const nlohmann::json& json) {
         for (const char* kind : {"buffers", "images"}) {
-            const auto list = json.find(kind);
-            if (list == json.end() || !list->is_array()) continue;
-            for (size_t i = 0; i < list->size(); ++i) {
-                const auto& entry = (*list)[i];
-                if (!entry.is_object() || !entry.contains("uri") || !entry["uri"].is_string()) continue;
-                const std::string uri = entry["uri"];
-                if (uri.rfind("data:", 0) == 0) continue;
+            forEachFileUri(json, kind, [&](size_t i, const std::string& uri) {
                 const std::filesystem::path relative = std::filesystem::path(percentDecode(uri)).lexically_normal();
                 const bool outside = relative.is_absolute() || relative.has_root_name() ||
                                      (!relative.empty() && *relative.begin() == "..");
-                if (!outside) continue;
+                if (!outside) return;
                 const std::string what = std::string(kind == std::string("buffers") ? "buffer " : "image ") +
                                          std::to_string(i) + " file '" + uri + "' lies outside the scene's folder";
                 if (options_.strict) fail(what + " (refused with --strict)");
                 warn(what);
-            }
+            });
         }
     }
 
@@ -252,18 +260,11 @@ private:
     // tinygltf's own message for a missing buffer file is split over several lines; this one
     // names the buffer and the file.
     void checkBufferFiles(const nlohmann::json& json) {
-        const auto buffers = json.find("buffers");
-        if (buffers == json.end() || !buffers->is_array()) return;
-        for (size_t i = 0; i < buffers->size(); ++i) {
-            const auto& buffer = (*buffers)[i];
-            if (!buffer.is_object() || !buffer.contains("uri") || !buffer["uri"].is_string()) continue;
-            const std::string uri = buffer["uri"];
-            if (uri.rfind("data:", 0) == 0) continue;
-            const std::filesystem::path file = baseDir() / percentDecode(uri);
+        forEachFileUri(json, "buffers", [&](size_t i, const std::string& uri) {
             std::error_code ec;
-            if (!std::filesystem::is_regular_file(file, ec))
+            if (!std::filesystem::is_regular_file(baseDir() / percentDecode(uri), ec))
                 fail("buffer " + std::to_string(i) + " file '" + uri + "' not found");
-        }
+        });
     }
 
     std::filesystem::path baseDir() const {
