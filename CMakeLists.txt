@@ -16,6 +16,7 @@ find_package(OpenEXR REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(glfw3 REQUIRED)
 find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's libimgui-dev, with its GLFW and Vulkan backends
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 include(cmake/Shaders.cmake)
@@ -47,7 +48,8 @@ target_compile_definitions(lpv_core PUBLIC
 # Designated initialisers zero the members they omit, which is the point: no warning for that.
 set(LPV_WARNINGS -Wall -Wextra -Wno-missing-field-initializers)
 target_compile_options(lpv_core PRIVATE ${LPV_WARNINGS})
-target_link_libraries(lpv_core PUBLIC Vulkan::Vulkan glm::glm TinyGLTF::TinyGLTF OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
+target_link_libraries(lpv_core PUBLIC Vulkan::Vulkan glm::glm TinyGLTF::TinyGLTF OpenEXR::OpenEXR nlohmann_json::nlohmann_json
+  glfw PkgConfig::IMGUI)
 add_dependencies(lpv_core lpv_shaders)
 
 add_executable(lpv src/app/main.cpp)

@@ -9,6 +9,7 @@ packages=(
     libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
     glslang-tools spirv-tools
     libglfw3-dev libglm-dev libtinygltf-dev libopenexr-dev libimgui-dev
+    xvfb xauth
     nlohmann-json3-dev libstb-dev libgtest-dev
     python3 python3-venv python3-pip
 )

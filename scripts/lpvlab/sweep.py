@@ -295,8 +295,8 @@ def _scene_digest(scene_path):
 
 def renderer_capabilities(binary):
     """What the renderer offers: the AOV names `lpv render --help` lists (the sweep asks for
-    'indirect' only if it is there), its config keys, and its GI methods in chart order from
-    `lpv methods --json` (the renderer's one registry; the toolkit keeps no copy)."""
+    'indirect' only if it is there), and its config keys and GI methods (in chart order) from
+    `lpv methods --json` (the renderer's one key table and registry; the toolkit keeps no copy)."""
     import subprocess
 
     from .render_job import renderer_env
@@ -310,13 +310,14 @@ def renderer_capabilities(binary):
     for line in done.stdout.splitlines():
         if line.strip().startswith("--aov"):
             aovs = [a.strip() for a in line.split(":", 1)[-1].split(",") if a.strip()]
-    keys = [line.strip() for line in done.stdout.splitlines() if re.fullmatch(r"\s+[a-z0-9_]+\.[a-z0-9_.]+", line)]
     try:
         listed = subprocess.run([resolve(binary), "methods", "--json"], capture_output=True, text=True, timeout=60,
                                 env=renderer_env())
-        methods = json.loads(listed.stdout)["gi_methods"] if listed.returncode == 0 else None
+        document = json.loads(listed.stdout) if listed.returncode == 0 else {}
+        methods = document["gi_methods"]
+        keys = [key["name"] for key in document["config_keys"]]
     except (OSError, subprocess.TimeoutExpired, ValueError, KeyError, TypeError):
-        methods = None
+        methods, keys = None, []
     if not isinstance(methods, list) or not all(isinstance(m, str) for m in methods):
         raise ToolkitError(f"{binary}: 'lpv methods --json' gave no list of GI methods")
     return {"aovs": aovs, "config_keys": keys, "gi_methods": methods}

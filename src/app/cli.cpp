@@ -36,10 +36,12 @@ std::string aovNamesNeeding(GiNeed need) {
 
 std::string usageText() {
     std::ostringstream s;
-    s << "lpv: research renderer for light propagation volumes and screen-space GI (Vulkan, headless)\n"
+    s << "lpv: research renderer for light propagation volumes and screen-space GI (Vulkan; headless or in a window)\n"
          "\n"
          "usage:\n"
          "  lpv render --scene FILE [options]   render a glTF 2.0 scene (.gltf or .glb)\n"
+         "  lpv view --scene FILE [options]     open the scene in a window: camera, live settings, timings,\n"
+         "                                      error against a reference (docs/VIEWER.md)\n"
          "  lpv devices                         list the Vulkan devices\n"
          "  lpv methods [--json]                list the GI methods, debug views and AOVs\n"
          "  lpv --help                          this text\n"
@@ -52,6 +54,7 @@ std::string usageText() {
          "  --frames N            counted frames (render.frames)\n"
          "  --warmup K            frames rendered before counting (render.warmup)\n"
          "  --camera I            glTF camera index (render.camera)\n"
+         "  --camera-json FILE    render from the camera in FILE (a stats JSON, or a camera saved by lpv view)\n"
          "  --out DIR             output folder (default out/): frame.png, frame.exr, <aov>.exr\n"
          "  --stats FILE.json     write device, config, per-pass GPU times and scene stats\n"
          "  --aov LIST            comma-separated extra EXR outputs: " << aovNamesNeeding(GiNeed::Nothing) << ";\n"
@@ -62,6 +65,16 @@ std::string usageText() {
          "  --strict              refuse a scene whose buffers or images lie outside its folder ('../', absolute\n"
          "                        paths; glTF allows them, so without --strict they load with a warning)\n"
          "\n"
+         "view options (besides --scene, --config, --set, --width, --height, --camera, --camera-json, --out,\n"
+         "--device, --validate, --strict, --timeout):\n"
+         "  --script FILE         drive the window from a script of steps (docs/VIEWER.md), then exit\n"
+         "  --frames N            close after N frames\n"
+         "  --screenshot STEM     on exit write STEM.png and STEM.exr of the last frame (in --out)\n"
+         "  --reference FILE.exr  a path-traced reference of this view: the error panel scores each frame\n"
+         "  --no-vsync            present frames as fast as they come\n"
+         "  keys: WASD/QE fly, right mouse look, wheel speed, Tab orbit/fly, R reset camera, F1 panels,\n"
+         "        F12 screenshot, Esc quit\n"
+         "\n"
          "GI methods (--set gi.method=NAME):\n";
     for (const GiMethodInfo& method : giMethods()) {
         s << "  " << method.name;
@@ -70,7 +83,12 @@ std::string usageText() {
     }
     s << "\n"
          "config keys (see configs/default.json, docs/CONVENTIONS.md, docs/LPV.md, docs/SSDO.md):\n";
-    for (const std::string& key : configKeys()) s << "  " << key << "\n";
+    for (const ConfigKeyInfo& key : configKeyInfos()) {
+        std::string head = "  " + key.name + "  " + key.range;
+        s << head;
+        for (size_t pad = head.size(); pad < 52; ++pad) s << ' ';
+        s << " " << key.help << (key.scope == KeyScope::Run ? " (lpv render only)" : "") << "\n";
+    }
     s << "\nexit status: 0 success, 1 bad input (one 'error:' line), 2 validation-layer messages\n";
     return s.str();
 }
@@ -93,40 +111,69 @@ void prepareOutputPaths(const RenderOptions& options) {
     }
 }
 
-RenderOptions parseRenderArguments(const std::vector<std::string>& args) {
-    RenderOptions options;
+namespace {
+
+// What both `render` and `view` take, collected before the config is built.
+struct ArgumentState {
     std::vector<std::string> overrides;
     std::string configPath;
-    auto value = [&](size_t& i) -> const std::string& {
-        // A following option is not a value: "--camera --out d" is a missing value, not camera "--out".
-        if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) throw InputError(args[i] + " needs a value");
-        return args[++i];
-    };
+};
+
+// A flag's value; a following option is not a value: "--camera --out d" is a missing value,
+// not camera "--out".
+const std::string& flagValue(const std::vector<std::string>& args, size_t& i) {
+    if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) throw InputError(args[i] + " needs a value");
+    return args[++i];
+}
+
+// The options both commands share; false for any other.
+bool parseSharedOption(const std::vector<std::string>& args, size_t& i, RenderOptions& options, ArgumentState& state) {
+    const std::string& a = args[i];
+    if (a == "--scene") options.scenePath = flagValue(args, i);
+    else if (a == "--config") state.configPath = flagValue(args, i);
+    else if (a == "--set") state.overrides.push_back(flagValue(args, i));
+    else if (a == "--width") state.overrides.push_back("render.width=" + flagValue(args, i));
+    else if (a == "--height") state.overrides.push_back("render.height=" + flagValue(args, i));
+    else if (a == "--camera") state.overrides.push_back("render.camera=" + flagValue(args, i));
+    else if (a == "--out") options.outDir = flagValue(args, i);
+    else if (a == "--camera-json") options.cameraJsonPath = flagValue(args, i);
+    else if (a == "--device") options.device = flagValue(args, i);
+    else if (a == "--validate") options.validate = true;
+    else if (a == "--strict") options.strict = true;
+    else if (a == "--timeout") {
+        const std::string& text = flagValue(args, i);
+        char* end = nullptr;
+        const double seconds = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !std::isfinite(seconds) || seconds <= 0.0 || seconds > 1e6)
+            throw InputError("--timeout expects seconds, a number in (0, 1e6], got '" + text + "'");
+        options.timeoutSeconds = seconds;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+// The config from the defaults, the config file and the overrides, in that order.
+void finishSharedOptions(RenderOptions& options, const ArgumentState& state, const char* command) {
+    if (options.scenePath.empty()) throw InputError(std::string(command) + " needs --scene FILE (see lpv --help)");
+    if (!state.configPath.empty()) applyConfigFile(options.config, state.configPath);
+    for (const std::string& o : state.overrides) applyOverride(options.config, o);
+    validateConfig(options.config);
+}
+
+}  // namespace
+
+RenderOptions parseRenderArguments(const std::vector<std::string>& args) {
+    RenderOptions options;
+    ArgumentState state;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string& a = args[i];
-        if (a == "--scene") options.scenePath = value(i);
-        else if (a == "--config") configPath = value(i);
-        else if (a == "--set") overrides.push_back(value(i));
-        else if (a == "--width") overrides.push_back("render.width=" + value(i));
-        else if (a == "--height") overrides.push_back("render.height=" + value(i));
-        else if (a == "--frames") overrides.push_back("render.frames=" + value(i));
-        else if (a == "--warmup") overrides.push_back("render.warmup=" + value(i));
-        else if (a == "--camera") overrides.push_back("render.camera=" + value(i));
-        else if (a == "--out") options.outDir = value(i);
-        else if (a == "--stats") options.statsPath = value(i);
-        else if (a == "--device") options.device = value(i);
-        else if (a == "--validate") options.validate = true;
-        else if (a == "--strict") options.strict = true;
-        else if (a == "--timeout") {
-            const std::string& text = value(i);
-            char* end = nullptr;
-            const double seconds = std::strtod(text.c_str(), &end);
-            if (end == text.c_str() || *end != '\0' || !std::isfinite(seconds) || seconds <= 0.0 || seconds > 1e6)
-                throw InputError("--timeout expects seconds, a number in (0, 1e6], got '" + text + "'");
-            options.timeoutSeconds = seconds;
-        }
+        if (parseSharedOption(args, i, options, state)) continue;
+        if (a == "--frames") state.overrides.push_back("render.frames=" + flagValue(args, i));
+        else if (a == "--warmup") state.overrides.push_back("render.warmup=" + flagValue(args, i));
+        else if (a == "--stats") options.statsPath = flagValue(args, i);
         else if (a == "--aov") {
-            std::stringstream list(value(i));
+            std::stringstream list(flagValue(args, i));
             std::string name;
             while (std::getline(list, name, ',')) {
                 if (name.empty()) continue;
@@ -143,10 +190,7 @@ RenderOptions parseRenderArguments(const std::vector<std::string>& args) {
             throw InputError("unknown option '" + a + "' (see lpv --help)");
         }
     }
-    if (options.scenePath.empty()) throw InputError("render needs --scene FILE (see lpv --help)");
-    if (!configPath.empty()) applyConfigFile(options.config, configPath);
-    for (const std::string& o : overrides) applyOverride(options.config, o);
-    validateConfig(options.config);
+    finishSharedOptions(options, state, "render");
     for (const std::string& aov : options.aovs) {
         try {
             checkAovAvailable(aov, options.config.giMethod);
@@ -154,6 +198,29 @@ RenderOptions parseRenderArguments(const std::vector<std::string>& args) {
             throw InputError("--aov " + aov + ": " + e.text);
         }
     }
+    return options;
+}
+
+ViewOptions parseViewArguments(const std::vector<std::string>& args) {
+    ViewOptions options;
+    ArgumentState state;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (parseSharedOption(args, i, options.render, state)) continue;
+        if (a == "--script") options.scriptPath = flagValue(args, i);
+        else if (a == "--frames") {
+            const std::string& text = flagValue(args, i);
+            char* end = nullptr;
+            const long frames = std::strtol(text.c_str(), &end, 10);
+            if (end == text.c_str() || *end != '\0' || frames < 1 || frames > 100000000)
+                throw InputError("--frames expects a frame count in [1, 100000000], got '" + text + "'");
+            options.maxFrames = uint64_t(frames);
+        } else if (a == "--screenshot") options.screenshotStem = flagValue(args, i);
+        else if (a == "--reference") options.referencePath = flagValue(args, i);
+        else if (a == "--no-vsync") options.vsync = false;
+        else throw InputError("unknown option '" + a + "' (see lpv --help)");
+    }
+    finishSharedOptions(options.render, state, "view");
     return options;
 }
 

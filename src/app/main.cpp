@@ -12,11 +12,14 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/cli.h"
+#include "app/frame_outputs.h"
 #include "app/run_watchdog.h"
 #include "app/stats_json.h"
+#include "app/view_app.h"
 #include "core/vk_context.h"
 #include "io/image_io.h"
 #include "io/pending_outputs.h"
+#include "scene/camera_file.h"
 #include "scene/gltf_loader.h"
 #include "scene/scene_defaults.h"
 
@@ -46,23 +49,6 @@ void animateScene(Scene& scene, const Config& config) {
     }
 }
 
-void writeDisplayPng(const std::string& path, const HostImage& display) {
-    std::vector<uint8_t> rgba(display.pixels.size());
-    for (size_t i = 0; i < rgba.size(); ++i) rgba[i] = uint8_t(std::lround(std::clamp(display.pixels[i], 0.0f, 1.0f) * 255.0f));
-    writePng(path, display.width, display.height, rgba.data());
-}
-
-void writeImageExr(const std::string& path, const HostImage& image) {
-    if (image.channels == 1) {  // depth: written as grey RGB so every reader handles it
-        std::vector<float> rgb;
-        rgb.reserve(image.pixels.size() * 3);
-        for (float v : image.pixels) rgb.insert(rgb.end(), {v, v, v});
-        writeExr(path, image.width, image.height, rgb.data(), 3);
-    } else {
-        writeExr(path, image.width, image.height, image.pixels.data(), image.channels);
-    }
-}
-
 int runRender(const std::vector<std::string>& args) {
     RenderOptions options = parseRenderArguments(args);
     RunWatchdog watchdog(options.timeoutSeconds);
@@ -76,6 +62,7 @@ int runRender(const std::vector<std::string>& args) {
     if (size_t(config.cameraIndex) >= scene.cameras.size())
         throw InputError("render.camera = " + std::to_string(config.cameraIndex) + " but " + options.scenePath + " has " +
                          std::to_string(scene.cameras.size()) + " camera(s)");
+    if (!options.cameraJsonPath.empty()) scene.cameras[size_t(config.cameraIndex)] = readCameraFile(options.cameraJsonPath);
 
     watchdog.setPhase("creating the renderer");
     VulkanContext ctx(ContextOptions{.validation = options.validate, .device = options.device});
@@ -143,7 +130,8 @@ int runDevices() {
 }
 
 // `lpv methods [--json]`: the names other tools must not copy (the sweep harness is tested against
-// this output): GI methods, debug views and AOVs.
+// this output): GI methods, debug views and AOVs; with --json also every config key with its range
+// and help.
 int runMethods(const std::vector<std::string>& args) {
     const bool json = !args.empty() && args[0] == "--json";
     if (args.size() > (json ? 1u : 0u)) throw InputError("methods: unexpected argument '" + args.back() + "' (only --json)");
@@ -155,6 +143,9 @@ int runMethods(const std::vector<std::string>& args) {
         document["gi_method_summaries"] = nlohmann::json::object();
         for (const GiMethodInfo& method : giMethods())
             document["gi_method_summaries"][std::string(method.name)] = std::string(method.summary);
+        document["config_keys"] = nlohmann::json::array();
+        for (const ConfigKeyInfo& key : configKeyInfos())
+            document["config_keys"].push_back({{"name", key.name}, {"range", key.range}, {"help", key.help}});
         std::printf("%s\n", document.dump(2).c_str());
         return 0;
     }
@@ -182,6 +173,14 @@ int main(int argc, char** argv) {
                 return 0;
             }
             return runRender(rest);
+        }
+        if (args[0] == "view") {
+            std::vector<std::string> rest(args.begin() + 1, args.end());
+            if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
+                std::fputs(lpv::usageText().c_str(), stdout);
+                return 0;
+            }
+            return lpv::runView(rest);
         }
         if (args[0] == "devices") return runDevices();
         if (args[0] == "methods") return runMethods(std::vector<std::string>(args.begin() + 1, args.end()));

@@ -1,5 +1,7 @@
 #include "app/stats_json.h"
 
+#include "scene/camera_file.h"
+
 #include <unistd.h>
 
 #include <fstream>
@@ -25,11 +27,7 @@ const char* lightTypeName(LightType t) {
 }  // namespace
 
 nlohmann::json cameraJson(const CameraState& camera) {
-    std::vector<float> m;
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) m.push_back(camera.worldFromView[c][r]);
-    return {{"worldFromView", m}, {"yfov", camera.yfov}, {"aspect", camera.aspect}, {"znear", camera.znear},
-            {"zfar", camera.zfar}};
+    return cameraObjectJson(camera.worldFromView, camera.yfov, camera.aspect, camera.znear, camera.zfar);
 }
 
 nlohmann::json lightsJson(const Scene& scene) {

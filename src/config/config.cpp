@@ -36,6 +36,8 @@ struct KeyDescriptor {
     double minValue = 0.0;
     double maxValue = 0.0;
     std::vector<std::string_view> allowed = {};
+    std::string_view help = {};  // one line for --help and the interactive app's tooltips
+    KeyScope scope = KeyScope::Resources;
 };
 
 // The gi.method and render.debug_view values, for the key table.
@@ -60,86 +62,86 @@ const char* missingFor(GiNeed need, const GiMethod& method) {
 
 const std::vector<KeyDescriptor>& keyTable() {
     static const std::vector<KeyDescriptor> table = {
-        {.name = "render.width", .member = &Config::width, .minValue = 1, .maxValue = 16384},
-        {.name = "render.height", .member = &Config::height, .minValue = 1, .maxValue = 16384},
-        {.name = "render.frames", .member = &Config::frames, .minValue = 1, .maxValue = 100000},
-        {.name = "render.warmup", .member = &Config::warmup, .minValue = 0, .maxValue = 100000},
-        {.name = "render.camera", .member = &Config::cameraIndex, .minValue = 0, .maxValue = 1023},
-        {.name = "render.frustum_culling", .member = &Config::frustumCulling},
-        {.name = "render.animate_camera_deg", .member = &Config::animateCameraDeg, .minValue = -45, .maxValue = 45},
-        {.name = "render.animate_light_deg", .member = &Config::animateLightDeg, .minValue = -45, .maxValue = 45},
+        {.name = "render.width", .member = &Config::width, .minValue = 1, .maxValue = 16384, .help = "output width in pixels", .scope = KeyScope::Resources},
+        {.name = "render.height", .member = &Config::height, .minValue = 1, .maxValue = 16384, .help = "output height in pixels", .scope = KeyScope::Resources},
+        {.name = "render.frames", .member = &Config::frames, .minValue = 1, .maxValue = 100000, .help = "counted frames of an lpv render run", .scope = KeyScope::Run},
+        {.name = "render.warmup", .member = &Config::warmup, .minValue = 0, .maxValue = 100000, .help = "frames rendered before counting (lpv render)", .scope = KeyScope::Run},
+        {.name = "render.camera", .member = &Config::cameraIndex, .minValue = 0, .maxValue = 1023, .help = "which glTF camera (the fitted one when the scene has none)", .scope = KeyScope::Scene},
+        {.name = "render.frustum_culling", .member = &Config::frustumCulling, .help = "skip draws outside each view's frustum", .scope = KeyScope::Frame},
+        {.name = "render.animate_camera_deg", .member = &Config::animateCameraDeg, .minValue = -45, .maxValue = 45, .help = "orbit the camera about the scene's vertical axis, degrees per frame", .scope = KeyScope::Run},
+        {.name = "render.animate_light_deg", .member = &Config::animateLightDeg, .minValue = -45, .maxValue = 45, .help = "turn every light about the scene's vertical axis, degrees per frame", .scope = KeyScope::Run},
         {.name = "render.debug_view",
          .member = &Config::debugView,
-         .allowed = debugViewNames()},
-        {.name = "camera.fit_fov_deg", .member = &Config::fitFovDeg, .minValue = 1, .maxValue = 170},
-        {.name = "sun.elevation_deg", .member = &Config::sunElevationDeg, .minValue = -90, .maxValue = 90},
-        {.name = "sun.azimuth_deg", .member = &Config::sunAzimuthDeg, .minValue = -360, .maxValue = 360},
-        {.name = "sun.illuminance", .member = &Config::sunIlluminance, .minValue = 0, .maxValue = 1e6},
-        {.name = "sun.color", .member = &Config::sunColor, .minValue = 0, .maxValue = 1000},
-        {.name = "shadow.resolution", .member = &Config::shadowResolution, .minValue = 64, .maxValue = 8192},
+         .allowed = debugViewNames(), .help = "what the image shows: the final frame or one buffer (docs/LPV.md, docs/SSDO.md)", .scope = KeyScope::Frame},
+        {.name = "camera.fit_fov_deg", .member = &Config::fitFovDeg, .minValue = 1, .maxValue = 170, .help = "vertical field of view of the fitted camera (scenes without a camera)", .scope = KeyScope::Scene},
+        {.name = "sun.elevation_deg", .member = &Config::sunElevationDeg, .minValue = -90, .maxValue = 90, .help = "elevation of the default sun (scenes without lights)", .scope = KeyScope::Scene},
+        {.name = "sun.azimuth_deg", .member = &Config::sunAzimuthDeg, .minValue = -360, .maxValue = 360, .help = "azimuth of the default sun, from +Z towards +X", .scope = KeyScope::Scene},
+        {.name = "sun.illuminance", .member = &Config::sunIlluminance, .minValue = 0, .maxValue = 1e6, .help = "illuminance of the default sun, lux read as W/m^2", .scope = KeyScope::Scene},
+        {.name = "sun.color", .member = &Config::sunColor, .minValue = 0, .maxValue = 1000, .help = "colour of the default sun (linear RGB)", .scope = KeyScope::Scene},
+        {.name = "shadow.resolution", .member = &Config::shadowResolution, .minValue = 64, .maxValue = 8192, .help = "shadow map texels per side (spot and directional lights)", .scope = KeyScope::Resources},
         {.name = "shadow.point_resolution",
          .member = &Config::pointShadowResolution,
          .minValue = 16,
-         .maxValue = 4096},
-        {.name = "shadow.depth_bias", .member = &Config::shadowDepthBias, .minValue = 0, .maxValue = 1},
-        {.name = "shadow.normal_offset", .member = &Config::shadowNormalOffset, .minValue = 0, .maxValue = 100},
-        {.name = "shadow.pcf_radius", .member = &Config::shadowPcfRadius, .minValue = 0, .maxValue = 4},
-        {.name = "material.anisotropy", .member = &Config::textureAnisotropy, .minValue = 1, .maxValue = 16},
+         .maxValue = 4096, .help = "cube shadow map face size (point lights)", .scope = KeyScope::Resources},
+        {.name = "shadow.depth_bias", .member = &Config::shadowDepthBias, .minValue = 0, .maxValue = 1, .help = "shadow depth bias, light depth units", .scope = KeyScope::Frame},
+        {.name = "shadow.normal_offset", .member = &Config::shadowNormalOffset, .minValue = 0, .maxValue = 100, .help = "shadow lookup offset along the normal, shadow texels", .scope = KeyScope::Frame},
+        {.name = "shadow.pcf_radius", .member = &Config::shadowPcfRadius, .minValue = 0, .maxValue = 4, .help = "percentage-closer filter radius r: (2r+1)^2 taps", .scope = KeyScope::Frame},
+        {.name = "material.anisotropy", .member = &Config::textureAnisotropy, .minValue = 1, .maxValue = 16, .help = "texture anisotropic filtering", .scope = KeyScope::Scene},
         {.name = "tonemap.operator",
          .member = &Config::tonemapOperator,
-         .allowed = {"linear", "reinhard", "reinhard_extended", "filmic_hejl", "uncharted2", "exponential"}},
-        {.name = "tonemap.exposure_mode", .member = &Config::exposureMode, .allowed = {"auto", "manual"}},
-        {.name = "tonemap.exposure_ev", .member = &Config::exposureEv, .minValue = -30, .maxValue = 30},
-        {.name = "tonemap.key", .member = &Config::exposureKey, .minValue = 0.001, .maxValue = 10},
-        {.name = "tonemap.white_point", .member = &Config::whitePoint, .minValue = 0.01, .maxValue = 1e6},
-        {.name = "tonemap.saturation", .member = &Config::saturation, .minValue = 0, .maxValue = 1},
-        {.name = "gi.method", .member = &Config::giMethod, .allowed = giMethodNames()},
-        {.name = "vpl_gather.rsm_resolution", .member = &Config::vplGatherRsmResolution, .minValue = 16, .maxValue = 512},
+         .allowed = {"linear", "reinhard", "reinhard_extended", "filmic_hejl", "uncharted2", "exponential"}, .help = "tone-mapping curve (docs/CONVENTIONS.md)", .scope = KeyScope::Frame},
+        {.name = "tonemap.exposure_mode", .member = &Config::exposureMode, .allowed = {"auto", "manual"}, .help = "auto: from the log-average luminance; manual: exposure_ev", .scope = KeyScope::Frame},
+        {.name = "tonemap.exposure_ev", .member = &Config::exposureEv, .minValue = -30, .maxValue = 30, .help = "exposure in stops (manual mode; added to auto)", .scope = KeyScope::Frame},
+        {.name = "tonemap.key", .member = &Config::exposureKey, .minValue = 0.001, .maxValue = 10, .help = "middle grey the log-average luminance maps to (auto exposure)", .scope = KeyScope::Frame},
+        {.name = "tonemap.white_point", .member = &Config::whitePoint, .minValue = 0.01, .maxValue = 1e6, .help = "luminance that maps to white (reinhard_extended, uncharted2)", .scope = KeyScope::Frame},
+        {.name = "tonemap.saturation", .member = &Config::saturation, .minValue = 0, .maxValue = 1, .help = "colour saturation after tone mapping", .scope = KeyScope::Frame},
+        {.name = "gi.method", .member = &Config::giMethod, .allowed = giMethodNames(), .help = "the global illumination method (lpv methods lists them)", .scope = KeyScope::Resources},
+        {.name = "vpl_gather.rsm_resolution", .member = &Config::vplGatherRsmResolution, .minValue = 16, .maxValue = 512, .help = "RSM texels per side per light of the brute-force VPL gather (cost: VPLs x pixels)", .scope = KeyScope::Resources},
         {.name = "radiance_hints.rsm_resolution",
          .member = &Config::radianceHintsRsmResolution,
          .minValue = 8,
-         .maxValue = 256},
-        {.name = "radiance_hints.occlusion", .member = &Config::radianceHintsOcclusion},
+         .maxValue = 256, .help = "RSM texels per side per light the radiance-hint probes gather", .scope = KeyScope::Resources},
+        {.name = "radiance_hints.occlusion", .member = &Config::radianceHintsOcclusion, .help = "the geometry volume attenuates each VPL on its way to the probe", .scope = KeyScope::Resources},
         {.name = "radiance_hints.sample_offset",
          .member = &Config::radianceHintsSampleOffset,
          .minValue = 0,
-         .maxValue = 2},
-        {.name = "ambient.enabled", .member = &Config::ambientEnabled},
-        {.name = "ambient.environment", .member = &Config::ambientEnvironment},
-        {.name = "ambient.intensity", .member = &Config::ambientIntensity, .minValue = 0, .maxValue = 100},
-        {.name = "ssdo.samples", .member = &Config::ssdoSamples, .minValue = 2, .maxValue = 64},
-        {.name = "ssdo.radius", .member = &Config::ssdoRadius, .minValue = 0.01, .maxValue = 10},
-        {.name = "ssdo.resolution", .member = &Config::ssdoResolution, .allowed = {"full", "half", "quarter"}},
-        {.name = "ssdo.blur", .member = &Config::ssdoBlur},
-        {.name = "ssdo.bounce_strength", .member = &Config::ssdoBounceStrength, .minValue = 0, .maxValue = 4},
-        {.name = "ssdo.temporal", .member = &Config::ssdoTemporal},
-        {.name = "ssdo.temporal_blend", .member = &Config::ssdoTemporalBlend, .minValue = 0.01, .maxValue = 1},
-        {.name = "lpv.mode", .member = &Config::lpvMode, .allowed = {"auto", "manual"}},
-        {.name = "lpv.cascades", .member = &Config::lpvCascades, .minValue = 1, .maxValue = 6},
-        {.name = "lpv.cells", .member = &Config::lpvCells, .minValue = 8, .maxValue = 64},
-        {.name = "lpv.iterations", .member = &Config::lpvIterations, .minValue = 1, .maxValue = 128},
-        {.name = "lpv.extent", .member = &Config::lpvExtent, .minValue = 0.01, .maxValue = 1e5},
-        {.name = "lpv.view_offset", .member = &Config::lpvViewOffset, .minValue = 0, .maxValue = 0.5},
-        {.name = "lpv.grid_snap", .member = &Config::lpvGridSnap},
-        {.name = "lpv.rsm_snap", .member = &Config::lpvRsmSnap},
-        {.name = "lpv.rsm_resolution", .member = &Config::lpvRsmResolution, .minValue = 64, .maxValue = 2048},
-        {.name = "lpv.occlusion", .member = &Config::lpvOcclusion},
-        {.name = "lpv.gbuffer_occlusion", .member = &Config::lpvGbufferOcclusion},
-        {.name = "lpv.gbuffer_stride", .member = &Config::lpvGbufferStride, .minValue = 1, .maxValue = 16},
-        {.name = "lpv.multiple_bounces", .member = &Config::lpvMultipleBounces, .allowed = {"auto", "true", "false"}},
-        {.name = "lpv.self_exclusion", .member = &Config::lpvSelfExclusion},
-        {.name = "lpv.oriented_blocking", .member = &Config::lpvOrientedBlocking},
-        {.name = "lpv.propagation", .member = &Config::lpvPropagation, .allowed = {"classic", "directional"}},
-        {.name = "lpv.injection_offset", .member = &Config::lpvInjectionOffset, .minValue = 0, .maxValue = 2},
-        {.name = "lpv.sample_offset", .member = &Config::lpvSampleOffset, .minValue = 0, .maxValue = 2},
+         .maxValue = 2, .help = "cells along the normal the probes are looked up at", .scope = KeyScope::Resources},
+        {.name = "ambient.enabled", .member = &Config::ambientEnabled, .help = "SH ambient light from ambient.environment (off: a glTF scene names no environment)", .scope = KeyScope::Resources},
+        {.name = "ambient.environment", .member = &Config::ambientEnvironment, .help = "lat-long EXR of the environment (relative to the repository root)", .scope = KeyScope::Resources},
+        {.name = "ambient.intensity", .member = &Config::ambientIntensity, .minValue = 0, .maxValue = 100, .help = "scale of the environment radiance", .scope = KeyScope::Resources},
+        {.name = "ssdo.samples", .member = &Config::ssdoSamples, .minValue = 2, .maxValue = 64, .help = "samples per pixel of SSAO/SSDO", .scope = KeyScope::Resources},
+        {.name = "ssdo.radius", .member = &Config::ssdoRadius, .minValue = 0.01, .maxValue = 10, .help = "sampling radius r_max, world metres", .scope = KeyScope::Resources},
+        {.name = "ssdo.resolution", .member = &Config::ssdoResolution, .allowed = {"full", "half", "quarter"}, .help = "SSAO/SSDO resolution: full, half or quarter", .scope = KeyScope::Resources},
+        {.name = "ssdo.blur", .member = &Config::ssdoBlur, .help = "depth- and normal-aware blur of the SSAO/SSDO terms", .scope = KeyScope::Resources},
+        {.name = "ssdo.bounce_strength", .member = &Config::ssdoBounceStrength, .minValue = 0, .maxValue = 4, .help = "scale of the SSDO one-bounce term (1 = physical)", .scope = KeyScope::Resources},
+        {.name = "ssdo.temporal", .member = &Config::ssdoTemporal, .help = "temporal accumulation of SSAO/SSDO with reprojection", .scope = KeyScope::Resources},
+        {.name = "ssdo.temporal_blend", .member = &Config::ssdoTemporalBlend, .minValue = 0.01, .maxValue = 1, .help = "weight of the new frame in the temporal accumulation", .scope = KeyScope::Resources},
+        {.name = "lpv.mode", .member = &Config::lpvMode, .allowed = {"auto", "manual"}, .help = "auto: cascades, extents and iterations from the scene; manual: the keys below", .scope = KeyScope::Resources},
+        {.name = "lpv.cascades", .member = &Config::lpvCascades, .minValue = 1, .maxValue = 6, .help = "number of cascades (manual)", .scope = KeyScope::Resources},
+        {.name = "lpv.cells", .member = &Config::lpvCells, .minValue = 8, .maxValue = 64, .help = "cells per axis of every cascade", .scope = KeyScope::Resources},
+        {.name = "lpv.iterations", .member = &Config::lpvIterations, .minValue = 1, .maxValue = 128, .help = "propagation steps (manual)", .scope = KeyScope::Resources},
+        {.name = "lpv.extent", .member = &Config::lpvExtent, .minValue = 0.01, .maxValue = 1e5, .help = "world edge of the innermost cascade (manual)", .scope = KeyScope::Resources},
+        {.name = "lpv.view_offset", .member = &Config::lpvViewOffset, .minValue = 0, .maxValue = 0.5, .help = "cascade centres pushed ahead along the view, in extents", .scope = KeyScope::Resources},
+        {.name = "lpv.grid_snap", .member = &Config::lpvGridSnap, .help = "camera-centred cascades snap to whole cells", .scope = KeyScope::Resources},
+        {.name = "lpv.rsm_snap", .member = &Config::lpvRsmSnap, .help = "RSM frusta snap to whole texels", .scope = KeyScope::Resources},
+        {.name = "lpv.rsm_resolution", .member = &Config::lpvRsmResolution, .minValue = 64, .maxValue = 2048, .help = "RSM texels per side per light", .scope = KeyScope::Resources},
+        {.name = "lpv.occlusion", .member = &Config::lpvOcclusion, .help = "the geometry volume blocks propagation", .scope = KeyScope::Resources},
+        {.name = "lpv.gbuffer_occlusion", .member = &Config::lpvGbufferOcclusion, .help = "camera G-buffer surfels join the geometry volume (view-dependent)", .scope = KeyScope::Resources},
+        {.name = "lpv.gbuffer_stride", .member = &Config::lpvGbufferStride, .minValue = 1, .maxValue = 16, .help = "one G-buffer surfel per stride x stride pixels", .scope = KeyScope::Resources},
+        {.name = "lpv.multiple_bounces", .member = &Config::lpvMultipleBounces, .allowed = {"auto", "true", "false"}, .help = "blocked light is re-emitted with the blocker's albedo; auto: in enclosed scenes", .scope = KeyScope::Resources},
+        {.name = "lpv.self_exclusion", .member = &Config::lpvSelfExclusion, .help = "6 light volumes by VPL normal; a receiver skips its own normal's", .scope = KeyScope::Resources},
+        {.name = "lpv.oriented_blocking", .member = &Config::lpvOrientedBlocking, .help = "a wall blocks light crossing it, not light along it", .scope = KeyScope::Resources},
+        {.name = "lpv.propagation", .member = &Config::lpvPropagation, .allowed = {"classic", "directional"}, .help = "propagation kernel: classic or directional (docs/LPV_CALIBRATION.md)", .scope = KeyScope::Resources},
+        {.name = "lpv.injection_offset", .member = &Config::lpvInjectionOffset, .minValue = 0, .maxValue = 2, .help = "VPLs move this many cells along their normal", .scope = KeyScope::Resources},
+        {.name = "lpv.sample_offset", .member = &Config::lpvSampleOffset, .minValue = 0, .maxValue = 2, .help = "lookup this many cells along the surface normal", .scope = KeyScope::Resources},
         {.name = "lpv.resolve_resolution",
          .member = &Config::lpvResolveResolution,
-         .allowed = {"full", "half", "quarter"}},
-        {.name = "lpv.blend", .member = &Config::lpvBlend, .minValue = 0, .maxValue = 0.5},
-        {.name = "lpv.intensity", .member = &Config::lpvIntensity, .minValue = 0, .maxValue = 100},
-        {.name = "lpv.debug_cascade", .member = &Config::lpvDebugCascade, .minValue = 0, .maxValue = 5},
-        {.name = "lpv.debug_coefficient", .member = &Config::lpvDebugCoefficient, .minValue = 0, .maxValue = 3},
-        {.name = "lpv.debug_slice", .member = &Config::lpvDebugSlice, .minValue = 0, .maxValue = 1},
+         .allowed = {"full", "half", "quarter"}, .help = "resolve on a full, half or quarter G-buffer, upsampled by depth and normal", .scope = KeyScope::Resources},
+        {.name = "lpv.blend", .member = &Config::lpvBlend, .minValue = 0, .maxValue = 0.5, .help = "cascade blend band, in inner-cascade extents", .scope = KeyScope::Resources},
+        {.name = "lpv.intensity", .member = &Config::lpvIntensity, .minValue = 0, .maxValue = 100, .help = "scale of the indirect light (1 = physical; scored runs keep 1)", .scope = KeyScope::Resources},
+        {.name = "lpv.debug_cascade", .member = &Config::lpvDebugCascade, .minValue = 0, .maxValue = 5, .help = "cascade the LPV debug views show", .scope = KeyScope::Resources},
+        {.name = "lpv.debug_coefficient", .member = &Config::lpvDebugCoefficient, .minValue = 0, .maxValue = 3, .help = "SH coefficient the lpv_slice view shows", .scope = KeyScope::Resources},
+        {.name = "lpv.debug_slice", .member = &Config::lpvDebugSlice, .minValue = 0, .maxValue = 1, .help = "z slice (fraction of the grid) the LPV debug views show", .scope = KeyScope::Resources},
     };
     return table;
 }
@@ -456,26 +458,28 @@ void applyConfigFile(Config& config, const std::string& path) {
     } catch (const json::out_of_range&) {
         throw InputError(path + ": a number is out of range for a 64-bit float (like 1e400)");
     }
-    if (!document.is_object()) {
-        throw InputError(path + ": expected a flat JSON object of config keys, got " +
-                         std::string(document.type_name()));
-    }
+    applyConfigValues(config, document, path);
+}
 
-    // Apply to a copy so that a bad file leaves the caller's config untouched.
+void applyConfigValues(Config& config, const nlohmann::json& values, const std::string& where) {
+    if (!values.is_object()) {
+        throw InputError(where + ": expected a flat JSON object of config keys, got " + std::string(values.type_name()));
+    }
+    // Apply to a copy so that a bad value leaves the caller's config untouched.
     Config updated = config;
-    for (const auto& [name, value] : document.items()) {
+    for (const auto& [name, value] : values.items()) {
         const KeyDescriptor* key = findKey(name);
         if (!key) {
             if (value.is_object()) {
-                throw InputError(path + ": key '" + name + "' holds an object; config files are flat, write '" +
+                throw InputError(where + ": key '" + name + "' holds an object; config files are flat, write '" +
                                  name + ".<key>'");
             }
-            throw InputError(path + ": " + unknownKeyMessage(name));
+            throw InputError(where + ": " + unknownKeyMessage(name));
         }
         try {
             assignValue(updated, *key, value);
         } catch (const InputError& e) {
-            throw InputError(path + ": " + e.text);
+            throw InputError(where + ": " + e.text);
         }
     }
     config = updated;
@@ -604,6 +608,41 @@ std::vector<std::string> allowedValues(const std::string& keyName) {
         if (key.name == keyName) return std::vector<std::string>(key.allowed.begin(), key.allowed.end());
     }
     throw InputError("no config key '" + keyName + "'");
+}
+
+std::vector<ConfigKeyInfo> configKeyInfos() {
+    std::vector<ConfigKeyInfo> infos;
+    for (const KeyDescriptor& key : keyTable()) {
+        ConfigKeyInfo info{.name = std::string(key.name),
+                           .minValue = key.minValue,
+                           .maxValue = key.maxValue,
+                           .allowed = std::vector<std::string>(key.allowed.begin(), key.allowed.end()),
+                           .help = std::string(key.help),
+                           .scope = key.scope};
+        std::visit(
+            [&](auto member) {
+                using T = std::remove_reference_t<decltype(std::declval<Config&>().*member)>;
+                if constexpr (std::is_same_v<T, bool>) info.type = ConfigKeyType::Boolean;
+                else if constexpr (std::is_same_v<T, std::string>) info.type = ConfigKeyType::String;
+                else if constexpr (std::is_same_v<T, glm::vec3>) info.type = ConfigKeyType::Colour;
+                else if constexpr (std::is_same_v<T, float>) info.type = ConfigKeyType::Float;
+                else info.type = ConfigKeyType::Integer;
+            },
+            key.member);
+        if (info.type == ConfigKeyType::Boolean) info.range = "true|false";
+        else if (info.type == ConfigKeyType::String)
+            for (const std::string& value : info.allowed) info.range += (info.range.empty() ? "" : "|") + value;
+        else info.range = "[" + formatBound(key.minValue) + ", " + formatBound(key.maxValue) + "]";
+        infos.push_back(std::move(info));
+    }
+    return infos;
+}
+
+KeyScope widestChange(const Config& before, const Config& after) {
+    KeyScope widest = KeyScope::None;
+    for (const KeyDescriptor& key : keyTable())
+        if (valueToJson(before, key) != valueToJson(after, key)) widest = std::max(widest, key.scope);
+    return widest;
 }
 
 std::vector<std::string> configKeys() {

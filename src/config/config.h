@@ -188,6 +188,10 @@ uint32_t ssdoResolutionFactor(const std::string& resolution);
 // key on unknown keys, wrong types or out-of-range values.
 void applyConfigFile(Config& config, const std::string& path);
 
+// Applies a flat JSON object of key -> value (a config file's document, a script's "set" step)
+// with the same checks; `where` prefixes the error (a file name). All or nothing.
+void applyConfigValues(Config& config, const nlohmann::json& values, const std::string& where);
+
 // Applies one "key=value" override (as given to --set). Values are parsed by the key's type:
 // numbers, true/false, strings, and vec3 as "r,g,b". Throws InputError naming the key.
 void applyOverride(Config& config, const std::string& keyEqualsValue);
@@ -197,6 +201,33 @@ void validateConfig(const Config& config);
 
 // The full resolved configuration as a flat JSON object with every key (for the stats JSON).
 nlohmann::json configToJson(const Config& config);
+
+// What a change of a key's value needs before the next frame shows it (the interactive app
+// applies each change the cheapest way its scope allows). Ordered from cheapest to widest.
+enum class KeyScope {
+    None,       // (widestChange only: nothing changed)
+    Run,        // steers an `lpv render` run (frame counts, animation), not the frame itself
+    Frame,      // read by every frame's CPU setup: the next frame shows it, nothing is rebuilt
+    Resources,  // the render targets, the passes bound to them and the GI method are rebuilt
+    Scene,      // the scene's defaults (fitted camera, default sun) or its GPU copy are rebuilt
+};
+enum class ConfigKeyType { Boolean, Integer, Float, String, Colour };
+
+// One key of the table, for front ends that build their controls from it (--help, the
+// interactive app): range for numbers and each colour component, allowed strings (empty: any).
+struct ConfigKeyInfo {
+    std::string name;
+    ConfigKeyType type = ConfigKeyType::Float;
+    double minValue = 0.0, maxValue = 0.0;
+    std::vector<std::string> allowed;
+    std::string help;
+    std::string range;  // as --help prints it: "[8, 64]", "auto|manual", "true|false" ("" for any string)
+    KeyScope scope = KeyScope::Resources;
+};
+std::vector<ConfigKeyInfo> configKeyInfos();
+
+// The widest scope among the keys whose values differ between the two configs (None if none).
+KeyScope widestChange(const Config& before, const Config& after);
 
 // All known keys, in declaration order (for --help and error messages).
 std::vector<std::string> configKeys();

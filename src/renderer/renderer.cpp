@@ -38,8 +38,8 @@ Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config,
     : ctx_(ctx), scene_(scene), config_(config), aovs_(aovs) {
     uint32_t shadowLayers = 0, pointLights = 0;
     countShadowMaps(scene, shadowLayers, pointLights);
-    const GiMethodInfo& method = findGiMethod(config.giMethod);
-    uint32_t maxViews = 1 + shadowLayers + 6 * pointLights + (method.create ? giViewCount(scene) : 0);
+    // Room for the GI views whichever method runs, so that reconfigure() can switch methods.
+    uint32_t maxViews = 1 + shadowLayers + 6 * pointLights + giViewCount(scene);
     scenePool_ = createDescriptorPool(ctx, uint32_t(scene.materials.size()) + 4);
     gpuScene_ = uploadScene(ctx, scene, scenePool_, maxViews, config.textureAnisotropy);
     lightsBuffer_ = createBuffer(ctx, std::max<size_t>(scene.lights.size(), 1) * sizeof(gpu::LightParams),
@@ -125,12 +125,27 @@ void Renderer::resize(uint32_t width, uint32_t height) {
     Config resized = config_;
     resized.width = width;
     resized.height = height;
-    validateConfig(resized);  // the render.width / render.height ranges
+    reconfigure(resized);  // checks the render.width / render.height ranges
+}
+
+void Renderer::reconfigure(const Config& next) {
+    validateConfig(next);
+    const KeyScope scope = widestChange(config_, next);
+    if (scope == KeyScope::Scene) throw InputError("this change needs the scene reloaded (a new renderer)");
+    if (scope != KeyScope::Resources) {
+        config_ = next;
+        return;
+    }
     vkDeviceWaitIdle(ctx_.device);
     destroySizedResources();
-    config_ = resized;
-    sync_ = ResourceSync{};  // every resource it tracked is gone
+    config_ = next;
+    sync_ = ResourceSync{};
     createSizedResources();
+}
+
+const Image& Renderer::displayAsTransferSource(VkCommandBuffer cmd) {
+    sync_.use(cmd, {{&targets_.display, uses::kTransferSource}});
+    return targets_.display;
 }
 
 void Renderer::prepareFrame() {

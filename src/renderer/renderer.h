@@ -46,6 +46,17 @@ public:
     // outside render.width / render.height's range.
     void resize(uint32_t width, uint32_t height);
 
+    // A new config, applied the cheapest way its changed keys allow (config.h, KeyScope): Frame
+    // keys from the next frame on, Resources keys by rebuilding what resize() rebuilds. Throws
+    // InputError before anything changes for an invalid config or a changed Scene key
+    // (material.anisotropy, the defaults, render.camera: the caller makes a new Renderer).
+    void reconfigure(const Config& next);
+    const Config& config() const { return config_; }
+
+    // Records the transition of `targets().display` for a transfer read (the interactive app
+    // blits it into its swapchain after renderFrame()) and returns it.
+    const Image& displayAsTransferSource(VkCommandBuffer cmd);
+
     // CPU work before recording: camera, culling, shadow views, light bounds.
     void prepareFrame();
     // The frame: only chains the passes.

@@ -49,20 +49,28 @@ void addDefaultCameraAndLights(Scene& scene, const Config& config, float imageAs
     }
 
     if (scene.lights.empty()) {
-        const float elevation = glm::radians(config.sunElevationDeg);
-        const float azimuth = glm::radians(config.sunAzimuthDeg);
-        const glm::vec3 towardsSun(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
-                                   std::cos(elevation) * std::cos(azimuth));
-        Light sun;
-        sun.name = "default sun";
-        sun.type = LightType::Directional;
-        sun.color = config.sunColor;
-        sun.intensity = config.sunIlluminance;
-        sun.direction = -towardsSun;
-        sun.position = center + towardsSun * (2.0f * radius);  // only a hint for shadow fitting
+        const Light sun = defaultSun(scene, config);
         scene.lights.push_back(sun);
         warn(scene, "no lights in the scene; added a directional sun from the configuration");
     }
+}
+
+Light defaultSun(const Scene& scene, const Config& config) {
+    const bool haveBounds = scene.bounds.valid();
+    const glm::vec3 center = haveBounds ? scene.bounds.center() : glm::vec3(0.0f);
+    const float radius = haveBounds ? std::max(0.5f * glm::length(scene.bounds.extent()), 1e-3f) : 1.0f;
+    const float elevation = glm::radians(config.sunElevationDeg);
+    const float azimuth = glm::radians(config.sunAzimuthDeg);
+    const glm::vec3 towardsSun(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
+                               std::cos(elevation) * std::cos(azimuth));
+    Light sun;
+    sun.name = "default sun";
+    sun.type = LightType::Directional;
+    sun.color = config.sunColor;
+    sun.intensity = config.sunIlluminance;
+    sun.direction = -towardsSun;
+    sun.position = center + towardsSun * (2.0f * radius);  // only a hint for shadow fitting
+    return sun;
 }
 
 }  // namespace lpv

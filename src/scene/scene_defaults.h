@@ -24,4 +24,8 @@ namespace lpv {
 
 void addDefaultCameraAndLights(Scene& scene, const Config& config, float imageAspect);
 
+// The default sun for the config's sun.* keys (what addDefaultCameraAndLights adds; the
+// interactive app replaces it when those keys change).
+Light defaultSun(const Scene& scene, const Config& config);
+
 }  // namespace lpv

@@ -1,0 +1,576 @@
+#include "app/view_app.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <glm/gtc/matrix_transform.hpp>
+#include <imgui.h>
+#include <nlohmann/json.hpp>
+
+#include "app/cli.h"
+#include "app/frame_outputs.h"
+#include "app/run_watchdog.h"
+#include "color/color.h"
+#include "core/vk_check.h"
+#include "core/vk_context.h"
+#include "renderer/renderer.h"
+#include "scene/camera_file.h"
+#include "scene/gltf_loader.h"
+#include "scene/scene_defaults.h"
+#include "view/camera_controller.h"
+#include "view/reference_comparison.h"
+#include "view/settings_panel.h"
+#include "view/view_script.h"
+#include "view/window_presenter.h"
+
+namespace lpv {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void writeJsonFile(const std::string& path, const nlohmann::json& document) {
+    std::ofstream file(path);
+    if (!(file << document.dump(2) << "\n")) throw InputError(path + ": cannot write");
+}
+
+// An RGBA8 image the window blits over part of the frame (the reference comparison), kept in
+// TRANSFER_SRC layout between uploads.
+class OverlayImage {
+public:
+    explicit OverlayImage(VulkanContext& ctx) : ctx_(ctx) {}
+    ~OverlayImage() { release(); }
+    void upload(uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba) {
+        if (image_.extent.width != width || image_.extent.height != height) {
+            release();
+            image_ = createImage(ctx_, ImageDesc{.format = VK_FORMAT_R8G8B8A8_UNORM,
+                                                  .extent = {width, height, 1},
+                                                  .usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                                                  .name = "the comparison overlay"});
+            staging_ = createBuffer(ctx_, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true,
+                                    "the comparison overlay's staging buffer");
+            layout_ = VK_IMAGE_LAYOUT_UNDEFINED;
+        }
+        std::memcpy(staging_.mapped, rgba.data(), rgba.size());
+        ctx_.submitAndWait([&](VkCommandBuffer cmd) {
+            transition(cmd, layout_, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+            VkBufferImageCopy copy{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, .imageExtent = {width, height, 1}};
+            vkCmdCopyBufferToImage(cmd, staging_.buffer, image_.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+            transition(cmd, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+        });
+        layout_ = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    }
+    const Image* image() const { return image_.image ? &image_ : nullptr; }
+    void release() {
+        if (!image_.image) return;
+        vkDeviceWaitIdle(ctx_.device);
+        destroyImage(ctx_, image_);
+        destroyBuffer(ctx_, staging_);
+        image_ = Image{};
+    }
+
+private:
+    void transition(VkCommandBuffer cmd, VkImageLayout from, VkImageLayout to) {
+        VkImageMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
+                                      .srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                                      .srcAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                      .dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                                      .dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                      .oldLayout = from,
+                                      .newLayout = to,
+                                      .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                      .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                      .image = image_.image,
+                                      .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1}};
+        VkDependencyInfo dependency{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1,
+                                    .pImageMemoryBarriers = &barrier};
+        vkCmdPipelineBarrier2(cmd, &dependency);
+    }
+    VulkanContext& ctx_;
+    Image image_;
+    Buffer staging_;
+    VkImageLayout layout_ = VK_IMAGE_LAYOUT_UNDEFINED;
+};
+
+class ViewApp {
+public:
+    explicit ViewApp(ViewOptions options)
+        : options_(std::move(options)),
+          config_(options_.render.config),
+          editing_(config_),
+          loaded_(loadGltfScene(options_.render.scenePath, {.strict = options_.render.strict})),
+          window_(config_.width, config_.height, "lpv view: " + std::filesystem::path(options_.render.scenePath).filename().string()),
+          ctx_(ContextOptions{.validation = options_.render.validate,
+                              .device = options_.render.device,
+                              .instanceExtensions = window_.instanceExtensions(),
+                              .deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME}}),
+          presenter_(ctx_, window_, options_.vsync),
+          overlay_(ctx_) {
+        if (!options_.scriptPath.empty()) script_ = readViewScript(options_.scriptPath);
+        if (!options_.referencePath.empty()) reference_.load(options_.referencePath);
+        // The window may open at another size than asked for (a tiling window manager, a small
+        // screen): the frame follows the window.
+        uint32_t width = 0, height = 0;
+        window_.framebufferSize(width, height);
+        if (width > 0 && height > 0) config_.width = width, config_.height = height;
+        editing_ = config_;
+        rebuildScene(true);
+        if (reference_.loaded() && (reference_.width() != config_.width || reference_.height() != config_.height))
+            throw InputError("--reference " + reference_.path() + " is " + std::to_string(reference_.width()) + "x" +
+                             std::to_string(reference_.height()) + " but the frame is " + std::to_string(config_.width) + "x" +
+                             std::to_string(config_.height) + " (give --width and --height of the reference)");
+    }
+
+    int run();
+
+private:
+    void rebuildScene(bool resetCamera);
+    void applySettings();
+    CameraInput pollInput(float seconds);
+    void runScriptStep(CameraInput& input, bool& done);
+    void animateLights(float seconds);
+    void drawPanels(double frameMs);
+    void drawFrameTab(double frameMs, double fps);
+    void drawCameraTab();
+    void drawLightsTab();
+    void drawReferenceTab();
+    void screenshot(const std::string& stem);
+    std::string outPath(const std::string& path) const;
+    void setError(const std::string& text) { error_ = text; }
+
+    ViewOptions options_;
+    Config config_;   // what the renderer runs with
+    Config editing_;  // what the settings panel shows
+    Scene loaded_;    // the scene as loaded, without defaults
+    Scene scene_;     // loaded_ plus the default camera and sun; the renderer reads it
+    GlfwWindow window_;
+    VulkanContext ctx_;
+    WindowPresenter presenter_;
+    std::unique_ptr<Renderer> renderer_;
+    CameraController camera_;
+    Camera homeCamera_;  // the scene's (or --camera-json's) camera, where R returns to
+    ReferenceComparison reference_;
+    CompareMode compare_ = CompareMode::Off;
+    float splitFraction_ = 0.5f;
+    OverlayImage overlay_;
+    std::optional<ReferenceError> lastError_;
+    std::string errorWhy_;
+    std::string error_;  // the last failed action, shown in the settings panel
+    std::vector<ViewStep> script_;
+    size_t step_ = 0;
+    uint32_t stepFramesLeft_ = 0;
+    bool animate_ = false;
+    bool hideUi_ = false;
+    float animateDegPerSecond_ = 20.0f;
+    std::deque<float> frameTimes_;  // ms, the last kHistory frames
+    static constexpr size_t kHistory = 240;
+    uint64_t frame_ = 0;
+    uint32_t screenshots_ = 0;
+    bool captureWindow_ = false;
+    std::string windowCapturePath_;
+    glm::dvec2 lastCursor_{0.0};
+    char cameraPath_[512] = "camera.json";
+    char configPath_[512] = "view_config.json";
+    char referencePath_[512] = "";
+};
+
+std::string ViewApp::outPath(const std::string& path) const {
+    namespace fs = std::filesystem;
+    fs::path p(path);
+    if (p.is_absolute() || p.has_parent_path()) return path;  // a path the user chose
+    std::error_code error;
+    fs::create_directories(options_.render.outDir, error);
+    return (fs::path(options_.render.outDir) / p).string();
+}
+
+void ViewApp::rebuildScene(bool resetCamera) {
+    const Camera previous = camera_.camera();
+    renderer_.reset();
+    scene_ = loaded_;
+    addDefaultCameraAndLights(scene_, config_, float(config_.width) / float(config_.height));
+    if (size_t(config_.cameraIndex) >= scene_.cameras.size())
+        throw InputError("render.camera = " + std::to_string(config_.cameraIndex) + " but the scene has " +
+                         std::to_string(scene_.cameras.size()) + " camera(s)");
+    Camera& active = scene_.cameras[size_t(config_.cameraIndex)];
+    if (!options_.render.cameraJsonPath.empty()) active = readCameraFile(options_.render.cameraJsonPath);
+    homeCamera_ = active;
+    if (resetCamera) camera_.reset(active, scene_.bounds);
+    else active = previous;
+    renderer_ = std::make_unique<Renderer>(ctx_, scene_, config_);
+}
+
+// The settings panel's config, applied the cheapest way (config.h, KeyScope). A refused change
+// leaves the renderer as it was and shows why.
+void ViewApp::applySettings() {
+    Config next = editing_;
+    // The window decides the frame's size: a new render.width / height resizes the window, and
+    // the frame follows it on the next frame.
+    if (next.width != config_.width || next.height != config_.height)
+        glfwSetWindowSize(window_.handle(), int(next.width), int(next.height));
+    next.width = config_.width, next.height = config_.height;
+    try {
+        validateConfig(next);
+        const bool sceneChange = widestChange(config_, next) == KeyScope::Scene;
+        const bool cameraChange = next.cameraIndex != config_.cameraIndex || next.fitFovDeg != config_.fitFovDeg;
+        if (sceneChange) {
+            const Config previous = config_;
+            config_ = next;
+            try {
+                rebuildScene(cameraChange);
+            } catch (const InputError&) {
+                config_ = previous;
+                rebuildScene(false);
+                throw;
+            }
+        } else {
+            renderer_->reconfigure(next);
+            config_ = next;
+        }
+        error_.clear();
+    } catch (const InputError& e) {
+        error_ = e.text;
+        editing_ = config_;
+    }
+}
+
+CameraInput ViewApp::pollInput(float seconds) {
+    GLFWwindow* w = window_.handle();
+    CameraInput input;
+    input.seconds = seconds;
+    glm::dvec2 cursor;
+    glfwGetCursorPos(w, &cursor.x, &cursor.y);
+    const glm::dvec2 delta = cursor - lastCursor_;
+    lastCursor_ = cursor;
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!io.WantCaptureKeyboard) {
+        auto key = [&](int k) { return glfwGetKey(w, k) == GLFW_PRESS ? 1.0f : 0.0f; };
+        input.move = {key(GLFW_KEY_D) - key(GLFW_KEY_A), key(GLFW_KEY_E) - key(GLFW_KEY_Q), key(GLFW_KEY_W) - key(GLFW_KEY_S)};
+        if (glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS) input.move *= 4.0f;
+    }
+    const bool looking = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
+                         (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && !io.WantCaptureMouse);
+    if (looking) input.look = glm::vec2(delta);
+    if (!io.WantCaptureMouse) input.scroll = io.MouseWheel;
+    return input;
+}
+
+void ViewApp::runScriptStep(CameraInput& input, bool& done) {
+    if (step_ >= script_.size()) {
+        done = true;
+        return;
+    }
+    const ViewStep& step = script_[step_];
+    auto next = [&] { ++step_; };
+    switch (step.kind) {
+        case ViewStep::Kind::Frames:
+            if (stepFramesLeft_ == 0) stepFramesLeft_ = step.frames;
+            if (--stepFramesLeft_ == 0) next();
+            return;
+        case ViewStep::Kind::Set: {
+            Config edited = editing_;
+            applyConfigValues(edited, step.values, options_.scriptPath);
+            editing_ = edited;
+            applySettings();
+            if (!error_.empty()) throw InputError(options_.scriptPath + ": step " + std::to_string(step_) + ": " + error_);
+            break;
+        }
+        case ViewStep::Kind::Camera: input = step.camera; break;
+        case ViewStep::Kind::Mode:
+            camera_.setMode(step.text == "orbit" ? CameraController::Mode::Orbit : CameraController::Mode::Fly);
+            break;
+        case ViewStep::Kind::ResetCamera: camera_.reset(homeCamera_, scene_.bounds); break;
+        case ViewStep::Kind::LoadCamera: camera_.reset(readCameraFile(step.text), scene_.bounds); break;
+        case ViewStep::Kind::SaveCamera:
+            writeJsonFile(outPath(step.text), cameraToJson(camera_.camera(), float(config_.width) / float(config_.height)));
+            break;
+        case ViewStep::Kind::SaveConfig: writeJsonFile(outPath(step.text), configToJson(config_)); break;
+        case ViewStep::Kind::Screenshot: screenshot(step.text); break;
+        case ViewStep::Kind::WindowScreenshot:
+            captureWindow_ = true;
+            windowCapturePath_ = outPath(step.text);
+            break;
+        case ViewStep::Kind::Reference: reference_.load(step.text); break;
+        case ViewStep::Kind::ErrorJson: {
+            nlohmann::json doc = {{"reference", reference_.path()}, {"frame", frame_}};
+            if (lastError_) doc["energy_ratio"] = lastError_->energyRatio, doc["nrmse"] = lastError_->nrmse;
+            else doc["why"] = errorWhy_;
+            writeJsonFile(outPath(step.text), doc);
+            break;
+        }
+        case ViewStep::Kind::Compare: compare_ = parseCompareMode(step.text); break;
+        case ViewStep::Kind::Divider: splitFraction_ = step.number; break;
+        case ViewStep::Kind::Panels: hideUi_ = !step.flag; break;
+    }
+    next();
+}
+
+void ViewApp::animateLights(float seconds) {
+    const glm::vec3 centre = scene_.bounds.center();
+    const glm::mat4 turn = glm::translate(glm::mat4(1.0f), centre) *
+                           glm::rotate(glm::mat4(1.0f), glm::radians(animateDegPerSecond_ * seconds), glm::vec3(0, 1, 0)) *
+                           glm::translate(glm::mat4(1.0f), -centre);
+    for (Light& light : scene_.lights) {
+        light.position = glm::vec3(turn * glm::vec4(light.position, 1.0f));
+        light.direction = glm::normalize(glm::vec3(turn * glm::vec4(light.direction, 0.0f)));
+    }
+}
+
+void ViewApp::screenshot(const std::string& stem) {
+    const std::string base = outPath(stem);
+    writeDisplayPng(base + ".png", renderer_->readback("display"));
+    writeImageExr(base + ".exr", renderer_->readback("hdr"));
+    std::printf("wrote %s.png\nwrote %s.exr\n", base.c_str(), base.c_str());
+}
+
+void ViewApp::drawPanels(double frameMs) {
+    const double fps = frameMs > 0.0 ? 1000.0 / frameMs : 0.0;
+    // One panel with tabs at the left edge, over the frame (F1 hides it; screenshots never show it).
+    if (hideUi_) return;
+    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, std::min(float(config_.height), 640.0f)), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.8f);
+    char title[96];
+    std::snprintf(title, sizeof(title), "lpv  %.1f ms  %.1f fps###panel", frameMs, fps);
+    if (ImGui::Begin(title) && ImGui::BeginTabBar("tabs")) {
+        if (ImGui::BeginTabItem("Settings")) {
+            if (drawSettingsPanel(editing_, error_)) applySettings();
+            ImGui::EndTabItem();
+        }
+        if (ImGui::BeginTabItem("Frame")) {
+            drawFrameTab(frameMs, fps);
+            ImGui::EndTabItem();
+        }
+        if (ImGui::BeginTabItem("Camera")) {
+            drawCameraTab();
+            ImGui::EndTabItem();
+        }
+        if (ImGui::BeginTabItem("Lights")) {
+            drawLightsTab();
+            ImGui::EndTabItem();
+        }
+        if (ImGui::BeginTabItem("Reference")) {
+            drawReferenceTab();
+            ImGui::EndTabItem();
+        }
+        ImGui::EndTabBar();
+    }
+    ImGui::End();
+}
+
+void ViewApp::drawFrameTab(double frameMs, double fps) {
+    ImGui::Text("%ux%u  %.1f ms  %.1f fps  (%s)", config_.width, config_.height, frameMs, fps, ctx_.deviceName.c_str());
+    std::vector<float> history(frameTimes_.begin(), frameTimes_.end());
+    if (!history.empty())
+        ImGui::PlotLines("frame ms", history.data(), int(history.size()), 0, nullptr, 0.0f,
+                         *std::max_element(history.begin(), history.end()) * 1.1f, ImVec2(0, 60));
+    if (ImGui::BeginTable("passes", 2, ImGuiTableFlags_RowBg)) {
+        for (const auto& [name, ms] : renderer_->timer().lastFrame()) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(name.c_str());
+            ImGui::TableNextColumn();
+            ImGui::Text("%.2f ms", ms);
+        }
+        ImGui::EndTable();
+    }
+    bool vsync = presenter_.vsync();
+    if (ImGui::Checkbox("vsync", &vsync)) presenter_.setVsync(vsync);
+    ImGui::SameLine();
+    if (ImGui::Button("screenshot (F12)")) screenshot("screenshot_" + std::to_string(screenshots_++));
+    ImGui::InputText("config file", configPath_, sizeof(configPath_));
+    if (ImGui::Button("save settings")) {
+        try {
+            writeJsonFile(outPath(configPath_), configToJson(config_));
+        } catch (const InputError& e) {
+            setError(e.text);
+        }
+    }
+}
+
+void ViewApp::drawCameraTab() {
+    int mode = camera_.mode() == CameraController::Mode::Orbit ? 1 : 0;
+    ImGui::RadioButton("fly", &mode, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("orbit (Tab)", &mode, 1);
+    camera_.setMode(mode == 1 ? CameraController::Mode::Orbit : CameraController::Mode::Fly);
+    const glm::vec3 eye = camera_.camera().eye();
+    ImGui::Text("eye %.3f %.3f %.3f  speed %.3g m/s", eye.x, eye.y, eye.z, camera_.speed());
+    if (ImGui::Button("reset camera (R)")) camera_.reset(homeCamera_, scene_.bounds);
+    ImGui::InputText("camera file", cameraPath_, sizeof(cameraPath_));
+    if (ImGui::Button("save camera")) {
+        try {
+            writeJsonFile(outPath(cameraPath_), cameraToJson(camera_.camera(), float(config_.width) / float(config_.height)));
+        } catch (const InputError& e) {
+            setError(e.text);
+        }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("load camera")) {
+        try {
+            camera_.reset(readCameraFile(cameraPath_), scene_.bounds);
+        } catch (const InputError& e) {
+            setError(e.text);
+        }
+    }
+}
+
+void ViewApp::drawLightsTab() {
+    ImGui::Checkbox("animate lights", &animate_);
+    ImGui::SameLine();
+    ImGui::SliderFloat("deg/s", &animateDegPerSecond_, -90.0f, 90.0f);
+    for (size_t i = 0; i < scene_.lights.size(); ++i) {
+        Light& light = scene_.lights[i];
+        ImGui::PushID(int(i));
+        const char* type = light.type == LightType::Directional ? "directional" : light.type == LightType::Spot ? "spot" : "point";
+        ImGui::Text("%s (%s)", light.name.c_str(), type);
+        ImGui::DragFloat("intensity", &light.intensity, 0.01f * std::max(light.intensity, 1.0f), 0.0f, 1e6f, "%.4g");
+        ImGui::ColorEdit3("colour", &light.color.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+        if (light.type != LightType::Point) {
+            // Aim as elevation and azimuth of the direction towards the light.
+            glm::vec3 towards = -light.direction;
+            float elevation = glm::degrees(std::asin(std::clamp(towards.y, -1.0f, 1.0f)));
+            float azimuth = glm::degrees(std::atan2(towards.x, towards.z));
+            bool aimed = ImGui::SliderFloat("elevation", &elevation, -89.0f, 89.0f);
+            aimed |= ImGui::SliderFloat("azimuth", &azimuth, -180.0f, 180.0f);
+            if (aimed) {
+                const float el = glm::radians(elevation), az = glm::radians(azimuth);
+                light.direction = -glm::vec3(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+            }
+        }
+        if (light.type != LightType::Directional) {
+            const float extent = glm::length(scene_.bounds.max - scene_.bounds.min);
+            ImGui::DragFloat3("position", &light.position.x, 0.005f * extent);
+        }
+        ImGui::PopID();
+    }
+}
+
+void ViewApp::drawReferenceTab() {
+    ImGui::InputText("EXR", referencePath_, sizeof(referencePath_));
+    ImGui::SameLine();
+    if (ImGui::Button("load")) {
+        try {
+            reference_.load(referencePath_);
+        } catch (const InputError& e) {
+            setError(e.text);
+        }
+    }
+    if (reference_.loaded()) {
+        ImGui::TextWrapped("%s (%ux%u)", reference_.path().c_str(), reference_.width(), reference_.height());
+        int m = int(compare_);
+        const char* modes[] = {"off", "split", "difference", "heatmap"};
+        if (ImGui::Combo("view", &m, modes, 4)) compare_ = CompareMode(m);
+        if (compare_ != CompareMode::Off) ImGui::SliderFloat("divider", &splitFraction_, 0.0f, 1.0f);
+        if (lastError_) {
+            ImGui::Text("energy ratio %.4f", lastError_->energyRatio);
+            ImGui::Text("NRMSE        %.4f", lastError_->nrmse);
+        } else {
+            ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "%s", errorWhy_.c_str());
+        }
+    } else {
+        ImGui::TextWrapped("Load a reference of this view (lpvlab.sh reference --camera-json with a saved camera) to see the error.");
+    }
+}
+
+int ViewApp::run() {
+    Clock::time_point last = Clock::now();
+    double frameMs = 0.0;
+    GLFWwindow* w = window_.handle();
+    glfwGetCursorPos(w, &lastCursor_.x, &lastCursor_.y);
+    bool done = false;
+    while (!done && !window_.shouldClose()) {
+        glfwPollEvents();
+        uint32_t width = 0, height = 0;
+        window_.framebufferSize(width, height);
+        if (width == 0 || height == 0) {  // minimised: nothing to draw until restored
+            glfwWaitEventsTimeout(0.1);
+            continue;
+        }
+        if (width != config_.width || height != config_.height) {
+            try {
+                renderer_->resize(width, height);
+                config_.width = editing_.width = width;
+                config_.height = editing_.height = height;
+            } catch (const InputError& e) {
+                setError(e.text);
+            }
+        }
+        const Clock::time_point now = Clock::now();
+        const float seconds = std::chrono::duration<float>(now - last).count();
+        last = now;
+
+        presenter_.beginUi();
+        CameraInput input;
+        if (!script_.empty()) {
+            runScriptStep(input, done);
+        } else {
+            input = pollInput(seconds);
+            const ImGuiIO& io = ImGui::GetIO();
+            if (!io.WantCaptureKeyboard) {
+                if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(w, GLFW_TRUE);
+                if (ImGui::IsKeyPressed(GLFW_KEY_R)) camera_.reset(homeCamera_, scene_.bounds);
+                if (ImGui::IsKeyPressed(GLFW_KEY_TAB))
+                    camera_.setMode(camera_.mode() == CameraController::Mode::Fly ? CameraController::Mode::Orbit
+                                                                                  : CameraController::Mode::Fly);
+                if (ImGui::IsKeyPressed(GLFW_KEY_F1)) hideUi_ = !hideUi_;
+                if (ImGui::IsKeyPressed(GLFW_KEY_F12)) screenshot("screenshot_" + std::to_string(screenshots_++));
+            }
+        }
+        camera_.update(input);
+        scene_.cameras[size_t(config_.cameraIndex)] = camera_.camera();
+        if (animate_) animateLights(seconds);
+
+        renderer_->renderFrame(false);
+        ++frame_;
+        if (reference_.loaded()) {
+            const HostImage hdr = renderer_->readback("hdr");
+            lastError_ = reference_.score(hdr, errorWhy_);
+            const gpu::LuminanceStats stats = renderer_->luminanceStats();
+            const DisplayMapping mapping{.op = tonemapOperatorId(config_.tonemapOperator),
+                                         .exposureScale = stats.exposureScale,
+                                         .whitePoint = config_.whitePoint,
+                                         .saturation = config_.saturation};
+            const std::vector<uint8_t> rgba = reference_.overlay(compare_, hdr, mapping);
+            if (!rgba.empty()) overlay_.upload(hdr.width, hdr.height, rgba);
+            else overlay_.release();
+        }
+        frameMs = std::chrono::duration<double, std::milli>(Clock::now() - now).count();
+        frameTimes_.push_back(float(frameMs));
+        if (frameTimes_.size() > kHistory) frameTimes_.pop_front();
+        drawPanels(frameMs);
+        const Overlay overlay{.image = compare_ != CompareMode::Off ? overlay_.image() : nullptr, .splitFraction = splitFraction_};
+        const bool capture = captureWindow_;
+        if (presenter_.present(*renderer_, overlay, capture) && capture) {
+            writeDisplayPng(windowCapturePath_, presenter_.lastCapture());
+            std::printf("wrote %s\n", windowCapturePath_.c_str());
+            captureWindow_ = false;
+        }
+        if (options_.maxFrames > 0 && frame_ >= options_.maxFrames) done = true;
+    }
+    vkDeviceWaitIdle(ctx_.device);
+    if (!options_.screenshotStem.empty()) screenshot(options_.screenshotStem);
+    if (ctx_.validationMessageCount() > 0) {
+        std::fprintf(stderr, "error: %u Vulkan validation message(s)\n", ctx_.validationMessageCount());
+        return 2;
+    }
+    return 0;
+}
+
+}  // namespace
+
+int runView(const std::vector<std::string>& args) {
+    ViewOptions options = parseViewArguments(args);
+    RunWatchdog watchdog(options.render.timeoutSeconds);
+    watchdog.setPhase("running the viewer");
+    ViewApp app(std::move(options));
+    return app.run();
+}
+
+}  // namespace lpv
