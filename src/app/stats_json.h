@@ -30,6 +30,9 @@ struct RunFootprint {
 // the stats JSON says that gi.method=none gives the same image (docs/LPV_CALIBRATION.md).
 inline constexpr double kNegligibleIndirectOfDirect = 0.005;
 
+// The scene's lights as the toolkit's camera JSON lists them (scripts/lpvlab/camera_json.py).
+nlohmann::json lightsJson(const Scene& scene);
+
 // Mean luminance of the indirect image over that of hdr minus indirect (both linear RGB).
 double indirectOfDirect(const HostImage& hdr, const HostImage& indirect);
 

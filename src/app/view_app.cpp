@@ -17,7 +17,10 @@
 #include "app/cli.h"
 #include "app/frame_outputs.h"
 #include "app/run_watchdog.h"
+#include "app/stats_json.h"
 #include "color/color.h"
+#include "core/gpu_timer.h"
+#include "core/repository_path.h"
 #include "core/vk_check.h"
 #include "core/vk_context.h"
 #include "renderer/renderer.h"
@@ -27,6 +30,7 @@
 #include "view/camera_controller.h"
 #include "view/reference_comparison.h"
 #include "view/settings_panel.h"
+#include "view/toolkit_job.h"
 #include "view/view_script.h"
 #include "view/window_presenter.h"
 
@@ -144,6 +148,14 @@ private:
     void screenshot(const std::string& stem);
     std::string outPath(const std::string& path) const;
     void setError(const std::string& text) { error_ = text; }
+    std::string workPath(const std::string& name) const;
+    std::vector<std::string> compareCommand(const HostImage& hdr, const std::string& stem) const;
+    void updateFlip(const HostImage& hdr);
+    static std::optional<double> parseFlip(const JobResult& result, std::string& why);
+    void startReferenceJob();
+    void startRecording(const std::string& path);
+    void stopRecording();
+    void pollReferenceJob();
 
     ViewOptions options_;
     Config config_;   // what the renderer runs with
@@ -162,6 +174,21 @@ private:
     OverlayImage overlay_;
     std::optional<ReferenceError> lastError_;
     std::string errorWhy_;
+    // HDR-FLIP comes from the toolkit (lpvlab compare, the one FLIP implementation the sweeps
+    // use), run in the background on a recent frame: it lags the frame by a second or two.
+    ToolkitJob flipJob_;
+    std::optional<double> lastFlip_;
+    uint64_t flipFrame_ = 0;
+    std::string flipError_;
+    Clock::time_point lastFlipStart_{};
+    ToolkitJob referenceJob_;  // a path-traced reference of the current view
+    std::string referenceJobOut_;
+    int referenceSpp_ = 64;
+    // Camera path recording: the start and end poses, written as the stability tool's path file.
+    std::string recordPath_;
+    glm::vec3 recordEye_{0.0f}, recordTarget_{0.0f};
+    uint64_t recordFrame_ = 0;
+    char recordName_[512] = "recorded_path.json";
     std::string error_;  // the last failed action, shown in the settings panel
     std::vector<ViewStep> script_;
     size_t step_ = 0;
@@ -170,6 +197,7 @@ private:
     bool hideUi_ = false;
     float animateDegPerSecond_ = 20.0f;
     std::deque<float> frameTimes_;  // ms, the last kHistory frames
+    std::vector<double> allFrameMs_;  // every frame, for the median printed on exit
     static constexpr size_t kHistory = 240;
     uint64_t frame_ = 0;
     uint32_t screenshots_ = 0;
@@ -298,15 +326,30 @@ void ViewApp::runScriptStep(CameraInput& input, bool& done) {
             break;
         case ViewStep::Kind::Reference: reference_.load(step.text); break;
         case ViewStep::Kind::ErrorJson: {
+            // What the error panel shows for the frame on screen; FLIP computed for this very
+            // frame (a script waits for it; the window does not).
             nlohmann::json doc = {{"reference", reference_.path()}, {"frame", frame_}};
-            if (lastError_) doc["energy_ratio"] = lastError_->energyRatio, doc["nrmse"] = lastError_->nrmse;
-            else doc["why"] = errorWhy_;
+            if (lastError_) {
+                doc["energy_ratio"] = lastError_->energyRatio, doc["nrmse"] = lastError_->nrmse;
+                const std::string stem = "error_frame_" + std::to_string(frame_);
+                const std::string frameExr = workPath(stem + ".exr");
+                ToolkitJob job;
+                job.start(compareCommand(renderer_->readback("hdr"), stem), workPath("error_compare.log"));
+                std::string why;
+                if (std::optional<double> flip = parseFlip(job.wait(), why)) doc["hdr_flip"] = *flip;
+                else throw InputError(options_.scriptPath + ": " + why);
+                doc["frame_exr"] = frameExr;
+            } else {
+                doc["why"] = errorWhy_;
+            }
             writeJsonFile(outPath(step.text), doc);
             break;
         }
         case ViewStep::Kind::Compare: compare_ = parseCompareMode(step.text); break;
         case ViewStep::Kind::Divider: splitFraction_ = step.number; break;
         case ViewStep::Kind::Panels: hideUi_ = !step.flag; break;
+        case ViewStep::Kind::RecordPath: startRecording(outPath(step.text)); break;
+        case ViewStep::Kind::StopRecording: stopRecording(); break;
     }
     next();
 }
@@ -322,6 +365,121 @@ void ViewApp::animateLights(float seconds) {
     }
 }
 
+// Files the app writes for the toolkit: out/view/ (never the user's own names).
+std::string ViewApp::workPath(const std::string& name) const {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(options_.render.outDir) / "view";
+    std::error_code error;
+    fs::create_directories(dir, error);
+    if (error) throw InputError(dir.string() + ": cannot create the folder (" + error.message() + ")");
+    return (dir / name).string();
+}
+
+std::vector<std::string> ViewApp::compareCommand(const HostImage& hdr, const std::string& stem) const {
+    const std::string frame = workPath(stem + ".exr");
+    writeImageExr(frame, hdr);
+    return {toolkitScript(), "compare", "--test", frame, "--ref", reference_.path()};
+}
+
+std::optional<double> ViewApp::parseFlip(const JobResult& result, std::string& why) {
+    const size_t brace = result.output.find('{');
+    nlohmann::json report =
+        brace == std::string::npos ? nlohmann::json() : nlohmann::json::parse(result.output.substr(brace), nullptr, false);
+    if (result.exitCode != 0 || !report.is_object() || !report.contains("full") || !report["full"].contains("hdr_flip") ||
+        !report["full"]["hdr_flip"].is_number()) {
+        const size_t end = result.output.find_last_not_of("\r\n ");
+        const size_t begin = end == std::string::npos ? 0 : result.output.find_last_of('\n', end);
+        why = "lpvlab compare failed: " +
+              (end == std::string::npos ? std::string("no output")
+                                        : result.output.substr(begin == std::string::npos ? 0 : begin + 1, end - begin));
+        return std::nullopt;
+    }
+    why.clear();
+    return report["full"]["hdr_flip"].get<double>();
+}
+
+// At most one compare at a time, the next one a second after the last started.
+void ViewApp::updateFlip(const HostImage& hdr) {
+    if (std::optional<JobResult> done = flipJob_.poll()) lastFlip_ = parseFlip(*done, flipError_);
+    if (flipJob_.running() || !lastError_ || Clock::now() - lastFlipStart_ < std::chrono::seconds(1)) return;
+    try {
+        flipJob_.start(compareCommand(hdr, "flip_frame"), workPath("compare.log"));
+        flipFrame_ = frame_;
+        lastFlipStart_ = Clock::now();
+    } catch (const InputError& e) {
+        flipError_ = e.text;
+    }
+}
+
+void ViewApp::startReferenceJob() {
+    // The camera and the lights as they stand now (lights may have been moved in the app).
+    nlohmann::json view = cameraToJson(camera_.camera(), float(config_.width) / float(config_.height));
+    view["lights"] = lightsJson(scene_);
+    const std::string viewPath = workPath("reference_view.json");
+    writeJsonFile(viewPath, view);
+    referenceJobOut_ = workPath("reference");
+    std::vector<std::string> command = {toolkitScript(), "reference", "--scene", options_.render.scenePath, "--camera-json",
+                                        viewPath, "--width", std::to_string(config_.width), "--height",
+                                        std::to_string(config_.height), "--spp", std::to_string(referenceSpp_),
+                                        "--images", "full", "--out", referenceJobOut_};
+    if (config_.ambientEnabled) {  // the path tracer sees the same sky
+        command.insert(command.end(), {"--environment", resolveRepositoryPath(config_.ambientEnvironment), "--environment-scale",
+                                       std::to_string(config_.ambientIntensity)});
+    }
+    referenceJob_.start(command, workPath("reference.log"));
+}
+
+void ViewApp::pollReferenceJob() {
+    std::optional<JobResult> done = referenceJob_.poll();
+    if (!done) return;
+    if (done->exitCode != 0) {
+        setError("the reference failed: " + referenceJob_.lastLine());
+        return;
+    }
+    try {
+        reference_.load(referenceJobOut_ + "/full.exr");
+        std::snprintf(referencePath_, sizeof(referencePath_), "%s", reference_.path().c_str());
+        if (compare_ == CompareMode::Off) compare_ = CompareMode::Split;
+    } catch (const InputError& e) {
+        setError(e.text);
+    }
+}
+
+void ViewApp::startRecording(const std::string& path) {
+    recordPath_ = path;
+    recordEye_ = camera_.camera().eye();
+    recordTarget_ = recordEye_ + camera_.camera().viewDirection();
+    recordFrame_ = frame_;
+}
+
+// The stability tool's path format (scripts/lpvlab/stability.py) moves the camera linearly from
+// one pose to another over `frames`: the recording keeps the first and the last pose, the frames
+// in between and the settings (the keys the path file may fix; gi.method becomes the variants).
+void ViewApp::stopRecording() {
+    if (recordPath_.empty()) return;
+    const glm::vec3 eye = camera_.camera().eye(), target = eye + camera_.camera().viewDirection();
+    auto pair = [](glm::vec3 a, glm::vec3 b) { return nlohmann::json::array({{a.x, a.y, a.z}, {b.x, b.y, b.z}}); };
+    const nlohmann::json defaults = configToJson(Config{}), current = configToJson(config_);
+    nlohmann::json fixed = nlohmann::json::object();
+    for (const ConfigKeyInfo& key : configKeyInfos()) {
+        const bool reserved = key.scope == KeyScope::Run || key.name == "gi.method" || key.name == "render.width" ||
+                              key.name == "render.height";
+        if (!reserved && current[key.name] != defaults[key.name]) fixed[key.name] = current[key.name];
+    }
+    const nlohmann::json path = {
+        {"description", "recorded in lpv view over " + std::to_string(frame_ - recordFrame_) + " frames"},
+        {"scene", std::filesystem::absolute(options_.render.scenePath).string()},
+        {"frames", std::clamp<uint64_t>(frame_ - recordFrame_, 2, 1000)},
+        {"width", config_.width},
+        {"height", config_.height},
+        {"set", fixed},
+        {"variants", {{"current", {{"gi.method", config_.giMethod}}}, {"none", {{"gi.method", "none"}}}}},
+        {"camera", {{"position", pair(recordEye_, eye)}, {"target", pair(recordTarget_, target)}}}};
+    writeJsonFile(recordPath_, path);
+    std::printf("wrote %s\n", recordPath_.c_str());
+    recordPath_.clear();
+}
+
 void ViewApp::screenshot(const std::string& stem) {
     const std::string base = outPath(stem);
     writeDisplayPng(base + ".png", renderer_->readback("display"));
@@ -334,7 +492,8 @@ void ViewApp::drawPanels(double frameMs) {
     // One panel with tabs at the left edge, over the frame (F1 hides it; screenshots never show it).
     if (hideUi_) return;
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(360, std::min(float(config_.height), 640.0f)), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(std::min(360.0f, 0.6f * float(config_.width)), std::min(float(config_.height), 640.0f)),
+                             ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowBgAlpha(0.8f);
     char title[96];
     std::snprintf(title, sizeof(title), "lpv  %.1f ms  %.1f fps###panel", frameMs, fps);
@@ -402,6 +561,19 @@ void ViewApp::drawCameraTab() {
     camera_.setMode(mode == 1 ? CameraController::Mode::Orbit : CameraController::Mode::Fly);
     const glm::vec3 eye = camera_.camera().eye();
     ImGui::Text("eye %.3f %.3f %.3f  speed %.3g m/s", eye.x, eye.y, eye.z, camera_.speed());
+    if (recordPath_.empty()) {
+        ImGui::InputText("path file", recordName_, sizeof(recordName_));
+        if (ImGui::Button("record camera path")) startRecording(outPath(recordName_));
+    } else {
+        ImGui::Text("recording: %llu frames", static_cast<unsigned long long>(frame_ - recordFrame_));
+        if (ImGui::Button("stop and write")) {
+            try {
+                stopRecording();
+            } catch (const InputError& e) {
+                setError(e.text);
+            }
+        }
+    }
     if (ImGui::Button("reset camera (R)")) camera_.reset(homeCamera_, scene_.bounds);
     ImGui::InputText("camera file", cameraPath_, sizeof(cameraPath_));
     if (ImGui::Button("save camera")) {
@@ -471,11 +643,27 @@ void ViewApp::drawReferenceTab() {
         if (lastError_) {
             ImGui::Text("energy ratio %.4f", lastError_->energyRatio);
             ImGui::Text("NRMSE        %.4f", lastError_->nrmse);
+            if (lastFlip_) ImGui::Text("HDR-FLIP     %.4f  (frame %llu)", *lastFlip_, static_cast<unsigned long long>(flipFrame_));
+            else ImGui::TextDisabled("HDR-FLIP     %s", flipError_.empty() ? "(computing)" : flipError_.c_str());
         } else {
             ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.3f, 1.0f), "%s", errorWhy_.c_str());
         }
     } else {
-        ImGui::TextWrapped("Load a reference of this view (lpvlab.sh reference --camera-json with a saved camera) to see the error.");
+        ImGui::TextWrapped("Load a reference of this view, or path-trace one, to see the error.");
+    }
+    ImGui::Separator();
+    if (referenceJob_.running()) {
+        ImGui::Text("path tracing: %.0f s", referenceJob_.secondsRunning());
+        ImGui::TextWrapped("%s", referenceJob_.lastLine().c_str());
+    } else {
+        ImGui::SliderInt("spp", &referenceSpp_, 4, 1024, "%d", ImGuiSliderFlags_Logarithmic);
+        if (ImGui::Button("path-trace this view (Mitsuba 3, in the background)")) {
+            try {
+                startReferenceJob();
+            } catch (const InputError& e) {
+                setError(e.text);
+            }
+        }
     }
 }
 
@@ -540,9 +728,12 @@ int ViewApp::run() {
             const std::vector<uint8_t> rgba = reference_.overlay(compare_, hdr, mapping);
             if (!rgba.empty()) overlay_.upload(hdr.width, hdr.height, rgba);
             else overlay_.release();
+            if (script_.empty()) updateFlip(hdr);
         }
+        pollReferenceJob();
         frameMs = std::chrono::duration<double, std::milli>(Clock::now() - now).count();
         frameTimes_.push_back(float(frameMs));
+        allFrameMs_.push_back(frameMs);
         if (frameTimes_.size() > kHistory) frameTimes_.pop_front();
         drawPanels(frameMs);
         const Overlay overlay{.image = compare_ != CompareMode::Off ? overlay_.image() : nullptr, .splitFraction = splitFraction_};
@@ -556,6 +747,12 @@ int ViewApp::run() {
     }
     vkDeviceWaitIdle(ctx_.device);
     if (!options_.screenshotStem.empty()) screenshot(options_.screenshotStem);
+    if (!allFrameMs_.empty()) {
+        // Render + readbacks for the error panel, per frame, without presentation (wall clock).
+        const double ms = median(allFrameMs_);
+        std::printf("view: %zu frames at %ux%u, median frame %.1f ms (%.1f fps)\n", allFrameMs_.size(), config_.width,
+                    config_.height, ms, 1000.0 / ms);
+    }
     if (ctx_.validationMessageCount() > 0) {
         std::fprintf(stderr, "error: %u Vulkan validation message(s)\n", ctx_.validationMessageCount());
         return 2;

@@ -7,16 +7,10 @@
 #include "core/input_error.h"
 #include "core/vk_context.h"
 #include "lpv/sh_environment.h"
+#include "core/repository_path.h"
 #include "renderer/lpv_gi.h"
 
 namespace lpv {
-
-std::string resolveEnvironmentPath(const std::string& configured) {
-    std::filesystem::path path(configured);
-    if (path.is_absolute()) return configured;
-    const char* root = std::getenv("LPV_DATA_DIR");
-    return (std::filesystem::path(root && *root ? root : LPV_SOURCE_DIR) / path).lexically_normal().string();
-}
 
 std::unique_ptr<IndirectLighting> createScreenSpaceGi(const GiSetup& s) {
     return std::make_unique<ScreenSpaceGi>(s.ctx, s.pool, s.config, s.targets, wantsSsdoTermImages(s.aovs));
@@ -33,7 +27,7 @@ ScreenSpaceGi::ScreenSpaceGi(VulkanContext& ctx, VkDescriptorPool pool, const Co
     : ctx_(ctx), config_(config), targets_(t), method_(parseGiMethod(config.giMethod)) {
     if (method_.ambient && config.ambientEnabled) {
         try {
-            ambient_ = loadEnvironmentSh(resolveEnvironmentPath(config.ambientEnvironment));
+            ambient_ = loadEnvironmentSh(resolveRepositoryPath(config.ambientEnvironment));
         } catch (const InputError& e) {
             throw InputError("ambient.environment: " + e.text);
         }

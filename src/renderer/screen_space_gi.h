@@ -32,10 +32,6 @@ class LpvGi;
 
 class VulkanContext;
 
-// ambient.environment as a file path: absolute paths as given, relative ones below the repository
-// root (the LPV_DATA_DIR environment variable overrides the root compiled into the build).
-std::string resolveEnvironmentPath(const std::string& configured);
-
 // Whether the AOVs asked for need the SSDO direct and bounce terms at full resolution.
 bool wantsSsdoTermImages(const std::vector<std::string>& aovs);
 

@@ -44,7 +44,8 @@ std::vector<ViewStep> parseViewScript(const nlohmann::json& document, const std:
         {"screenshot", ViewStep::Kind::Screenshot},  {"window_screenshot", ViewStep::Kind::WindowScreenshot},
         {"reference", ViewStep::Kind::Reference},    {"error_json", ViewStep::Kind::ErrorJson},
         {"compare", ViewStep::Kind::Compare},        {"divider", ViewStep::Kind::Divider},
-        {"panels", ViewStep::Kind::Panels},
+        {"panels", ViewStep::Kind::Panels},          {"record_path", ViewStep::Kind::RecordPath},
+        {"stop_recording", ViewStep::Kind::StopRecording},
     };
     std::vector<ViewStep> steps;
     size_t index = 0;
@@ -93,6 +94,7 @@ std::vector<ViewStep> parseViewScript(const nlohmann::json& document, const std:
                 step.flag = value.get<bool>();
                 break;
             case ViewStep::Kind::ResetCamera:
+            case ViewStep::Kind::StopRecording:
                 if (value != true) throw InputError(here + " must be true");
                 break;
             case ViewStep::Kind::Compare:

@@ -18,6 +18,8 @@
 //   {"compare": "split" | "difference" | "heatmap" | "off"}  the comparison view
 //   {"divider": F}                    where the split view's divider stands, a fraction of the width
 //   {"panels": true | false}          show or hide the panels (F1)
+//   {"record_path": PATH}             start recording the camera path (the stability tool's format)
+//   {"stop_recording": true}          stop and write it
 // The app exits 0 after the last step (or with the error of the step that failed).
 #pragma once
 
@@ -33,7 +35,7 @@ namespace lpv {
 struct ViewStep {
     enum class Kind {
         Frames, Set, Camera, Mode, ResetCamera, LoadCamera, SaveCamera, SaveConfig, Screenshot,
-        WindowScreenshot, Reference, ErrorJson, Compare, Divider, Panels
+        WindowScreenshot, Reference, ErrorJson, Compare, Divider, Panels, RecordPath, StopRecording
     };
     Kind kind = Kind::Frames;
     uint32_t frames = 1;
