@@ -43,9 +43,14 @@ TEST(ConfigKeyTable, EveryKeyHasHelpARangeAndAScope) {
         SCOPED_TRACE(key.name);
         EXPECT_FALSE(key.help.empty());
         EXPECT_NE(key.scope, KeyScope::None);
-        if (key.type == ConfigKeyType::String) EXPECT_EQ(key.range.empty(), key.allowed.empty());
-        else EXPECT_FALSE(key.range.empty());
-        if (key.type == ConfigKeyType::Integer || key.type == ConfigKeyType::Float) EXPECT_LT(key.minValue, key.maxValue);
+        if (key.type == ConfigKeyType::String) {
+            EXPECT_EQ(key.range.empty(), key.allowed.empty());
+        } else {
+            EXPECT_FALSE(key.range.empty());
+        }
+        if (key.type == ConfigKeyType::Integer || key.type == ConfigKeyType::Float) {
+            EXPECT_LT(key.minValue, key.maxValue);
+        }
         EXPECT_NE(help.find(key.help), std::string::npos);  // --help prints the same line
     }
 }
@@ -96,7 +101,9 @@ TEST_F(Reconfigure, EachChangeGivesTheFrameOfARendererMadeWithIt) {
         const IndirectLighting* before = live.gi();
         live.reconfigure(config);
         EXPECT_EQ(live.config().giMethod, config.giMethod);
-        if (!change.rebuildsGi) EXPECT_EQ(live.gi(), before);
+        if (!change.rebuildsGi) {
+            EXPECT_EQ(live.gi(), before);
+        }
         live.renderFrame(false);
         Renderer fresh(*ctx_, scene, config);
         fresh.renderFrame(false);

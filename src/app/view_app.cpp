@@ -195,6 +195,7 @@ private:
     uint32_t stepFramesLeft_ = 0;
     bool animate_ = false;
     bool hideUi_ = false;
+    std::string selectTab_;  // a tab a script asked for, selected on the next frame
     float animateDegPerSecond_ = 20.0f;
     std::deque<float> frameTimes_;  // ms, the last kHistory frames
     std::vector<double> allFrameMs_;  // every frame, for the median printed on exit
@@ -348,8 +349,18 @@ void ViewApp::runScriptStep(CameraInput& input, bool& done) {
         case ViewStep::Kind::Compare: compare_ = parseCompareMode(step.text); break;
         case ViewStep::Kind::Divider: splitFraction_ = step.number; break;
         case ViewStep::Kind::Panels: hideUi_ = !step.flag; break;
+        case ViewStep::Kind::Tab: selectTab_ = step.text; break;
         case ViewStep::Kind::RecordPath: startRecording(outPath(step.text)); break;
         case ViewStep::Kind::StopRecording: stopRecording(); break;
+        case ViewStep::Kind::PathTrace: {
+            referenceSpp_ = int(step.frames);
+            startReferenceJob();
+            const JobResult done = referenceJob_.wait();
+            if (done.exitCode != 0)
+                throw InputError(options_.scriptPath + ": the reference failed: " + referenceJob_.lastLine());
+            reference_.load(referenceJobOut_ + "/full.exr");
+            break;
+        }
     }
     next();
 }
@@ -497,30 +508,32 @@ void ViewApp::drawPanels(double frameMs) {
     ImGui::SetNextWindowBgAlpha(0.8f);
     char title[96];
     std::snprintf(title, sizeof(title), "lpv  %.1f ms  %.1f fps###panel", frameMs, fps);
+    auto tabFlags = [&](const char* name) { return selectTab_ == name ? ImGuiTabItemFlags_SetSelected : 0; };
     if (ImGui::Begin(title) && ImGui::BeginTabBar("tabs")) {
-        if (ImGui::BeginTabItem("Settings")) {
+        if (ImGui::BeginTabItem("Settings", nullptr, tabFlags("Settings"))) {
             if (drawSettingsPanel(editing_, error_)) applySettings();
             ImGui::EndTabItem();
         }
-        if (ImGui::BeginTabItem("Frame")) {
+        if (ImGui::BeginTabItem("Frame", nullptr, tabFlags("Frame"))) {
             drawFrameTab(frameMs, fps);
             ImGui::EndTabItem();
         }
-        if (ImGui::BeginTabItem("Camera")) {
+        if (ImGui::BeginTabItem("Camera", nullptr, tabFlags("Camera"))) {
             drawCameraTab();
             ImGui::EndTabItem();
         }
-        if (ImGui::BeginTabItem("Lights")) {
+        if (ImGui::BeginTabItem("Lights", nullptr, tabFlags("Lights"))) {
             drawLightsTab();
             ImGui::EndTabItem();
         }
-        if (ImGui::BeginTabItem("Reference")) {
+        if (ImGui::BeginTabItem("Reference", nullptr, tabFlags("Reference"))) {
             drawReferenceTab();
             ImGui::EndTabItem();
         }
         ImGui::EndTabBar();
     }
     ImGui::End();
+    selectTab_.clear();
 }
 
 void ViewApp::drawFrameTab(double frameMs, double fps) {

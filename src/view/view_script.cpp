@@ -45,7 +45,8 @@ std::vector<ViewStep> parseViewScript(const nlohmann::json& document, const std:
         {"reference", ViewStep::Kind::Reference},    {"error_json", ViewStep::Kind::ErrorJson},
         {"compare", ViewStep::Kind::Compare},        {"divider", ViewStep::Kind::Divider},
         {"panels", ViewStep::Kind::Panels},          {"record_path", ViewStep::Kind::RecordPath},
-        {"stop_recording", ViewStep::Kind::StopRecording},
+        {"stop_recording", ViewStep::Kind::StopRecording}, {"path_trace", ViewStep::Kind::PathTrace},
+        {"tab", ViewStep::Kind::Tab},
     };
     std::vector<ViewStep> steps;
     size_t index = 0;
@@ -58,7 +59,8 @@ std::vector<ViewStep> parseViewScript(const nlohmann::json& document, const std:
         ViewStep step{.kind = kind->second};
         const std::string here = at + "." + name;
         switch (step.kind) {
-            case ViewStep::Kind::Frames: {
+            case ViewStep::Kind::Frames:
+            case ViewStep::Kind::PathTrace: {  // frames, or samples per pixel
                 if (!value.is_number_integer() || value.get<int64_t>() < 1 || value.get<int64_t>() > 10000)
                     throw InputError(here + " must be an integer in [1, 10000]");
                 step.frames = uint32_t(value.get<int64_t>());
@@ -96,6 +98,11 @@ std::vector<ViewStep> parseViewScript(const nlohmann::json& document, const std:
             case ViewStep::Kind::ResetCamera:
             case ViewStep::Kind::StopRecording:
                 if (value != true) throw InputError(here + " must be true");
+                break;
+            case ViewStep::Kind::Tab:
+                if (value != "Settings" && value != "Frame" && value != "Camera" && value != "Lights" && value != "Reference")
+                    throw InputError(here + " must be one of Settings, Frame, Camera, Lights, Reference");
+                step.text = value.get<std::string>();
                 break;
             case ViewStep::Kind::Compare:
                 if (value != "split" && value != "difference" && value != "heatmap" && value != "off")

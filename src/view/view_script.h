@@ -18,8 +18,11 @@
 //   {"compare": "split" | "difference" | "heatmap" | "off"}  the comparison view
 //   {"divider": F}                    where the split view's divider stands, a fraction of the width
 //   {"panels": true | false}          show or hide the panels (F1)
+//   {"tab": NAME}                     show a tab of the panel: Settings, Frame, Camera, Lights, Reference
 //   {"record_path": PATH}             start recording the camera path (the stability tool's format)
 //   {"stop_recording": true}          stop and write it
+//   {"path_trace": SPP}               path-trace this view with the toolkit (as the Reference tab's
+//                                     button does), wait for it and load it as the reference
 // The app exits 0 after the last step (or with the error of the step that failed).
 #pragma once
 
@@ -35,10 +38,10 @@ namespace lpv {
 struct ViewStep {
     enum class Kind {
         Frames, Set, Camera, Mode, ResetCamera, LoadCamera, SaveCamera, SaveConfig, Screenshot,
-        WindowScreenshot, Reference, ErrorJson, Compare, Divider, Panels, RecordPath, StopRecording
+        WindowScreenshot, Reference, ErrorJson, Compare, Divider, Panels, RecordPath, StopRecording, PathTrace, Tab
     };
     Kind kind = Kind::Frames;
-    uint32_t frames = 1;
+    uint32_t frames = 1;    // Frames: the count; PathTrace: samples per pixel
     float number = 0.0f;    // Divider
     bool flag = false;      // Panels
     nlohmann::json values;  // Set: the key -> value object

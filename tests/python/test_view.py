@@ -132,6 +132,28 @@ def test_the_error_panel_gives_the_numbers_of_lpvlab_compare(tmp_path, xvfb_run,
     assert shown["error"]["energy_ratio"] > shown["error_none"]["energy_ratio"]
 
 
+def test_path_tracing_the_view_loads_a_reference_of_it(tmp_path, xvfb_run, lpv_binary):
+    """The Reference tab's button (a script step here): the toolkit renders the current camera and
+    lights in the background, and the panel scores the frame against what it made."""
+    script = write_script(tmp_path / "s.json", [
+        {"frames": 1}, {"camera": {"move": [0.2, 0.0, 0.5], "seconds": 0.5}}, {"frames": 1},
+        {"save_camera": "camera.json"}, {"path_trace": 4}, {"error_json": "error.json"}])
+    out = tmp_path / "out"
+    done = run_view(xvfb_run, lpv_binary, ["--scene", CORNELL, "--width", 64, "--height", 48, "--script", script,
+                                           "--out", out])
+    assert done.returncode == 0, done.stdout + done.stderr
+    reference = exr.read_rgb(out / "view" / "reference" / "full.exr")
+    assert reference.shape == (48, 64, 3) and reference.mean() > 0.0
+    # The reference was rendered from the moved camera, not the scene's.
+    asked = json.loads((out / "view" / "reference_view.json").read_text())
+    saved = json.loads((out / "camera.json").read_text())
+    assert np.allclose(asked["camera"]["worldFromView"], saved["camera"]["worldFromView"])
+    assert len(asked["lights"]) == 1
+    panel = json.loads((out / "error.json").read_text())
+    assert panel["reference"].endswith("full.exr")
+    assert 0.3 < panel["energy_ratio"] < 2.0 and panel["nrmse"] > 0.0 and 0.0 < panel["hdr_flip"] < 1.0
+
+
 def one_error_line(result, needle):
     assert result.returncode == 1, result.stdout + result.stderr
     lines = [line for line in result.stderr.splitlines() if line.strip()]
