@@ -196,9 +196,10 @@ TEST(ViewScriptTest, ParsesEveryAction) {
         {"frames": 3}, {"set": {"gi.method": "ssdo"}}, {"camera": {"move": [0, 0, 1], "look": [5, -2], "scroll": 1, "seconds": 0.5}},
         {"mode": "orbit"}, {"reset_camera": true}, {"load_camera": "c.json"}, {"save_camera": "d.json"},
         {"save_config": "e.json"}, {"screenshot": "shot"}, {"window_screenshot": "w.png"}, {"reference": "r.exr"},
-        {"error_json": "err.json"}, {"compare": "heatmap"}, {"divider": 0.25}, {"panels": false}]})");
+        {"error_json": "err.json"}, {"compare": "heatmap"}, {"divider": 0.25}, {"panels": false},
+        {"record_path": "p.json"}, {"stop_recording": true}, {"path_trace": 16}, {"tab": "Frame"}, {"vsync": false}]})");
     const std::vector<ViewStep> steps = parseViewScript(script, "s.json");
-    ASSERT_EQ(steps.size(), 15u);
+    ASSERT_EQ(steps.size(), 20u);
     EXPECT_EQ(steps[0].frames, 3u);
     EXPECT_EQ(steps[1].values["gi.method"], "ssdo");
     EXPECT_EQ(steps[2].camera.move, glm::vec3(0, 0, 1));
@@ -210,6 +211,12 @@ TEST(ViewScriptTest, ParsesEveryAction) {
     EXPECT_EQ(steps[12].text, "heatmap");
     EXPECT_EQ(steps[13].number, 0.25f);
     EXPECT_FALSE(steps[14].flag);
+    EXPECT_EQ(steps[15].kind, ViewStep::Kind::RecordPath);
+    EXPECT_EQ(steps[16].kind, ViewStep::Kind::StopRecording);
+    EXPECT_EQ(steps[17].frames, 16u);  // samples per pixel
+    EXPECT_EQ(steps[18].text, "Frame");
+    EXPECT_EQ(steps[19].kind, ViewStep::Kind::Vsync);
+    EXPECT_FALSE(steps[19].flag);
 }
 
 TEST(ViewScriptTest, MalformedScriptsNameTheStep) {
@@ -230,6 +237,9 @@ TEST(ViewScriptTest, MalformedScriptsNameTheStep) {
     EXPECT_NE(error(R"({"steps": [{"divider": 2}]})").find("[0, 1]"), std::string::npos);
     EXPECT_NE(error(R"({"steps": [{"compare": "side"}]})").find("split"), std::string::npos);
     EXPECT_NE(error(R"({"steps": [{"set": 3}]})").find("config keys"), std::string::npos);
+    EXPECT_NE(error(R"({"steps": [{"tab": "Help"}]})").find("Settings"), std::string::npos);
+    EXPECT_NE(error(R"({"steps": [{"path_trace": 0}]})").find("[1, 10000]"), std::string::npos);
+    EXPECT_NE(error(R"({"steps": [{"vsync": "off"}]})").find("true or false"), std::string::npos);
 
     const fs::path dir = scratchDir("script");
     EXPECT_NE(errorOf([&] { readViewScript((dir / "missing.json").string()); }).find("cannot open"), std::string::npos);

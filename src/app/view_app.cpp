@@ -137,6 +137,7 @@ public:
 private:
     void rebuildScene(bool resetCamera);
     void applySettings();
+    void applySettingsNow();
     CameraInput pollInput(float seconds);
     void runScriptStep(CameraInput& input, bool& done);
     void animateLights(float seconds);
@@ -195,6 +196,7 @@ private:
     uint32_t stepFramesLeft_ = 0;
     bool animate_ = false;
     bool hideUi_ = false;
+    double lastApplyMs_ = 0.0;  // how long the last settings change took to apply (a rebuild, if any)
     std::string selectTab_;  // a tab a script asked for, selected on the next frame
     float animateDegPerSecond_ = 20.0f;
     std::deque<float> frameTimes_;  // ms, the last kHistory frames
@@ -238,6 +240,12 @@ void ViewApp::rebuildScene(bool resetCamera) {
 // The settings panel's config, applied the cheapest way (config.h, KeyScope). A refused change
 // leaves the renderer as it was and shows why.
 void ViewApp::applySettings() {
+    const Clock::time_point start = Clock::now();
+    applySettingsNow();
+    lastApplyMs_ = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+void ViewApp::applySettingsNow() {
     Config next = editing_;
     // The window decides the frame's size: a new render.width / height resizes the window, and
     // the frame follows it on the next frame.
@@ -308,6 +316,7 @@ void ViewApp::runScriptStep(CameraInput& input, bool& done) {
             editing_ = edited;
             applySettings();
             if (!error_.empty()) throw InputError(options_.scriptPath + ": step " + std::to_string(step_) + ": " + error_);
+            std::printf("view: step %zu applied in %.1f ms\n", step_, lastApplyMs_);
             break;
         }
         case ViewStep::Kind::Camera: input = step.camera; break;
@@ -350,6 +359,7 @@ void ViewApp::runScriptStep(CameraInput& input, bool& done) {
         case ViewStep::Kind::Divider: splitFraction_ = step.number; break;
         case ViewStep::Kind::Panels: hideUi_ = !step.flag; break;
         case ViewStep::Kind::Tab: selectTab_ = step.text; break;
+        case ViewStep::Kind::Vsync: presenter_.setVsync(step.flag); break;
         case ViewStep::Kind::RecordPath: startRecording(outPath(step.text)); break;
         case ViewStep::Kind::StopRecording: stopRecording(); break;
         case ViewStep::Kind::PathTrace: {
@@ -552,6 +562,7 @@ void ViewApp::drawFrameTab(double frameMs, double fps) {
         }
         ImGui::EndTable();
     }
+    ImGui::Text("last settings change applied in %.1f ms", lastApplyMs_);
     bool vsync = presenter_.vsync();
     if (ImGui::Checkbox("vsync", &vsync)) presenter_.setVsync(vsync);
     ImGui::SameLine();

@@ -46,7 +46,7 @@ std::vector<ViewStep> parseViewScript(const nlohmann::json& document, const std:
         {"compare", ViewStep::Kind::Compare},        {"divider", ViewStep::Kind::Divider},
         {"panels", ViewStep::Kind::Panels},          {"record_path", ViewStep::Kind::RecordPath},
         {"stop_recording", ViewStep::Kind::StopRecording}, {"path_trace", ViewStep::Kind::PathTrace},
-        {"tab", ViewStep::Kind::Tab},
+        {"tab", ViewStep::Kind::Tab},                {"vsync", ViewStep::Kind::Vsync},
     };
     std::vector<ViewStep> steps;
     size_t index = 0;
@@ -92,6 +92,7 @@ std::vector<ViewStep> parseViewScript(const nlohmann::json& document, const std:
                 if (step.number < 0.0f || step.number > 1.0f) throw InputError(here + " must be in [0, 1]");
                 break;
             case ViewStep::Kind::Panels:
+            case ViewStep::Kind::Vsync:
                 if (!value.is_boolean()) throw InputError(here + " must be true or false");
                 step.flag = value.get<bool>();
                 break;

@@ -18,6 +18,7 @@
 //   {"compare": "split" | "difference" | "heatmap" | "off"}  the comparison view
 //   {"divider": F}                    where the split view's divider stands, a fraction of the width
 //   {"panels": true | false}          show or hide the panels (F1)
+//   {"vsync": true | false}           present with or without vsync (the swapchain is recreated)
 //   {"tab": NAME}                     show a tab of the panel: Settings, Frame, Camera, Lights, Reference
 //   {"record_path": PATH}             start recording the camera path (the stability tool's format)
 //   {"stop_recording": true}          stop and write it
@@ -38,12 +39,12 @@ namespace lpv {
 struct ViewStep {
     enum class Kind {
         Frames, Set, Camera, Mode, ResetCamera, LoadCamera, SaveCamera, SaveConfig, Screenshot,
-        WindowScreenshot, Reference, ErrorJson, Compare, Divider, Panels, RecordPath, StopRecording, PathTrace, Tab
+        WindowScreenshot, Reference, ErrorJson, Compare, Divider, Panels, RecordPath, StopRecording, PathTrace, Tab, Vsync
     };
     Kind kind = Kind::Frames;
     uint32_t frames = 1;    // Frames: the count; PathTrace: samples per pixel
     float number = 0.0f;    // Divider
-    bool flag = false;      // Panels
+    bool flag = false;      // Panels, Vsync
     nlohmann::json values;  // Set: the key -> value object
     CameraInput camera;
     std::string text;       // paths, mode and compare names

@@ -66,8 +66,11 @@ def test_the_window_shows_what_render_renders_after_live_changes(tmp_path, xvfb_
         {"window_screenshot": "window_bare.png"},
         {"panels": True},
         {"window_screenshot": "window_panels.png"},
+        {"vsync": False},
         {"set": {"render.width": 200, "render.height": 150}},
         {"frames": 3},
+        {"vsync": True},
+        {"frames": 1},
         {"screenshot": "resized"},
     ])
     out = tmp_path / "out"
