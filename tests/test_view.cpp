@@ -93,12 +93,20 @@ TEST_F(Reconfigure, EachChangeGivesTheFrameOfARendererMadeWithIt) {
         const char* assignment;
         bool rebuildsGi;
     };
+    // Every key a GI method reads per frame is a Frame key, so each of those is here once.
     for (const Change& change : {Change{"tonemap.exposure_ev=1.5", false}, Change{"render.debug_view=albedo", false},
-                                 Change{"lpv.cells=8", true}, Change{"gi.method=lpv+ssdo", true},
-                                 Change{"render.debug_view=final", false}, Change{"gi.method=none", true}}) {
+                                 Change{"lpv.cells=8", true}, Change{"lpv.intensity=0.7", false},
+                                 Change{"lpv.injection_offset=1", false}, Change{"lpv.grid_snap=false", false},
+                                 Change{"gi.method=lpv+ssdo", true}, Change{"lpv.sample_offset=1.2", false},
+                                 Change{"lpv.blend=0.4", false}, Change{"ssdo.radius=0.2", false},
+                                 Change{"ssdo.bounce_strength=2", false}, Change{"render.debug_view=lpv_slice", false},
+                                 Change{"lpv.debug_slice=0.3", false}, Change{"lpv.debug_coefficient=2", false},
+                                 Change{"render.debug_view=final", false}, Change{"gi.method=radiance_hints", true},
+                                 Change{"radiance_hints.sample_offset=0.5", false}, Change{"gi.method=none", true}}) {
         SCOPED_TRACE(change.assignment);
         applyOverride(config, change.assignment);
         const IndirectLighting* before = live.gi();
+        EXPECT_EQ(widestChange(live.config(), config) == KeyScope::Frame, !change.rebuildsGi);  // the table says so too
         live.reconfigure(config);
         EXPECT_EQ(live.config().giMethod, config.giMethod);
         if (!change.rebuildsGi) {

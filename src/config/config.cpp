@@ -105,25 +105,25 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "radiance_hints.sample_offset",
          .member = &Config::radianceHintsSampleOffset,
          .minValue = 0,
-         .maxValue = 2, .help = "cells along the normal the probes are looked up at", .scope = KeyScope::Resources},
+         .maxValue = 2, .help = "cells along the normal the probes are looked up at", .scope = KeyScope::Frame},
         {.name = "ambient.enabled", .member = &Config::ambientEnabled, .help = "SH ambient light from ambient.environment (off: a glTF scene names no environment)", .scope = KeyScope::Resources},
         {.name = "ambient.environment", .member = &Config::ambientEnvironment, .help = "lat-long EXR of the environment (relative to the repository root)", .scope = KeyScope::Resources},
         {.name = "ambient.intensity", .member = &Config::ambientIntensity, .minValue = 0, .maxValue = 100, .help = "scale of the environment radiance", .scope = KeyScope::Resources},
         {.name = "ssdo.samples", .member = &Config::ssdoSamples, .minValue = 2, .maxValue = 64, .help = "samples per pixel of SSAO/SSDO", .scope = KeyScope::Resources},
-        {.name = "ssdo.radius", .member = &Config::ssdoRadius, .minValue = 0.01, .maxValue = 10, .help = "sampling radius r_max, world metres", .scope = KeyScope::Resources},
+        {.name = "ssdo.radius", .member = &Config::ssdoRadius, .minValue = 0.01, .maxValue = 10, .help = "sampling radius r_max, world metres", .scope = KeyScope::Frame},
         {.name = "ssdo.resolution", .member = &Config::ssdoResolution, .allowed = {"full", "half", "quarter"}, .help = "SSAO/SSDO resolution: full, half or quarter", .scope = KeyScope::Resources},
         {.name = "ssdo.blur", .member = &Config::ssdoBlur, .help = "depth- and normal-aware blur of the SSAO/SSDO terms", .scope = KeyScope::Resources},
-        {.name = "ssdo.bounce_strength", .member = &Config::ssdoBounceStrength, .minValue = 0, .maxValue = 4, .help = "scale of the SSDO one-bounce term (1 = physical)", .scope = KeyScope::Resources},
+        {.name = "ssdo.bounce_strength", .member = &Config::ssdoBounceStrength, .minValue = 0, .maxValue = 4, .help = "scale of the SSDO one-bounce term (1 = physical)", .scope = KeyScope::Frame},
         {.name = "ssdo.temporal", .member = &Config::ssdoTemporal, .help = "temporal accumulation of SSAO/SSDO with reprojection", .scope = KeyScope::Resources},
-        {.name = "ssdo.temporal_blend", .member = &Config::ssdoTemporalBlend, .minValue = 0.01, .maxValue = 1, .help = "weight of the new frame in the temporal accumulation", .scope = KeyScope::Resources},
+        {.name = "ssdo.temporal_blend", .member = &Config::ssdoTemporalBlend, .minValue = 0.01, .maxValue = 1, .help = "weight of the new frame in the temporal accumulation", .scope = KeyScope::Frame},
         {.name = "lpv.mode", .member = &Config::lpvMode, .allowed = {"auto", "manual"}, .help = "auto: cascades, extents and iterations from the scene; manual: the keys below", .scope = KeyScope::Resources},
         {.name = "lpv.cascades", .member = &Config::lpvCascades, .minValue = 1, .maxValue = 6, .help = "number of cascades (manual)", .scope = KeyScope::Resources},
         {.name = "lpv.cells", .member = &Config::lpvCells, .minValue = 8, .maxValue = 64, .help = "cells per axis of every cascade", .scope = KeyScope::Resources},
         {.name = "lpv.iterations", .member = &Config::lpvIterations, .minValue = 1, .maxValue = 128, .help = "propagation steps (manual)", .scope = KeyScope::Resources},
         {.name = "lpv.extent", .member = &Config::lpvExtent, .minValue = 0.01, .maxValue = 1e5, .help = "world edge of the innermost cascade (manual)", .scope = KeyScope::Resources},
         {.name = "lpv.view_offset", .member = &Config::lpvViewOffset, .minValue = 0, .maxValue = 0.5, .help = "cascade centres pushed ahead along the view, in extents", .scope = KeyScope::Resources},
-        {.name = "lpv.grid_snap", .member = &Config::lpvGridSnap, .help = "camera-centred cascades snap to whole cells", .scope = KeyScope::Resources},
-        {.name = "lpv.rsm_snap", .member = &Config::lpvRsmSnap, .help = "RSM frusta snap to whole texels", .scope = KeyScope::Resources},
+        {.name = "lpv.grid_snap", .member = &Config::lpvGridSnap, .help = "camera-centred cascades snap to whole cells", .scope = KeyScope::Frame},
+        {.name = "lpv.rsm_snap", .member = &Config::lpvRsmSnap, .help = "RSM frusta snap to whole texels", .scope = KeyScope::Frame},
         {.name = "lpv.rsm_resolution", .member = &Config::lpvRsmResolution, .minValue = 64, .maxValue = 2048, .help = "RSM texels per side per light", .scope = KeyScope::Resources},
         {.name = "lpv.occlusion", .member = &Config::lpvOcclusion, .help = "the geometry volume blocks propagation", .scope = KeyScope::Resources},
         {.name = "lpv.gbuffer_occlusion", .member = &Config::lpvGbufferOcclusion, .help = "camera G-buffer surfels join the geometry volume (view-dependent)", .scope = KeyScope::Resources},
@@ -132,16 +132,16 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "lpv.self_exclusion", .member = &Config::lpvSelfExclusion, .help = "6 light volumes by VPL normal; a receiver skips its own normal's", .scope = KeyScope::Resources},
         {.name = "lpv.oriented_blocking", .member = &Config::lpvOrientedBlocking, .help = "a wall blocks light crossing it, not light along it", .scope = KeyScope::Resources},
         {.name = "lpv.propagation", .member = &Config::lpvPropagation, .allowed = {"classic", "directional"}, .help = "propagation kernel: classic or directional (docs/LPV_CALIBRATION.md)", .scope = KeyScope::Resources},
-        {.name = "lpv.injection_offset", .member = &Config::lpvInjectionOffset, .minValue = 0, .maxValue = 2, .help = "VPLs move this many cells along their normal", .scope = KeyScope::Resources},
-        {.name = "lpv.sample_offset", .member = &Config::lpvSampleOffset, .minValue = 0, .maxValue = 2, .help = "lookup this many cells along the surface normal", .scope = KeyScope::Resources},
+        {.name = "lpv.injection_offset", .member = &Config::lpvInjectionOffset, .minValue = 0, .maxValue = 2, .help = "VPLs move this many cells along their normal", .scope = KeyScope::Frame},
+        {.name = "lpv.sample_offset", .member = &Config::lpvSampleOffset, .minValue = 0, .maxValue = 2, .help = "lookup this many cells along the surface normal", .scope = KeyScope::Frame},
         {.name = "lpv.resolve_resolution",
          .member = &Config::lpvResolveResolution,
          .allowed = {"full", "half", "quarter"}, .help = "resolve on a full, half or quarter G-buffer, upsampled by depth and normal", .scope = KeyScope::Resources},
-        {.name = "lpv.blend", .member = &Config::lpvBlend, .minValue = 0, .maxValue = 0.5, .help = "cascade blend band, in inner-cascade extents", .scope = KeyScope::Resources},
-        {.name = "lpv.intensity", .member = &Config::lpvIntensity, .minValue = 0, .maxValue = 100, .help = "scale of the indirect light (1 = physical; scored runs keep 1)", .scope = KeyScope::Resources},
+        {.name = "lpv.blend", .member = &Config::lpvBlend, .minValue = 0, .maxValue = 0.5, .help = "cascade blend band, in inner-cascade extents", .scope = KeyScope::Frame},
+        {.name = "lpv.intensity", .member = &Config::lpvIntensity, .minValue = 0, .maxValue = 100, .help = "scale of the indirect light (1 = physical; scored runs keep 1)", .scope = KeyScope::Frame},
         {.name = "lpv.debug_cascade", .member = &Config::lpvDebugCascade, .minValue = 0, .maxValue = 5, .help = "cascade the LPV debug views show", .scope = KeyScope::Resources},
-        {.name = "lpv.debug_coefficient", .member = &Config::lpvDebugCoefficient, .minValue = 0, .maxValue = 3, .help = "SH coefficient the lpv_slice view shows", .scope = KeyScope::Resources},
-        {.name = "lpv.debug_slice", .member = &Config::lpvDebugSlice, .minValue = 0, .maxValue = 1, .help = "z slice (fraction of the grid) the LPV debug views show", .scope = KeyScope::Resources},
+        {.name = "lpv.debug_coefficient", .member = &Config::lpvDebugCoefficient, .minValue = 0, .maxValue = 3, .help = "SH coefficient the lpv_slice view shows", .scope = KeyScope::Frame},
+        {.name = "lpv.debug_slice", .member = &Config::lpvDebugSlice, .minValue = 0, .maxValue = 1, .help = "z slice (fraction of the grid) the LPV debug views show", .scope = KeyScope::Frame},
     };
     return table;
 }
@@ -643,6 +643,11 @@ KeyScope widestChange(const Config& before, const Config& after) {
     for (const KeyDescriptor& key : keyTable())
         if (valueToJson(before, key) != valueToJson(after, key)) widest = std::max(widest, key.scope);
     return widest;
+}
+
+void copyKeysOfScope(Config& to, const Config& from, KeyScope scope) {
+    for (const KeyDescriptor& key : keyTable())
+        if (key.scope == scope) std::visit([&](auto member) { to.*member = from.*member; }, key.member);
 }
 
 std::vector<std::string> configKeys() {

@@ -229,6 +229,10 @@ std::vector<ConfigKeyInfo> configKeyInfos();
 // The widest scope among the keys whose values differ between the two configs (None if none).
 KeyScope widestChange(const Config& before, const Config& after);
 
+// Copies the values of every key of `scope` from `from` into `to` (a GI method's copy of its
+// config takes over the Frame keys of a live change).
+void copyKeysOfScope(Config& to, const Config& from, KeyScope scope);
+
 // All known keys, in declaration order (for --help and error messages).
 std::vector<std::string> configKeys();
 

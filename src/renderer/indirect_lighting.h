@@ -66,6 +66,9 @@ public:
     virtual void recordIndirect(const PassRecorder& rec, const FrameData& data) = 0;
     // Draws the debug view if it is one of this method's (DEBUG_VIEW_*); else nothing.
     virtual void recordDebugView(const PassRecorder&, const FrameData&, uint32_t /*debugView*/) {}
+    // Only Frame-scope keys changed (config.h, KeyScope): use their new values from the next
+    // frame on (Renderer::reconfigure; a method that keeps a copy of its config takes them over).
+    virtual void applyFrameKeys(const Config& /*next*/) {}
 
     // GPU memory of its own images and buffers.
     virtual uint64_t memoryBytes() const = 0;

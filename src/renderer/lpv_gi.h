@@ -79,6 +79,7 @@ public:
     uint64_t memoryBytes() const override { return info_.memoryBytes; }
     // The "lpv" block: what the LPV chose (auto mode's cascades and iterations) and what it holds.
     void addStats(nlohmann::json& stats) const override;
+    void applyFrameKeys(const Config& next) override { copyKeysOfScope(config_, next, KeyScope::Frame); }
 
     const LpvFrameInfo& info() const { return info_; }
     const std::vector<LpvVolume>& volumes() const { return volumes_; }

@@ -26,6 +26,10 @@ public:
     void recordVolumes(const PassRecorder& rec, const FrameData& data) override;
     void recordIndirect(const PassRecorder& rec, const FrameData& data) override;
     void recordDebugView(const PassRecorder& rec, const FrameData& data, uint32_t debugView) override;
+    void applyFrameKeys(const Config& next) override {
+        lpv_->applyFrameKeys(next);
+        screenSpace_->applyFrameKeys(next);
+    }
     uint64_t memoryBytes() const override;
     void addStats(nlohmann::json& stats) const override;
     bool readAov(const std::string& name, const ImageReader& read, HostImage& out) const override;

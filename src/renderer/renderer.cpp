@@ -133,6 +133,7 @@ void Renderer::reconfigure(const Config& next) {
     const KeyScope scope = widestChange(config_, next);
     if (scope == KeyScope::Scene) throw InputError("this change needs the scene reloaded (a new renderer)");
     if (scope != KeyScope::Resources) {
+        if (scope == KeyScope::Frame && gi_) gi_->applyFrameKeys(next);
         config_ = next;
         return;
     }

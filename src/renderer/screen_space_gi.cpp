@@ -98,6 +98,12 @@ const Image* ScreenSpaceGi::lpvBentCone() const {
     return method_.lpv && method_.bentCone ? &chain_.targets.result(kSsdoBentCone) : nullptr;
 }
 
+void ScreenSpaceGi::applyFrameKeys(const Config& next) {
+    copyKeysOfScope(config_, next, KeyScope::Frame);
+    settings_.radius = config_.ssdoRadius;
+    settings_.bounceStrength = config_.ssdoBounceStrength;
+}
+
 void ScreenSpaceGi::prepare(const GiFrame& frame, std::vector<gpu::ViewUniforms>&, FrameData&) {
     previousCamera_ = camera_;
     camera_ = *frame.camera;

@@ -51,6 +51,7 @@ public:
     // The bent cone for the LPV resolve: null unless gi.method is lpv+ssdo+bentcone.
     const Image* lpvBentCone() const;
 
+    void applyFrameKeys(const Config& next) override;
     void prepare(const GiFrame& frame, std::vector<gpu::ViewUniforms>& views, FrameData& data) override;
     void recordIndirect(const PassRecorder& rec, const FrameData& data) override;
     void recordOcclusion(const PassRecorder& rec, const FrameData& data);
