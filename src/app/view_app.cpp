@@ -28,6 +28,7 @@
 #include "scene/gltf_loader.h"
 #include "scene/scene_defaults.h"
 #include "view/camera_controller.h"
+#include "view/overlay_image.h"
 #include "view/reference_comparison.h"
 #include "view/settings_panel.h"
 #include "view/toolkit_job.h"
@@ -44,64 +45,6 @@ void writeJsonFile(const std::string& path, const nlohmann::json& document) {
     std::ofstream file(path);
     if (!(file << document.dump(2) << "\n")) throw InputError(path + ": cannot write");
 }
-
-// An RGBA8 image the window blits over part of the frame (the reference comparison), kept in
-// TRANSFER_SRC layout between uploads.
-class OverlayImage {
-public:
-    explicit OverlayImage(VulkanContext& ctx) : ctx_(ctx) {}
-    ~OverlayImage() { release(); }
-    void upload(uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba) {
-        if (image_.extent.width != width || image_.extent.height != height) {
-            release();
-            image_ = createImage(ctx_, ImageDesc{.format = VK_FORMAT_R8G8B8A8_UNORM,
-                                                  .extent = {width, height, 1},
-                                                  .usage = VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
-                                                  .name = "the comparison overlay"});
-            staging_ = createBuffer(ctx_, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true,
-                                    "the comparison overlay's staging buffer");
-            layout_ = VK_IMAGE_LAYOUT_UNDEFINED;
-        }
-        std::memcpy(staging_.mapped, rgba.data(), rgba.size());
-        ctx_.submitAndWait([&](VkCommandBuffer cmd) {
-            transition(cmd, layout_, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
-            VkBufferImageCopy copy{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1}, .imageExtent = {width, height, 1}};
-            vkCmdCopyBufferToImage(cmd, staging_.buffer, image_.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
-            transition(cmd, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-        });
-        layout_ = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-    }
-    const Image* image() const { return image_.image ? &image_ : nullptr; }
-    void release() {
-        if (!image_.image) return;
-        vkDeviceWaitIdle(ctx_.device);
-        destroyImage(ctx_, image_);
-        destroyBuffer(ctx_, staging_);
-        image_ = Image{};
-    }
-
-private:
-    void transition(VkCommandBuffer cmd, VkImageLayout from, VkImageLayout to) {
-        VkImageMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
-                                      .srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                                      .srcAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                      .dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                                      .dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                      .oldLayout = from,
-                                      .newLayout = to,
-                                      .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                      .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                      .image = image_.image,
-                                      .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1}};
-        VkDependencyInfo dependency{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO, .imageMemoryBarrierCount = 1,
-                                    .pImageMemoryBarriers = &barrier};
-        vkCmdPipelineBarrier2(cmd, &dependency);
-    }
-    VulkanContext& ctx_;
-    Image image_;
-    Buffer staging_;
-    VkImageLayout layout_ = VK_IMAGE_LAYOUT_UNDEFINED;
-};
 
 class ViewApp {
 public:

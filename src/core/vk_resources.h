@@ -77,6 +77,12 @@ VkImageView createImageView(VulkanContext& ctx, const Image& image, VkImageViewT
                             uint32_t layerCount, uint32_t baseMip = 0, uint32_t mipCount = 1);
 bool isDepthFormat(VkFormat format);
 
+// One barrier on the first mip and layer of a colour image that no ResourceSync tracks (the
+// interactive app's swapchain images and overlay; the renderer's passes declare uses instead).
+void colorImageBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout oldLayout, VkImageLayout newLayout,
+                       VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess, VkPipelineStageFlags2 dstStage,
+                       VkAccessFlags2 dstAccess);
+
 // Barriers around a buffer transfer submitted on its own (the uploads and readbacks of tests and
 // tools, outside any frame): all earlier work on the queue is done before it, and what it writes
 // is visible to all later work. Frames order their passes with ResourceSync (resource_sync.h).
