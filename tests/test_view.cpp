@@ -125,6 +125,17 @@ TEST_F(Reconfigure, EachChangeGivesTheFrameOfARendererMadeWithIt) {
     Config invalid = config;
     invalid.lpvCells = 1000;  // written past the parser: validation still refuses it
     EXPECT_NE(errorOf([&] { live.reconfigure(invalid); }).find("lpv.cells"), std::string::npos);
+
+    // A change whose resources cannot be made (a missing environment map) is refused after the
+    // fact: the renderer goes back to the previous config and keeps rendering its frame.
+    const HostImage last = live.readback("hdr");
+    Config missingSky = config;
+    for (const char* o : {"gi.method=ambient", "ambient.enabled=true", "ambient.environment=/nonexistent/sky.exr"})
+        applyOverride(missingSky, o);
+    EXPECT_NE(errorOf([&] { live.reconfigure(missingSky); }).find("sky.exr"), std::string::npos);
+    EXPECT_EQ(live.config().giMethod, config.giMethod);
+    live.renderFrame(false);
+    EXPECT_EQ(live.readback("hdr").pixels, last.pixels);
 }
 
 Camera rolledCamera() {

@@ -139,9 +139,20 @@ void Renderer::reconfigure(const Config& next) {
     }
     vkDeviceWaitIdle(ctx_.device);
     destroySizedResources();
+    const Config previous = config_;
     config_ = next;
-    sync_ = ResourceSync{};
-    createSizedResources();
+    sync_ = ResourceSync{};  // every resource it tracked is gone
+    try {
+        createSizedResources();
+    } catch (const InputError&) {
+        // What the new config needs cannot be made (an environment map that does not load, a
+        // size past a device limit): back to the previous config, which was made before.
+        destroySizedResources();
+        config_ = previous;
+        sync_ = ResourceSync{};
+        createSizedResources();
+        throw;
+    }
 }
 
 const Image& Renderer::displayAsTransferSource(VkCommandBuffer cmd) {

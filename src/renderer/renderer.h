@@ -49,7 +49,8 @@ public:
     // A new config, applied the cheapest way its changed keys allow (config.h, KeyScope): Frame
     // keys from the next frame on, Resources keys by rebuilding what resize() rebuilds. Throws
     // InputError before anything changes for an invalid config or a changed Scene key
-    // (material.anisotropy, the defaults, render.camera: the caller makes a new Renderer).
+    // (material.anisotropy, the defaults, render.camera: the caller makes a new Renderer), and
+    // after going back to the previous config when the new one's resources cannot be made.
     void reconfigure(const Config& next);
     const Config& config() const { return config_; }
 
