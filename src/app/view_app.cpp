@@ -6,6 +6,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 
 #define GLFW_INCLUDE_NONE
@@ -144,6 +145,7 @@ private:
     float animateDegPerSecond_ = 20.0f;
     std::deque<float> frameTimes_;  // ms, the last kHistory frames
     std::vector<double> allFrameMs_;  // every frame, for the median printed on exit
+    std::map<std::string, std::deque<float>> passHistory_;  // GPU ms per pass, the last kHistory frames
     static constexpr size_t kHistory = 240;
     uint64_t frame_ = 0;
     uint32_t screenshots_ = 0;
@@ -495,13 +497,24 @@ void ViewApp::drawFrameTab(double frameMs, double fps) {
     if (!history.empty())
         ImGui::PlotLines("frame ms", history.data(), int(history.size()), 0, nullptr, 0.0f,
                          *std::max_element(history.begin(), history.end()) * 1.1f, ImVec2(0, 60));
-    if (ImGui::BeginTable("passes", 2, ImGuiTableFlags_RowBg)) {
+    // Per pass: the last frame's GPU time and its recent history (a pass that jumps shows up).
+    if (ImGui::BeginTable("passes", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit,
+                          ImVec2(ImGui::GetContentRegionAvail().x, 0.0f))) {
+        ImGui::TableSetupColumn("pass", ImGuiTableColumnFlags_WidthFixed, 140.0f);
+        ImGui::TableSetupColumn("ms", ImGuiTableColumnFlags_WidthFixed, 72.0f);
+        ImGui::TableSetupColumn("history", ImGuiTableColumnFlags_WidthStretch);
         for (const auto& [name, ms] : renderer_->timer().lastFrame()) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
             ImGui::TextUnformatted(name.c_str());
             ImGui::TableNextColumn();
             ImGui::Text("%.2f ms", ms);
+            ImGui::TableNextColumn();
+            const std::deque<float>& history = passHistory_[name];
+            const std::vector<float> values(history.begin(), history.end());
+            if (!values.empty())
+                ImGui::PlotLines(("##" + name).c_str(), values.data(), int(values.size()), 0, nullptr, 0.0f,
+                                 *std::max_element(values.begin(), values.end()) * 1.1f + 1e-3f, ImVec2(ImGui::GetContentRegionAvail().x, 16));
         }
         ImGui::EndTable();
     }
@@ -701,6 +714,11 @@ int ViewApp::run() {
         frameMs = std::chrono::duration<double, std::milli>(Clock::now() - now).count();
         frameTimes_.push_back(float(frameMs));
         allFrameMs_.push_back(frameMs);
+        for (const auto& [name, ms] : renderer_->timer().lastFrame()) {
+            std::deque<float>& history = passHistory_[name];
+            history.push_back(float(ms));
+            if (history.size() > kHistory) history.pop_front();
+        }
         if (frameTimes_.size() > kHistory) frameTimes_.pop_front();
         drawPanels(frameMs);
         const Overlay overlay{.image = compare_ != CompareMode::Off ? overlay_.image() : nullptr, .splitFraction = splitFraction_};
