@@ -99,10 +99,14 @@ TEST_F(Reconfigure, EachChangeGivesTheFrameOfARendererMadeWithIt) {
                                  Change{"lpv.injection_offset=1", false}, Change{"lpv.grid_snap=false", false},
                                  Change{"gi.method=lpv+ssdo", true}, Change{"lpv.sample_offset=1.2", false},
                                  Change{"lpv.blend=0.4", false}, Change{"ssdo.radius=0.2", false},
-                                 Change{"ssdo.bounce_strength=2", false}, Change{"render.debug_view=lpv_slice", false},
+                                 Change{"ssdo.bounce_strength=2", false}, Change{"ssdo.samples=8", false},
+                                 Change{"render.debug_view=lpv_slice", false},
                                  Change{"lpv.debug_slice=0.3", false}, Change{"lpv.debug_coefficient=2", false},
                                  Change{"render.debug_view=final", false}, Change{"gi.method=radiance_hints", true},
-                                 Change{"radiance_hints.sample_offset=0.5", false}, Change{"gi.method=none", true}}) {
+                                 Change{"radiance_hints.sample_offset=0.5", false}, Change{"ambient.enabled=true", true},
+                                 Change{"gi.method=ambient", true}, Change{"ambient.intensity=2.5", false},
+                                 Change{"gi.method=ssdo", true}, Change{"ambient.intensity=0.5", false},
+                                 Change{"gi.method=none", true}}) {
         SCOPED_TRACE(change.assignment);
         applyOverride(config, change.assignment);
         const IndirectLighting* before = live.gi();

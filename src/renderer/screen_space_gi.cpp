@@ -67,19 +67,23 @@ ScreenSpaceGi::ScreenSpaceGi(VulkanContext& ctx, VkDescriptorPool pool, const Co
     combinePass_.create(ctx, pool, t, method_.lpv ? &lpvLight_ : nullptr, screenSpaceGi);
     if (hasOcclusion()) debugPass_.create(ctx, pool, t, *screenSpaceGi, chain_.targets.result(kSsdoBentCone));
 
+    combinePass_.update(combineParams());
+}
+
+gpu::GiCombineParams ScreenSpaceGi::combineParams() const {
     gpu::GiCombineParams params{};
     if (method_.ambient && !hasOcclusion()) {
         params.flags |= GI_COMBINE_AMBIENT;
-        for (int i = 0; i < 9; ++i) params.ambientSh[i] = glm::vec4(ambient_.c[i] * config.ambientIntensity, 0.0f);
+        for (int i = 0; i < 9; ++i) params.ambientSh[i] = glm::vec4(ambient_.c[i] * config_.ambientIntensity, 0.0f);
     }
     // lpv+ssdo: the SSDO gi image already holds the LPV light its unblocked samples gathered.
     if (method_.lpv && !gatherLpv_) params.flags |= GI_COMBINE_LPV;
     // Through the bent cone the LPV lookup is already limited to the unoccluded directions.
     if (method_.lpv && !gatherLpv_ && hasOcclusion() && !method_.bentCone) params.flags |= GI_COMBINE_LPV_OCCLUDED;
     if (hasOcclusion()) params.flags |= GI_COMBINE_SCREEN_SPACE;
-    params.width = t.width;
-    params.height = t.height;
-    combinePass_.update(params);
+    params.width = targets_.width;
+    params.height = targets_.height;
+    return params;
 }
 
 ScreenSpaceGi::~ScreenSpaceGi() {
@@ -102,6 +106,9 @@ void ScreenSpaceGi::applyFrameKeys(const Config& next) {
     copyKeysOfScope(config_, next, KeyScope::Frame);
     settings_.radius = config_.ssdoRadius;
     settings_.bounceStrength = config_.ssdoBounceStrength;
+    settings_.sampleCount = config_.ssdoSamples;
+    settings_.ambientIntensity = config_.ambientIntensity;
+    combinePass_.update(combineParams());
 }
 
 void ScreenSpaceGi::prepare(const GiFrame& frame, std::vector<gpu::ViewUniforms>&, FrameData&) {

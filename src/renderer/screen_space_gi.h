@@ -77,6 +77,7 @@ public:
     const SsdoSettings& settings() const { return settings_; }
 
 private:
+    gpu::GiCombineParams combineParams() const;  // from the method and the config
     VulkanContext& ctx_;
     Config config_;
     const RenderTargets& targets_;
