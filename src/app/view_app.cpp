@@ -86,6 +86,7 @@ private:
     void runScriptStep(CameraInput& input, bool& done);
     void animateLights(float seconds);
     void drawPanels(double frameMs);
+    void dragDivider();
     void drawFrameTab(double frameMs, double fps);
     void drawCameraTab();
     void drawLightsTab();
@@ -116,6 +117,7 @@ private:
     ReferenceComparison reference_;
     CompareMode compare_ = CompareMode::Off;
     float splitFraction_ = 0.5f;
+    bool draggingDivider_ = false;
     OverlayImage overlay_;
     std::optional<ReferenceError> lastError_;
     std::string errorWhy_;
@@ -237,7 +239,8 @@ CameraInput ViewApp::pollInput(float seconds) {
         if (glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS) input.move *= 4.0f;
     }
     const bool looking = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
-                         (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && !io.WantCaptureMouse);
+                         (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && !io.WantCaptureMouse &&
+                          !draggingDivider_);
     if (looking) input.look = glm::vec2(delta);
     if (!io.WantCaptureMouse) input.scroll = io.MouseWheel;
     return input;
@@ -453,6 +456,24 @@ void ViewApp::screenshot(const std::string& stem) {
     std::printf("wrote %s.png\nwrote %s.exr\n", base.c_str(), base.c_str());
 }
 
+// The comparison's divider: a line over the frame that the left mouse button drags (it takes
+// the press when the cursor is within a few pixels of the line, else the press looks around).
+void ViewApp::dragDivider() {
+    if (compare_ == CompareMode::Off || !overlay_.image()) {
+        draggingDivider_ = false;
+        return;
+    }
+    const ImGuiIO& io = ImGui::GetIO();
+    const float x = splitFraction_ * float(config_.width);
+    if (!io.WantCaptureMouse && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && std::abs(io.MousePos.x - x) < 8.0f)
+        draggingDivider_ = true;
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) draggingDivider_ = false;
+    if (draggingDivider_) splitFraction_ = std::clamp(io.MousePos.x / float(config_.width), 0.0f, 1.0f);
+    const float shown = splitFraction_ * float(config_.width);
+    ImGui::GetBackgroundDrawList()->AddLine(ImVec2(shown, 0.0f), ImVec2(shown, float(config_.height)),
+                                            draggingDivider_ ? IM_COL32(255, 255, 0, 255) : IM_COL32(255, 255, 255, 160), 2.0f);
+}
+
 void ViewApp::drawPanels(double frameMs) {
     const double fps = frameMs > 0.0 ? 1000.0 / frameMs : 0.0;
     // One panel with tabs at the left edge, over the frame (F1 hides it; screenshots never show it).
@@ -619,7 +640,7 @@ void ViewApp::drawReferenceTab() {
         int m = int(compare_);
         const char* modes[] = {"off", "split", "difference", "heatmap"};
         if (ImGui::Combo("view", &m, modes, 4)) compare_ = CompareMode(m);
-        if (compare_ != CompareMode::Off) ImGui::SliderFloat("divider", &splitFraction_, 0.0f, 1.0f);
+        if (compare_ != CompareMode::Off) ImGui::SliderFloat("divider (or drag it)", &splitFraction_, 0.0f, 1.0f);
         if (lastError_) {
             ImGui::Text("energy ratio %.4f", lastError_->energyRatio);
             ImGui::Text("NRMSE        %.4f", lastError_->nrmse);
@@ -720,6 +741,7 @@ int ViewApp::run() {
             if (history.size() > kHistory) history.pop_front();
         }
         if (frameTimes_.size() > kHistory) frameTimes_.pop_front();
+        dragDivider();
         drawPanels(frameMs);
         const Overlay overlay{.image = compare_ != CompareMode::Off ? overlay_.image() : nullptr, .splitFraction = splitFraction_};
         const bool capture = captureWindow_;
