@@ -77,6 +77,8 @@ def test_the_window_shows_what_render_renders_after_live_changes(tmp_path, xvfb_
     done = run_view(xvfb_run, lpv_binary, ["--scene", CORNELL, "--width", 320, "--height", 240, "--script", script,
                                            "--out", out, "--validate"])
     assert done.returncode == 0, done.stdout + done.stderr
+    # Validation on: nothing reported, also at exit, when every object must have been destroyed.
+    assert "validation" not in done.stderr, done.stderr
     view = png(out / "view.png")
     assert view.shape == (240, 320, 4)
     # The presented window without panels is the frame itself, pixel for pixel.
