@@ -14,13 +14,13 @@ layout(location = 3) out vec4 outTangent;
 layout(location = 4) flat out MaterialParams outMaterial;
 
 void main() {
-    Vertex vertex = vertices[gl_VertexIndex];
-    ObjectTransform transform = transforms[draw.transformIndex];
-    vec4 world = transform.worldFromObject * vec4(vertex.position, 1.0);
+    Vertex vertex = loadVertex(gl_VertexIndex);
+    mat4 worldFromObject = loadWorldFromObject(draw.transformIndex);
+    vec4 world = worldFromObject * vec4(vertex.position, 1.0);
     outWorldPosition = world.xyz;
-    outNormal = mat3(transform.normalFromObject) * vertex.normal;
+    outNormal = mat3(loadNormalFromObject(draw.transformIndex)) * vertex.normal;
     outUv = vec2(vertex.u, vertex.v);
-    outTangent = vec4(mat3(transform.worldFromObject) * vertex.tangent.xyz, vertex.tangent.w);
-    gl_Position = views[draw.viewIndex].clipFromWorld * world;
-    outMaterial = materials[draw.materialIndex];
+    outTangent = vec4(mat3(worldFromObject) * vertex.tangent.xyz, vertex.tangent.w);
+    gl_Position = loadClipFromWorld(draw.viewIndex) * world;
+    outMaterial = loadMaterial(draw.materialIndex);
 }

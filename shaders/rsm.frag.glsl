@@ -46,7 +46,7 @@ void main() {
     } else {
         // From the RSM's (snapped) eye, not the exact light position: the VPL set must not
         // change while the snapped eye stays put.
-        vec3 d = inWorldPosition - views[draw.viewIndex].cameraPosition.xyz;
+        vec3 d = inWorldPosition - loadCameraPosition(draw.viewIndex);
         float distanceSquared = max(dot(d, d), 1e-8);
         vec3 fromLight = d * inversesqrt(distanceSquared);
         toLight = -fromLight;

@@ -6,4 +6,4 @@
 
 layout(location = 0) in vec2 inUv;
 
-void main() { baseColorOrDiscard(materials[draw.materialIndex], inUv); }
+void main() { baseColorOrDiscard(loadMaterial(draw.materialIndex), inUv); }

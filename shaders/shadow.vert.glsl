@@ -6,8 +6,8 @@
 layout(location = 0) out vec2 outUv;
 
 void main() {
-    Vertex vertex = vertices[gl_VertexIndex];
-    vec4 world = transforms[draw.transformIndex].worldFromObject * vec4(vertex.position, 1.0);
+    Vertex vertex = loadVertex(gl_VertexIndex);
+    vec4 world = loadWorldFromObject(draw.transformIndex) * vec4(vertex.position, 1.0);
     outUv = vec2(vertex.u, vertex.v);
-    gl_Position = views[draw.viewIndex].clipFromWorld * world;
+    gl_Position = loadClipFromWorld(draw.viewIndex) * world;
 }

@@ -210,6 +210,7 @@ VkDescriptorPool createDescriptorPool(VulkanContext& ctx, uint32_t maxSets) {
         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, maxSets * 4},
         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, maxSets * 8},
         {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, maxSets * 4},
+        {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, maxSets * 4},
     };
     VkDescriptorPoolCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                     .maxSets = maxSets,

@@ -64,21 +64,30 @@ gpu::MaterialParams materialParams(const Material& m) {
 
 GpuScene uploadScene(VulkanContext& ctx, const Scene& scene, VkDescriptorPool pool, uint32_t maxViews, float anisotropy) {
     GpuScene g;
-    const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-    g.vertices = createDeviceBufferWithData(ctx, scene.vertices.data(), scene.vertices.size() * sizeof(gpu::Vertex), storage);
+    // The geometry passes read these through texel views (scene_bindings.glsl); the VPL gather
+    // and the LPV's G-buffer surfels do not read them.
+    const VkBufferUsageFlags texels = VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
+    const VkFormat vec4s = VK_FORMAT_R32G32B32A32_SFLOAT;
+    g.vertices = createDeviceBufferWithData(ctx, scene.vertices.data(), scene.vertices.size() * sizeof(gpu::Vertex), texels);
+    createTexelView(ctx, g.vertices, vec4s, 16);
     g.indices = createDeviceBufferWithData(ctx, scene.indices.data(), scene.indices.size() * sizeof(uint32_t),
                                            VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     std::vector<gpu::ObjectTransform> transforms;
     for (const glm::mat4& m : scene.worldFromObject) transforms.push_back({m, glm::transpose(glm::inverse(m))});
     if (transforms.empty()) transforms.push_back({glm::mat4(1.0f), glm::mat4(1.0f)});
-    g.transforms = createDeviceBufferWithData(ctx, transforms.data(), transforms.size() * sizeof(gpu::ObjectTransform), storage);
+    g.transforms = createDeviceBufferWithData(ctx, transforms.data(), transforms.size() * sizeof(gpu::ObjectTransform), texels);
+    createTexelView(ctx, g.transforms, vec4s, 16);
     std::vector<gpu::MaterialParams> params;
     for (const Material& m : scene.materials) params.push_back(materialParams(m));
     if (params.empty()) params.push_back(materialParams(Material{}));
-    g.materials = createDeviceBufferWithData(ctx, params.data(), params.size() * sizeof(gpu::MaterialParams), storage);
+    g.materials = createDeviceBufferWithData(ctx, params.data(), params.size() * sizeof(gpu::MaterialParams), texels);
+    createTexelView(ctx, g.materials, VK_FORMAT_R32G32B32A32_UINT, 16);  // floats and uints: bit-cast in GLSL
     g.maxViews = maxViews;
     // Compute passes that need only the camera read views[0] as a uniform block.
-    g.views = createBuffer(ctx, maxViews * sizeof(gpu::ViewUniforms), storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+    // (The LPV's VPL extraction reads it as a storage buffer.)
+    g.views = createBuffer(ctx, maxViews * sizeof(gpu::ViewUniforms),
+                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | texels, true);
+    createTexelView(ctx, g.views, vec4s, 16);
 
     for (const Texture& t : scene.textures) {
         g.textures.push_back(createTexture(ctx, t.rgba.data(), t.width, t.height, t.srgb,
@@ -91,17 +100,18 @@ GpuScene uploadScene(VulkanContext& ctx, const Scene& scene, VkDescriptorPool po
     g.flatNormalTexture = createTexture(ctx, flatNormal, 1, 1, false, "the flat normal texture");
 
     const VkShaderStageFlags geometryStages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    g.sceneSetLayout = createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, geometryStages},
-                                             {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, geometryStages},
-                                             {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, geometryStages},
-                                             {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, geometryStages}});
+    const VkDescriptorType texelType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+    g.sceneSetLayout = createSetLayout(ctx, {{0, texelType, geometryStages},
+                                             {1, texelType, geometryStages},
+                                             {2, texelType, geometryStages},
+                                             {3, texelType, geometryStages}});
     g.materialSetLayout = createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
                                                 {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}});
     g.sceneSet = allocateSet(ctx, pool, g.sceneSetLayout);
-    writeBufferDescriptor(ctx, g.sceneSet, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, g.views.buffer);
-    writeBufferDescriptor(ctx, g.sceneSet, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, g.vertices.buffer);
-    writeBufferDescriptor(ctx, g.sceneSet, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, g.transforms.buffer);
-    writeBufferDescriptor(ctx, g.sceneSet, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, g.materials.buffer);
+    writeTexelBufferDescriptor(ctx, g.sceneSet, 0, g.views.texelView);
+    writeTexelBufferDescriptor(ctx, g.sceneSet, 1, g.vertices.texelView);
+    writeTexelBufferDescriptor(ctx, g.sceneSet, 2, g.transforms.texelView);
+    writeTexelBufferDescriptor(ctx, g.sceneSet, 3, g.materials.texelView);
 
     auto samplerFor = [&](int textureIndex) {
         WrapMode s = WrapMode::Repeat, t = WrapMode::Repeat;
