@@ -177,6 +177,7 @@ void Renderer::prepareFrame() {
     LightSetup lights = buildLightSetup(scene_, config_, 1);
     views.insert(views.end(), lights.shadowViews.begin(), lights.shadowViews.end());
     frame_.cameraYfov = camera_.yfov;
+    frame_.rsmViews.clear();  // the GI method's light views, if it has any (a reconfigure may drop them)
     if (gi_) {
         const gpu::ViewUniforms camera = views[0];
         gi_->prepare(GiFrame{.eye = eye, .viewDirection = cam.viewDirection(), .camera = &camera}, views, frame_);

@@ -53,7 +53,10 @@ std::vector<ViewStep> parseViewScript(const nlohmann::json& document, const std:
     for (const nlohmann::json& entry : document["steps"]) {
         const std::string at = where + ": step " + std::to_string(index++);
         if (!entry.is_object() || entry.size() != 1) throw InputError(at + " must be an object with one action");
-        const auto& [name, value] = *entry.items().begin();
+        // (Not a structured binding over items(): its proxy would not outlive the statement.)
+        const auto action = entry.begin();
+        const std::string name = action.key();
+        const nlohmann::json& value = action.value();
         auto kind = kinds.find(name);
         if (kind == kinds.end()) throw InputError(at + ": unknown action '" + name + "'");
         ViewStep step{.kind = kind->second};
