@@ -142,7 +142,8 @@ private:
     uint32_t stepFramesLeft_ = 0;
     bool animate_ = false;
     bool hideUi_ = false;
-    double lastApplyMs_ = 0.0;  // how long the last settings change took to apply (a rebuild, if any)
+    double lastApplyMs_ = 0.0;
+    double renderMs_ = 0.0;  // this frame's render (and read-backs), wall clock  // how long the last settings change took to apply (a rebuild, if any)
     std::string selectTab_;  // a tab a script asked for, selected on the next frame
     float animateDegPerSecond_ = 20.0f;
     std::deque<float> frameTimes_;  // ms, the last kHistory frames
@@ -514,6 +515,7 @@ void ViewApp::drawPanels(double frameMs) {
 
 void ViewApp::drawFrameTab(double frameMs, double fps) {
     ImGui::Text("%ux%u  %.1f ms  %.1f fps  (%s)", config_.width, config_.height, frameMs, fps, ctx_.deviceName.c_str());
+    ImGui::Text("render %.1f ms of the frame's %.1f", renderMs_, frameMs);
     std::vector<float> history(frameTimes_.begin(), frameTimes_.end());
     if (!history.empty())
         ImGui::PlotLines("frame ms", history.data(), int(history.size()), 0, nullptr, 0.0f,
@@ -732,9 +734,12 @@ int ViewApp::run() {
             if (script_.empty()) updateFlip(hdr);
         }
         pollReferenceJob();
-        frameMs = std::chrono::duration<double, std::milli>(Clock::now() - now).count();
+        // The frame's period: from the previous frame's start to this one's, so presentation,
+        // the panels and the error panel's read-backs all count (the first frame has none).
+        renderMs_ = std::chrono::duration<double, std::milli>(Clock::now() - now).count();
+        frameMs = frame_ > 1 ? 1000.0 * double(seconds) : renderMs_;
         frameTimes_.push_back(float(frameMs));
-        allFrameMs_.push_back(frameMs);
+        if (frame_ > 1) allFrameMs_.push_back(frameMs);
         for (const auto& [name, ms] : renderer_->timer().lastFrame()) {
             std::deque<float>& history = passHistory_[name];
             history.push_back(float(ms));
@@ -755,7 +760,7 @@ int ViewApp::run() {
     vkDeviceWaitIdle(ctx_.device);
     if (!options_.screenshotStem.empty()) screenshot(options_.screenshotStem);
     if (!allFrameMs_.empty()) {
-        // Render + readbacks for the error panel, per frame, without presentation (wall clock).
+        // The window's frame period (wall clock), the first frame left out.
         const double ms = median(allFrameMs_);
         std::printf("view: %zu frames at %ux%u, median frame %.1f ms (%.1f fps)\n", allFrameMs_.size(), config_.width,
                     config_.height, ms, 1000.0 / ms);
