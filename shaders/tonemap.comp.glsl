@@ -38,7 +38,7 @@ void main() {
                    : view == DEBUG_VIEW_SPECULAR_LIGHT ? texelFetch(specularLight, p, 0).rgb
                    : view == DEBUG_VIEW_INDIRECT_LIGHT ? texelFetch(indirectLight, p, 0).rgb
                                                        : texelFetch(hdrRadiance, p, 0).rgb;
-        display = tonemap(hdr, params.op, stats.exposureScale, params.whitePoint, params.saturation);
+        display = tonemapWithCurve(hdr, stats.exposureScale, toneCurveFromParams(params, stats));
     }
     imageStore(displayImage, p, vec4(clamp(display, 0.0, 1.0), 1.0));
 }

@@ -3,6 +3,7 @@
 // published definitions; plus the CPU statistics and mapping helpers (src/color/color.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -22,8 +23,42 @@ double refEncode(double v) { return v <= 0.0031308 ? 12.92 * v : 1.055 * std::po
 
 double clamp01(double v) { return v < 0.0 ? 0.0 : (v > 1.0 ? 1.0 : v); }
 
-double refHable(double x) {
-    const double a = 0.15, b = 0.50, c = 0.10, d = 0.20, e = 0.02, f = 0.30;
+// Every parameter of a tone curve, in double precision (the defaults are the papers' values).
+struct RefCurve {
+    uint32_t op = TONEMAP_LINEAR;
+    double exposure = 1.0, white = 11.2, saturation = 1.0;
+    bool gamma22 = false;
+    double maxY = 1.0, minY = 1.0, averageY = 1.0;  // exposure-scaled frame statistics
+    double dragoBias = 0.85, displayMax = 100.0;
+    double receptorIntensity = 0.0, receptorContrast = 0.0, lightAdaptation = 1.0, colorAdaptation = 0.0;
+    std::array<double, 6> hable = {0.15, 0.50, 0.10, 0.20, 0.02, 0.30};
+    double hableBias = 2.0;
+};
+
+gpu::ToneCurve toGpu(const RefCurve& r) {
+    gpu::ToneCurve c = gpu::makeToneCurve(r.op, float(r.white), float(r.saturation));
+    c.encoding = r.gamma22 ? DISPLAY_ENCODING_GAMMA22 : DISPLAY_ENCODING_SRGB;
+    c.maxLuminance = float(r.maxY);
+    c.minLuminance = float(r.minY);
+    c.averageLuminance = float(r.averageY);
+    c.dragoBias = float(r.dragoBias);
+    c.displayMax = float(r.displayMax);
+    c.receptorIntensity = float(r.receptorIntensity);
+    c.receptorContrast = float(r.receptorContrast);
+    c.receptorLightAdaptation = float(r.lightAdaptation);
+    c.receptorColorAdaptation = float(r.colorAdaptation);
+    c.hableA = float(r.hable[0]);
+    c.hableB = float(r.hable[1]);
+    c.hableC = float(r.hable[2]);
+    c.hableD = float(r.hable[3]);
+    c.hableE = float(r.hable[4]);
+    c.hableF = float(r.hable[5]);
+    c.hableExposureBias = float(r.hableBias);
+    return c;
+}
+
+double refHable(double x, const std::array<double, 6>& p) {
+    const double a = p[0], b = p[1], c = p[2], d = p[3], e = p[4], f = p[5];
     return (x * (a * x + c * b) + d * e) / (x * (a * x + b) + d * f) - e / f;
 }
 
@@ -32,33 +67,70 @@ double refHejl(double c) {
     return x * (6.2 * x + 0.5) / (x * (6.2 * x + 1.7) + 0.06);
 }
 
-// Display value of the whole pipeline: exposure, operator, clamp, sRGB unless Hejl.
-Rgb refTonemap(const Rgb& hdr, uint32_t op, double exposure, double white, double saturation) {
-    Rgb c{hdr[0] * exposure, hdr[1] * exposure, hdr[2] * exposure};
+// Drago et al. 2003, eq. 4.
+double refDrago(double y, const RefCurve& r) {
+    const double exponent = std::log(r.dragoBias) / std::log(0.5);
+    return r.displayMax * 0.01 / std::log10(1.0 + r.maxY) * std::log(1.0 + y) /
+           std::log(2.0 + 8.0 * std::pow(y / r.maxY, exponent));
+}
+
+// Reinhard and Devlin 2005: V = I / (I + (f I_a)^m), then stretched so that grey pixels at the
+// frame's extremes reach 0 and 1.
+double refPhotoreceptorContrast(const RefCurve& r) {
+    if (r.receptorContrast > 0.0) return r.receptorContrast;
+    const double range = std::log(r.maxY) - std::log(r.minY);
+    const double k = range > 1e-6 ? std::clamp((std::log(r.maxY) - std::log(r.averageY)) / range, 0.0, 1.0) : 0.5;
+    return 0.3 + 0.7 * std::pow(k, 1.4);
+}
+
+double refPhotoreceptor(double channel, double y, const RefCurve& r) {
+    const double f = std::exp(-r.receptorIntensity), m = refPhotoreceptorContrast(r);
+    auto response = [&](double i, double yi) {
+        const double local = r.colorAdaptation * i + (1.0 - r.colorAdaptation) * yi;
+        const double adaptation = r.lightAdaptation * local + (1.0 - r.lightAdaptation) * r.averageY;
+        return i / (i + std::pow(f * std::max(adaptation, 1e-6), m));
+    };
+    const double lo = response(r.minY, r.minY), hi = response(r.maxY, r.maxY);
+    return (response(channel, y) - lo) / (hi - lo);
+}
+
+// Display value of the whole pipeline: exposure, operator, clamp, display encoding unless Hejl.
+Rgb refTonemap(const Rgb& hdr, const RefCurve& r) {
+    Rgb c{hdr[0] * r.exposure, hdr[1] * r.exposure, hdr[2] * r.exposure};
     Rgb mapped = c;
     double y = refLuminance(c);
     auto luminanceBased = [&](double yd) {
         for (int i = 0; i < 3; ++i) {
-            mapped[i] = y > 0.0 ? yd * std::pow(c[i] / y, saturation) : 0.0;
+            mapped[i] = y > 0.0 ? yd * std::pow(c[i] / y, r.saturation) : 0.0;
         }
     };
-    switch (op) {
+    switch (r.op) {
         case TONEMAP_REINHARD: luminanceBased(y / (1.0 + y)); break;
-        case TONEMAP_REINHARD_EXTENDED: luminanceBased(y * (1.0 + y / (white * white)) / (1.0 + y)); break;
+        case TONEMAP_REINHARD_EXTENDED: luminanceBased(y * (1.0 + y / (r.white * r.white)) / (1.0 + y)); break;
         case TONEMAP_EXPONENTIAL: luminanceBased(1.0 - std::exp(-y)); break;
+        case TONEMAP_LOGARITHMIC: luminanceBased(std::log10(1.0 + y) / std::log10(1.0 + r.maxY)); break;
+        case TONEMAP_DRAGO: luminanceBased(y > 0.0 ? refDrago(y, r) : 0.0); break;
         case TONEMAP_FILMIC_HEJL:
             for (int i = 0; i < 3; ++i) mapped[i] = refHejl(c[i]);
             break;
         case TONEMAP_UNCHARTED2:
-            for (int i = 0; i < 3; ++i) mapped[i] = refHable(2.0 * c[i]) / refHable(white);
+            for (int i = 0; i < 3; ++i) mapped[i] = refHable(r.hableBias * c[i], r.hable) / refHable(r.white, r.hable);
+            break;
+        case TONEMAP_REINHARD_DEVLIN:
+            for (int i = 0; i < 3; ++i) mapped[i] = refPhotoreceptor(c[i], y, r);
             break;
         default: break;
     }
     Rgb display;
     for (int i = 0; i < 3; ++i) {
-        display[i] = op == TONEMAP_FILMIC_HEJL ? clamp01(mapped[i]) : refEncode(clamp01(mapped[i]));
+        const double v = clamp01(mapped[i]);
+        display[i] = r.op == TONEMAP_FILMIC_HEJL ? v : (r.gamma22 ? std::pow(v, 1.0 / 2.2) : refEncode(v));
     }
     return display;
+}
+
+Rgb refTonemap(const Rgb& hdr, uint32_t op, double exposure, double white, double saturation) {
+    return refTonemap(hdr, RefCurve{.op = op, .exposure = exposure, .white = white, .saturation = saturation});
 }
 
 gpu::vec3 toVec(const Rgb& c) { return gpu::vec3(float(c[0]), float(c[1]), float(c[2])); }
@@ -123,8 +195,128 @@ TEST(ColorTonemap, EveryOperatorMatchesItsFormula) {
     }
 }
 
+// The operators that read the frame's statistics or have parameters of their own, over a grid
+// of statistics, parameters and both display encodings.
+TEST(ColorTonemap, StatisticAndParameterOperatorsMatchTheirFormulas) {
+    const std::vector<Rgb> inputs = {{0, 0, 0},      {0.001, 0.001, 0.001}, {0.05, 0.05, 0.05}, {0.18, 0.18, 0.18},
+                                     {1, 1, 1},      {6, 6, 6},             {40, 40, 40},       {0.5, 0.2, 0.05},
+                                     {0.02, 0.3, 2}, {30, 3, 0.3}};
+    struct Stats {
+        double minY, averageY, maxY;
+    };
+    int checked = 0;
+    for (uint32_t op : {TONEMAP_LOGARITHMIC, TONEMAP_DRAGO, TONEMAP_REINHARD_DEVLIN, TONEMAP_UNCHARTED2}) {
+        for (const Stats& stats : {Stats{0.002, 0.18, 8.0}, Stats{0.01, 0.5, 40.0}, Stats{0.1, 0.18, 0.4}}) {
+            for (int variant = 0; variant < 4; ++variant) {
+                RefCurve r{.op = op, .exposure = 1.0, .saturation = variant == 1 ? 0.5 : 1.0, .gamma22 = variant >= 2};
+                r.minY = stats.minY;
+                r.averageY = stats.averageY;
+                r.maxY = stats.maxY;
+                if (variant == 2) {  // other parameters
+                    r.dragoBias = 0.5;
+                    r.displayMax = 250.0;
+                    r.receptorIntensity = 1.5;
+                    r.receptorContrast = 0.6;
+                    r.lightAdaptation = 0.5;
+                    r.colorAdaptation = 0.3;
+                    r.hable = {0.22, 0.30, 0.10, 0.20, 0.01, 0.30};
+                    r.hableBias = 1.5;
+                    r.white = 6.0;
+                }
+                if (variant == 3) {
+                    r.dragoBias = 1.0;
+                    r.lightAdaptation = 0.0;
+                    r.colorAdaptation = 1.0;
+                }
+                for (const Rgb& hdr : inputs) {
+                    const Rgb expected = refTonemap(hdr, r);
+                    const gpu::vec3 got = gpu::tonemapWithCurve(toVec(hdr), 1.0f, toGpu(r));
+                    for (int i = 0; i < 3; ++i) {
+                        ASSERT_NEAR(got[i], expected[i], 3e-5)
+                            << "op " << op << " variant " << variant << " stats " << stats.minY << "/" << stats.averageY
+                            << "/" << stats.maxY << " input " << hdr[0] << "," << hdr[1] << "," << hdr[2] << " channel " << i;
+                        ++checked;
+                    }
+                }
+            }
+        }
+    }
+    EXPECT_EQ(checked, 4 * 3 * 4 * 10 * 3);
+}
+
+TEST(ColorTonemap, LogarithmicAndDragoMapTheFramesBrightestToTheirTop) {
+    for (double maxY : {0.5, 8.0, 1000.0}) {
+        RefCurve r{.op = TONEMAP_LOGARITHMIC, .maxY = maxY};
+        EXPECT_NEAR(gpu::applyToneCurve(gpu::vec3(float(maxY)), toGpu(r)).y, 1.0f, 1e-5f) << maxY;
+        for (double displayMax : {100.0, 50.0}) {
+            for (double bias : {0.5, 0.85, 1.0}) {
+                r = RefCurve{.op = TONEMAP_DRAGO, .maxY = maxY, .dragoBias = bias, .displayMax = displayMax};
+                // ln(1 + Y_max) / ln(10) / log10(1 + Y_max) = 1: the brightest reaches L_dmax / 100.
+                EXPECT_NEAR(gpu::applyToneCurve(gpu::vec3(float(maxY)), toGpu(r)).x, displayMax / 100.0, 1e-5) << maxY;
+            }
+        }
+    }
+    // Bias 0.5: exponent 1, so at Y = Y_max / 8 the denominator is ln(3).
+    RefCurve r{.op = TONEMAP_DRAGO, .maxY = 8.0, .dragoBias = 0.5};
+    EXPECT_NEAR(gpu::dragoCurve(1.0f, 8.0f, 0.5f, 100.0f), std::log(2.0) / std::log(3.0) / std::log10(9.0), 1e-6);
+    EXPECT_NEAR(gpu::applyToneCurve(gpu::vec3(1.0f), toGpu(r)).z, std::log(2.0) / std::log(3.0) / std::log10(9.0), 1e-6);
+}
+
+// Drago's published curve folds over just below Y_max for small biases and wide ranges (b = 0.5
+// with Y_max = 20, b = 0.7 with Y_max = 1000: docs/CONVENTIONS.md), so monotony is checked from
+// b = 0.75 up, the paper's recommended range.
+TEST(ColorTonemap, LogarithmicDragoAndPhotoreceptorAreMonotoneInLuminance) {
+    for (uint32_t op : {TONEMAP_LOGARITHMIC, TONEMAP_DRAGO, TONEMAP_REINHARD_DEVLIN}) {
+        for (double bias : {0.75, 0.85, 1.0}) {
+          for (double maxY : {0.5, 20.0, 1000.0}) {
+            RefCurve r{.op = op, .maxY = maxY, .minY = maxY * 5e-5, .averageY = maxY * 0.01, .dragoBias = bias};
+            float previous = -1.0f;
+            for (int i = 0; i <= 400; ++i) {
+                const float y = float(r.minY) * std::pow(20000.0f, float(i) / 400.0f);
+                const float value = gpu::applyToneCurve(gpu::vec3(y), toGpu(r)).y;
+                ASSERT_GE(value, previous) << "op " << op << " bias " << bias << " Y_max " << maxY << " Y " << y;
+                previous = value;
+            }
+            EXPECT_NEAR(previous, 1.0f, 1e-4f) << op;
+          }
+        }
+    }
+}
+
+TEST(ColorTonemap, PhotoreceptorStretchesTheFramesExtremesToZeroAndOne) {
+    RefCurve r{.op = TONEMAP_REINHARD_DEVLIN, .maxY = 12.0, .minY = 0.004, .averageY = 0.18};
+    EXPECT_NEAR(gpu::applyToneCurve(gpu::vec3(0.004f), toGpu(r)).x, 0.0f, 1e-5f);
+    EXPECT_NEAR(gpu::applyToneCurve(gpu::vec3(12.0f), toGpu(r)).x, 1.0f, 1e-5f);
+    // Automatic contrast: m = 0.3 + 0.7 k^1.4 with k the average's place between the log extremes.
+    const double k = (std::log(12.0) - std::log(0.18)) / (std::log(12.0) - std::log(0.004));
+    EXPECT_NEAR(gpu::photoreceptorAutoContrast(0.18f, 0.004f, 12.0f), 0.3 + 0.7 * std::pow(k, 1.4), 1e-6);
+    EXPECT_NEAR(gpu::photoreceptorAutoContrast(1.0f, 1.0f, 1.0f), 0.3 + 0.7 * std::pow(0.5, 1.4), 1e-6);  // flat frame
+    // Global adaptation (a = 0): a grey pixel at the average with f = 1 gives Y / (Y + Y^m) before the stretch.
+    const double m = 0.3 + 0.7 * std::pow(k, 1.4);
+    EXPECT_NEAR(gpu::photoreceptorResponse(0.18f, 0.18f, 1.0f, float(m)), 0.18 / (0.18 + std::pow(0.18, m)), 1e-6);
+}
+
+TEST(ColorTonemap, HableParametersMoveTheCurveAndKeepWhiteAtOne) {
+    RefCurve r{.op = TONEMAP_UNCHARTED2, .white = 8.0, .hable = {0.3, 0.4, 0.2, 0.3, 0.01, 0.4}, .hableBias = 4.0};
+    EXPECT_NEAR(gpu::applyToneCurve(gpu::vec3(2.0f), toGpu(r)).x, 1.0f, 1e-6f);  // W / bias reaches white
+    const RefCurve defaults{.op = TONEMAP_UNCHARTED2};
+    EXPECT_GT(std::fabs(gpu::applyToneCurve(gpu::vec3(0.5f), toGpu(r)).x - gpu::applyToneCurve(gpu::vec3(0.5f), toGpu(defaults)).x),
+              0.05f);
+}
+
+TEST(ColorTonemap, Gamma22EncodingIsThePowerLaw) {
+    for (float v : {0.0f, 0.001f, 0.2f, 0.5f, 1.0f}) {
+        EXPECT_NEAR(gpu::displayEncode(gpu::vec3(v), DISPLAY_ENCODING_GAMMA22).x, std::pow(double(v), 1.0 / 2.2), 1e-6) << v;
+        EXPECT_NEAR(gpu::displayEncode(gpu::vec3(v), DISPLAY_ENCODING_SRGB).y, refEncode(v), 1e-6) << v;
+    }
+    // The two differ most in the darks: 0.001 encodes to 0.0129 (sRGB) and 0.0433 (gamma 2.2).
+    EXPECT_GT(gpu::displayEncode(gpu::vec3(0.001f), DISPLAY_ENCODING_GAMMA22).x -
+                  gpu::displayEncode(gpu::vec3(0.001f), DISPLAY_ENCODING_SRGB).x,
+              0.02f);
+}
+
 TEST(ColorTonemap, OutputStaysInUnitRange) {
-    for (uint32_t op = TONEMAP_LINEAR; op <= TONEMAP_EXPONENTIAL; ++op) {
+    for (uint32_t op = TONEMAP_LINEAR; op <= TONEMAP_REINHARD_DEVLIN; ++op) {
         for (float v : {0.0f, 1e-3f, 1.0f, 1e3f, 1e6f}) {
             gpu::vec3 c = gpu::tonemap(gpu::vec3(v, 0.5f * v, 2.0f * v), op, 1.0f, 11.2f, 1.0f);
             for (int i = 0; i < 3; ++i) {
@@ -149,7 +341,7 @@ TEST(ColorTonemap, HejlIsZeroAtBlackAndMonotone) {
 }
 
 TEST(ColorTonemap, OnlyHejlIncludesDisplayEncode) {
-    for (uint32_t op = TONEMAP_LINEAR; op <= TONEMAP_EXPONENTIAL; ++op) {
+    for (uint32_t op = TONEMAP_LINEAR; op <= TONEMAP_REINHARD_DEVLIN; ++op) {
         EXPECT_EQ(gpu::tonemapIncludesDisplayEncode(op), op == TONEMAP_FILMIC_HEJL) << op;
     }
 }
@@ -173,6 +365,42 @@ TEST(ColorTonemap, SaturationZeroIsGreyAndOneKeepsRatios) {
     EXPECT_NEAR(kept.y / kept.z, 3.0f, 1e-4f);
     double y = 0.2126 * 0.6 + 0.7152 * 0.3 + 0.0722 * 0.1;
     EXPECT_NEAR(gpu::luminance(kept), y / (1.0 + y), 1e-6);
+}
+
+TEST(ColorExposure, HistogramBinsAreEighthsOfAStop) {
+    EXPECT_EQ(gpu::luminanceHistogramBin(1.0f), 128u);  // log2 1 = 0 sits 16 stops above the bottom
+    EXPECT_EQ(gpu::luminanceHistogramBin(std::pow(2.0f, 0.124f)), 128u);
+    EXPECT_EQ(gpu::luminanceHistogramBin(std::pow(2.0f, 0.126f)), 129u);
+    EXPECT_EQ(gpu::luminanceHistogramBin(0.0f), 0u);                      // clamped at both ends
+    EXPECT_EQ(gpu::luminanceHistogramBin(1e9f), LUMINANCE_HISTOGRAM_BINS - 1u);
+    for (uint32_t bin : {0u, 37u, 128u, 255u}) {
+        EXPECT_EQ(gpu::luminanceHistogramBin(gpu::luminanceHistogramBinCentre(bin)), bin);
+    }
+    EXPECT_NEAR(gpu::luminanceHistogramBinCentre(128u), std::pow(2.0, 1.0 / 16.0), 1e-6);
+}
+
+TEST(ColorExposure, KeyModesAndAdaptationFollowTheirFormulas) {
+    EXPECT_FLOAT_EQ(gpu::exposureKeyFor(EXPOSURE_KEY_FIXED, 0.3f, 5.0f, 0.01f, 100.0f), 0.3f);
+    EXPECT_FLOAT_EQ(gpu::exposureKeyFor(EXPOSURE_KEY_REINHARD, 0.3f, 10.0f, 0.01f, 100.0f), gpu::reinhardAutoKey(10.0f, 0.01f, 100.0f));
+    EXPECT_FLOAT_EQ(gpu::exposureKeyFor(EXPOSURE_KEY_KRAWCZYK, 0.3f, 9.0f, 0.01f, 100.0f), gpu::krawczykAutoKey(9.0f));
+    // A step of 0 (or no adapted value yet) starts adapted.
+    EXPECT_EQ(gpu::adaptLuminance(0.2f, 3.0f, 0.0f, 0.4f, 0.1f), 3.0f);
+    EXPECT_EQ(gpu::adaptLuminance(0.0f, 3.0f, 0.1f, 0.4f, 0.1f), 3.0f);
+    // Bright (Y_a >> 0.04): the cones' constant; dark (Y_a << 0.04): the rods'.
+    const double brightRods = 0.04 / 10.04, darkRods = 0.04 / 0.0401;
+    EXPECT_NEAR(gpu::adaptLuminance(10.0f, 20.0f, 0.1f, 0.4f, 0.1f),
+                10.0 + 10.0 * (1.0 - std::exp(-0.1 / (brightRods * 0.4 + (1.0 - brightRods) * 0.1))), 1e-4);
+    EXPECT_NEAR(gpu::adaptLuminance(1e-4f, 1e-3f, 0.1f, 0.4f, 0.1f),
+                1e-4 + 9e-4 * (1.0 - std::exp(-0.1 / (darkRods * 0.4 + (1.0 - darkRods) * 0.1))), 1e-8);
+    // Many small steps reach the target; the dark adapts more slowly than the bright.
+    float dark = 1e-3f, bright = 10.0f;
+    for (int i = 0; i < 10; ++i) {
+        dark = gpu::adaptLuminance(dark, 2e-3f, 0.01f, 0.4f, 0.1f);
+        bright = gpu::adaptLuminance(bright, 20.0f, 0.01f, 0.4f, 0.1f);
+    }
+    EXPECT_LT((dark - 1e-3f) / 1e-3f, (bright - 10.0f) / 10.0f);
+    for (int i = 0; i < 2000; ++i) bright = gpu::adaptLuminance(bright, 20.0f, 0.01f, 0.4f, 0.1f);
+    EXPECT_NEAR(bright, 20.0f, 1e-4f);
 }
 
 TEST(ColorExposure, ManualAndKeyScales) {
@@ -246,7 +474,11 @@ TEST(ColorNames, OperatorNamesRoundTripAndMatchIds) {
     EXPECT_EQ(lpv::tonemapOperatorId("filmic_hejl"), TONEMAP_FILMIC_HEJL);
     EXPECT_EQ(lpv::tonemapOperatorId("uncharted2"), TONEMAP_UNCHARTED2);
     EXPECT_EQ(lpv::tonemapOperatorId("exponential"), TONEMAP_EXPONENTIAL);
-    for (uint32_t id = TONEMAP_LINEAR; id <= TONEMAP_EXPONENTIAL; ++id) {
+    EXPECT_EQ(lpv::tonemapOperatorId("logarithmic"), TONEMAP_LOGARITHMIC);
+    EXPECT_EQ(lpv::tonemapOperatorId("drago"), TONEMAP_DRAGO);
+    EXPECT_EQ(lpv::tonemapOperatorId("reinhard_devlin"), TONEMAP_REINHARD_DEVLIN);
+    EXPECT_EQ(lpv::tonemapOperatorNames().size(), size_t(TONEMAP_REINHARD_DEVLIN + 1));
+    for (uint32_t id = TONEMAP_LINEAR; id <= TONEMAP_REINHARD_DEVLIN; ++id) {
         EXPECT_EQ(lpv::tonemapOperatorId(lpv::tonemapOperatorName(id)), id);
     }
     EXPECT_THROW(lpv::tonemapOperatorId("aces"), lpv::InputError);

@@ -53,7 +53,7 @@ std::string overrideError(const std::string& keyEqualsValue) {
 
 TEST(Config, KeysAreUniqueDottedAndInDeclarationOrder) {
     std::vector<std::string> keys = lpv::configKeys();
-    EXPECT_EQ(keys.size(), 65u);
+    EXPECT_EQ(keys.size(), 84u);
     EXPECT_EQ(keys.front(), "render.width");
     EXPECT_EQ(keys.back(), "lpv.debug_slice");
     std::set<std::string> unique(keys.begin(), keys.end());
@@ -156,6 +156,17 @@ TEST(ConfigOverride, EveryType) {
     EXPECT_TRUE(config.frustumCulling);
     lpv::applyOverride(config, "tonemap.white_point=0.01");  // the bound itself is inside
     EXPECT_NO_THROW(lpv::validateConfig(config));
+}
+
+// Uncharted 2's curve is positive for x > 0 only when E < C F: the keys are checked together.
+TEST(Config, HableToeNumeratorMustStayBelowAngleTimesDenominator) {
+    lpv::Config config;
+    lpv::applyOverride(config, "tonemap.hable_toe_numerator=0.029");  // C F = 0.03
+    EXPECT_NO_THROW(lpv::validateConfig(config));
+    lpv::applyOverride(config, "tonemap.hable_toe_numerator=0.05");
+    EXPECT_EQ(errorOf([&] { lpv::validateConfig(config); }),
+              "tonemap.hable_toe_numerator = 0.05 must be below hable_linear_angle x hable_toe_denominator = 0.03 (else the "
+              "Uncharted 2 curve is not positive)");
 }
 
 TEST_F(ConfigFileTest, UnreadableFile) {

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "render_test_util.h"
+#include "color/color.h"
 #include "scene/camera.h"
 
 namespace lpv::test {
@@ -128,6 +129,20 @@ INSTANTIATE_TEST_SUITE_P(RenderImages, GiMethodGolden,
                              std::replace(name.begin(), name.end(), '+', '_');
                              return name;
                          });
+
+// Every tone-mapping operator on the Cornell box (160x120, the default GI): tonemap_<operator>.
+// The per-pixel check against the CPU formula is tests/test_tonemap_gpu.cpp; these keep the
+// whole pipeline's picture for each.
+class ToneOperatorGolden : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ToneOperatorGolden, MatchesGolden) {
+    RenderedFrame frame = renderSceneForTest(scene("cornell_box.gltf"), 160, 120, goldenSettings({"tonemap.operator=" + GetParam()}));
+    EXPECT_EQ(frame.validationMessages, 0u);
+    EXPECT_TRUE(matchesGolden(frame.display, "tonemap_" + GetParam()));
+}
+
+INSTANTIATE_TEST_SUITE_P(RenderImages, ToneOperatorGolden, ::testing::ValuesIn(tonemapOperatorNames()),
+                         [](const auto& info) { return info.param; });
 
 TEST(RenderImages, CornellBoxAoViewMatchesGolden) {
     RenderedFrame frame = renderSceneForTest(scene("cornell_box.gltf"), 160, 120,

@@ -330,11 +330,10 @@ TEST(ReferenceComparisonTest, ScoresAsTheToolkitDoesAndShowsTheReferenceLikeTheF
     EXPECT_NEAR(error->energyRatio, sum / double(reference.size()) / mean, 1e-6);
     EXPECT_NEAR(error->nrmse, std::sqrt(squared / double(reference.size())) / mean, 1e-6);
 
-    const DisplayMapping mapping{.op = tonemapOperatorId("filmic_hejl"), .exposureScale = 2.0f};
+    const DisplayMapping mapping{.exposureScale = 2.0f, .curve = gpu::makeToneCurve(tonemapOperatorId("filmic_hejl"), 11.2f, 1.0f)};
     const std::vector<uint8_t> split = comparison.overlay(CompareMode::Split, frame, mapping);
     ASSERT_EQ(split.size(), 4u * 2u * 4u);
-    const glm::vec3 shown = gpu::tonemap(glm::vec3(reference[3], reference[4], reference[5]), mapping.op, 2.0f, mapping.whitePoint,
-                                         mapping.saturation);
+    const glm::vec3 shown = gpu::tonemap(glm::vec3(reference[3], reference[4], reference[5]), TONEMAP_FILMIC_HEJL, 2.0f, 11.2f, 1.0f);
     EXPECT_EQ(split[4], uint8_t(std::lround(std::clamp(shown.x, 0.0f, 1.0f) * 255.0f)));
     const std::vector<uint8_t> heat = comparison.overlay(CompareMode::Heatmap, frame, mapping);
     EXPECT_EQ(heat[4 + 0], 255);  // the bright pixel's error is far above the reference's mean: white

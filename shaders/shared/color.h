@@ -14,12 +14,25 @@
 //     (filmic Hejl-Burgess-Dawson does: tonemapIncludesDisplayEncode()).
 //   - Luminance-based operators (Reinhard, Reinhard extended, exponential) map the scaled
 //     luminance Y_s to Y_d and recombine colour as C_out = Y_d * (C / Y_s)^s.
-//   - Per-channel operators (linear, Hejl, Uncharted 2) ignore the saturation parameter.
+//   - Per-channel operators (linear, Hejl, Uncharted 2, Reinhard-Devlin) ignore the saturation
+//     parameter.
 //   - Uncharted 2 uses Hable's published exposure bias of 2 (so middle grey lands near the other
 //     operators' grey); the white point is in the biased units, as in his shader: an exposure-
 //     scaled channel value of whitePoint / 2 maps to exactly 1.
 //   - The exponential operator is 1 - exp(-Y_s). With exposure scale 1 / Y_avg this is the
 //     textbook 1 - exp(-Y / Y_avg); auto exposure gives key / Y_avg, so the key still applies.
+//   - The logarithmic operators need the frame's largest lit luminance, exposure-scaled (the
+//     exposure statistics' maximum: one very bright pixel sets it, as in the papers): logarithmic maps
+//     Y_s to log10(1 + Y_s) / log10(1 + Y_max); Drago et al. 2003's adaptive logarithmic mapping
+//     to (L_dmax / 100) / log10(1 + Y_max) * ln(1 + Y_s) / ln(2 + 8 (Y_s / Y_max)^(ln b / ln 0.5)),
+//     with bias b and display maximum L_dmax (100 cd/m^2 maps Y_max to exactly 1). Both are
+//     luminance-based and recombine colour like Reinhard.
+//   - Reinhard-Devlin's photoreceptor model works per channel (saturation does not apply), with
+//     the frame's exposure-scaled log-average, minimum and maximum luminance (photoreceptorOperator).
+//   - Uncharted 2's six curve parameters and exposure bias are keys (defaults: Hable's published
+//     values).
+//   - Display encoding: the exact sRGB curve, or pow(1/2.2) (tonemap.encoding); Hejl's curve has
+//     its own and ignores it.
 #ifndef LPV_COLOR_H
 #define LPV_COLOR_H
 
@@ -111,7 +124,115 @@ LPV_INLINE float exposureScaleFromStats(uint exposureMode, float ev, float key, 
     return keyExposureScale(key, logAverage) * compensation;
 }
 
+// The luminance histogram's bin of a luminance (clamped into the range) and a bin's centre.
+LPV_INLINE uint luminanceHistogramBin(float y) {
+    float position = (log2(max(y, 1e-30f)) - LUMINANCE_HISTOGRAM_MIN_LOG2) * LUMINANCE_HISTOGRAM_BINS_PER_STOP;
+    return uint(clamp(position, 0.0f, float(LUMINANCE_HISTOGRAM_BINS) - 1.0f));
+}
+
+LPV_INLINE float luminanceHistogramBinCentre(uint bin) {
+    return exp2(LUMINANCE_HISTOGRAM_MIN_LOG2 + (float(bin) + 0.5f) / LUMINANCE_HISTOGRAM_BINS_PER_STOP);
+}
+
+// The key of auto exposure, from the frame's log-average and trimmed range (tonemap.key_mode).
+LPV_INLINE float exposureKeyFor(uint keyMode, float fixedKey, float logAverage, float trimmedMin, float trimmedMax) {
+    if (keyMode == EXPOSURE_KEY_REINHARD) {
+        return reinhardAutoKey(logAverage, trimmedMin, trimmedMax);
+    }
+    if (keyMode == EXPOSURE_KEY_KRAWCZYK) {
+        return krawczykAutoKey(logAverage);
+    }
+    return fixedKey;
+}
+
+// Temporal adaptation (Krawczyk, Myszkowski and Seidel 2005, "Perceptual Effects in Real-time
+// Tone Mapping"): the adapted luminance moves toward the frame's, Y_a += (Y - Y_a)(1 - e^(-T/tau)),
+// with tau blended between the rods' and the cones' time constants by the rods' sensitivity
+// sigma = 0.04 / (0.04 + Y_a) (dark: rods, slow; bright: cones, fast). A step of 0 starts adapted.
+LPV_INLINE float adaptLuminance(float adapted, float target, float step, float rodTime, float coneTime) {
+    if (step <= 0.0f || !(adapted > 0.0f)) {
+        return target;
+    }
+    float rods = 0.04f / (0.04f + adapted);
+    float tau = rods * rodTime + (1.0f - rods) * coneTime;
+    return adapted + (target - adapted) * (1.0f - exp(-step / tau));
+}
+
 // ---- operators --------------------------------------------------------------------------
+
+// Everything an operator needs besides the pixel: its id and parameters, and the frame's
+// luminance statistics, exposure-scaled (logarithmic, Drago, Reinhard-Devlin).
+struct ToneCurve {
+    uint op;
+    uint encoding;  // DISPLAY_ENCODING_*
+    float whitePoint;
+    float saturation;
+    float maxLuminance;      // the frame's largest lit luminance, exposure-scaled
+    float minLuminance;      // its smallest lit luminance, exposure-scaled
+    float averageLuminance;  // its log-average luminance, exposure-scaled
+    float dragoBias;
+    float displayMax;
+    float receptorIntensity;        // Reinhard-Devlin f' (f = exp(-f'))
+    float receptorContrast;         // m; 0 = from the statistics
+    float receptorLightAdaptation;  // a: 1 = per pixel, 0 = the frame's average
+    float receptorColorAdaptation;  // c: 1 = per channel, 0 = from luminance
+    float hableA;  // Hable's shoulder strength
+    float hableB;  // linear strength
+    float hableC;  // linear angle
+    float hableD;  // toe strength
+    float hableE;  // toe numerator
+    float hableF;  // toe denominator
+    float hableExposureBias;
+};
+
+// A curve with the given operator and every other parameter at its default.
+LPV_INLINE ToneCurve makeToneCurve(uint op, float whitePoint, float saturation) {
+    ToneCurve c;
+    c.op = op;
+    c.encoding = DISPLAY_ENCODING_SRGB;
+    c.whitePoint = whitePoint;
+    c.saturation = saturation;
+    c.maxLuminance = 1.0f;
+    c.minLuminance = 1.0f;
+    c.averageLuminance = 1.0f;
+    c.dragoBias = 0.85f;
+    c.displayMax = 100.0f;
+    c.receptorIntensity = 0.0f;
+    c.receptorContrast = 0.0f;
+    c.receptorLightAdaptation = 1.0f;
+    c.receptorColorAdaptation = 0.0f;
+    c.hableA = HABLE_A;
+    c.hableB = HABLE_B;
+    c.hableC = HABLE_C;
+    c.hableD = HABLE_D;
+    c.hableE = HABLE_E;
+    c.hableF = HABLE_F;
+    c.hableExposureBias = HABLE_EXPOSURE_BIAS;
+    return c;
+}
+
+// The curve the tone-mapping pass applies: the frame's parameters and its exposure statistics.
+LPV_INLINE ToneCurve toneCurveFromParams(TonemapParams params, LuminanceStats stats) {
+    ToneCurve c = makeToneCurve(params.op, params.whitePoint, params.saturation);
+    c.encoding = params.encoding;
+    c.maxLuminance = stats.maxLum * stats.exposureScale;
+    c.minLuminance = stats.minLum * stats.exposureScale;
+    c.averageLuminance = stats.logAverage * stats.exposureScale;
+    c.dragoBias = params.dragoBias;
+    c.displayMax = params.displayMax;
+    c.receptorIntensity = params.receptorIntensity;
+    c.receptorContrast = params.receptorContrast;
+    c.receptorLightAdaptation = params.receptorLightAdaptation;
+    c.receptorColorAdaptation = params.receptorColorAdaptation;
+    c.hableA = params.hableA;
+    c.hableB = params.hableB;
+    c.hableC = params.hableC;
+    c.hableD = params.hableD;
+    c.hableE = params.hableE;
+    c.hableF = params.hableF;
+    c.hableExposureBias = params.hableExposureBias;
+    return c;
+}
 
 // Carries display luminance yd back to colour keeping hue: C_out = Y_d * (C / Y)^s.
 // s = 1 keeps the colour ratios, s = 0 gives grey. The tiny floor keeps pow() defined for
@@ -143,14 +264,72 @@ LPV_INLINE float hejlChannel(float c) {
     return (x * (6.2f * x + 0.5f)) / (x * (6.2f * x + 1.7f) + 0.06f);
 }
 
-LPV_INLINE float hableCurve(float x) {
-    return (x * (HABLE_A * x + HABLE_C * HABLE_B) + HABLE_D * HABLE_E) /
-               (x * (HABLE_A * x + HABLE_B) + HABLE_D * HABLE_F) -
-           HABLE_E / HABLE_F;
+// Hable's curve (x (A x + C B) + D E) / (x (A x + B) + D F) - E / F, over one denominator:
+// x (A x (F - E) + B (C F - E)) / (F (x (A x + B) + D F)). Exactly 0 at black (the two-term form
+// cancels to float noise there) and positive for x > 0 when E < C F (validateConfig checks).
+LPV_INLINE float hableCurve(float x, ToneCurve k) {
+    float numerator = x * (k.hableA * x * (k.hableF - k.hableE) + k.hableB * (k.hableC * k.hableF - k.hableE));
+    return numerator / (k.hableF * (x * (k.hableA * x + k.hableB) + k.hableD * k.hableF));
 }
 
-LPV_INLINE float uncharted2Channel(float c, float whitePoint) {
-    return hableCurve(HABLE_EXPOSURE_BIAS * max(c, 0.0f)) / hableCurve(whitePoint);
+LPV_INLINE float uncharted2Channel(float c, ToneCurve k) {
+    return hableCurve(k.hableExposureBias * max(c, 0.0f), k) / hableCurve(k.whitePoint, k);
+}
+
+// log10(1 + Y_s) / log10(1 + Y_max).
+LPV_INLINE float logarithmicCurve(float y, float maxLuminance) {
+    return log(1.0f + y) / log(1.0f + max(maxLuminance, 1e-6f));
+}
+
+// Drago et al. 2003, "Adaptive Logarithmic Mapping For Displaying High Contrast Scenes", eq. 4:
+// the logarithm's base moves from 2 (dark pixels) to 10 (the brightest) with the bias b.
+LPV_INLINE float dragoCurve(float y, float maxLuminance, float bias, float displayMax) {
+    float yMax = max(maxLuminance, 1e-6f);
+    float baseExponent = log(bias) / log(0.5f);
+    float scale = displayMax * 0.01f / (log(1.0f + yMax) / log(10.0f));
+    // The floor keeps pow() defined at black with bias 1 (exponent 0; GLSL leaves pow(0, 0) undefined).
+    return scale * log(1.0f + y) / log(2.0f + 8.0f * pow(max(y / yMax, 1e-20f), baseExponent));
+}
+
+// Reinhard and Devlin 2005, "Dynamic Range Reduction Inspired by Photoreceptor Physiology":
+// contrast m = 0.3 + 0.7 k^1.4 from the key k = (log Y_max - log Y_avg) / (log Y_max - log Y_min).
+LPV_INLINE float photoreceptorAutoContrast(float averageLuminance, float minLuminance, float maxLuminance) {
+    float logMax = log(max(maxLuminance, 1e-6f));
+    float logMin = log(max(minLuminance, 1e-6f));
+    float logAvg = log(max(averageLuminance, 1e-6f));
+    float range = logMax - logMin;
+    float k = range > 1e-6f ? clamp((logMax - logAvg) / range, 0.0f, 1.0f) : 0.5f;
+    return 0.3f + 0.7f * pow(k, 1.4f);
+}
+
+// V = I / (I + (f I_a)^m) for one channel of intensity I adapted to I_a.
+LPV_INLINE float photoreceptorResponse(float intensity, float adaptation, float f, float m) {
+    return intensity / (intensity + pow(f * max(adaptation, 1e-6f), m));
+}
+
+// The adaptation level of one channel: I_a = a (c I + (1 - c) Y) + (1 - a) Y_avg. The frame's
+// average stands in for every channel's average (grey world: the statistics hold luminance only).
+LPV_INLINE float photoreceptorAdaptation(float channel, float y, ToneCurve k) {
+    float local = k.receptorColorAdaptation * channel + (1.0f - k.receptorColorAdaptation) * y;
+    return k.receptorLightAdaptation * local + (1.0f - k.receptorLightAdaptation) * k.averageLuminance;
+}
+
+// Per channel, then stretched so that a grey pixel at the frame's smallest and largest luminance
+// map to 0 and 1 (the paper normalises by the image's extremes; the grey pixels stand in for them).
+LPV_INLINE vec3 photoreceptorOperator(vec3 scaled, ToneCurve k) {
+    float y = luminance(scaled);
+    float f = exp(-k.receptorIntensity);
+    float m = k.receptorContrast > 0.0f ? k.receptorContrast
+                                        : photoreceptorAutoContrast(k.averageLuminance, k.minLuminance, k.maxLuminance);
+    vec3 v = vec3(photoreceptorResponse(scaled.x, photoreceptorAdaptation(scaled.x, y, k), f, m),
+                  photoreceptorResponse(scaled.y, photoreceptorAdaptation(scaled.y, y, k), f, m),
+                  photoreceptorResponse(scaled.z, photoreceptorAdaptation(scaled.z, y, k), f, m));
+    float lo = photoreceptorResponse(k.minLuminance, photoreceptorAdaptation(k.minLuminance, k.minLuminance, k), f, m);
+    float hi = photoreceptorResponse(k.maxLuminance, photoreceptorAdaptation(k.maxLuminance, k.maxLuminance, k), f, m);
+    if (hi - lo < 1e-6f) {
+        return v;
+    }
+    return (v - vec3(lo)) / (hi - lo);
 }
 
 // True where the operator's curve produces display-encoded values, so the pipeline must not
@@ -159,15 +338,28 @@ LPV_INLINE bool tonemapIncludesDisplayEncode(uint op) {
     return op == TONEMAP_FILMIC_HEJL;
 }
 
+LPV_INLINE vec3 displayEncode(vec3 linearRgb, uint encoding) {
+    if (encoding == DISPLAY_ENCODING_GAMMA22) {
+        return pow(max(linearRgb, vec3(0.0f)), vec3(1.0f / 2.2f));
+    }
+    return srgbEncode(linearRgb);
+}
+
 // Linear, exposure-scaled radiance -> linear display value in [0, 1] (or display-encoded for
 // operators with their own curve).
-LPV_INLINE vec3 applyTonemapOperator(vec3 scaled, uint op, float whitePoint, float saturation) {
+LPV_INLINE vec3 applyToneCurve(vec3 scaled, ToneCurve curve) {
+    uint op = curve.op;
+    float whitePoint = curve.whitePoint;
+    float saturation = curve.saturation;
     if (op == TONEMAP_FILMIC_HEJL) {
         return vec3(hejlChannel(scaled.x), hejlChannel(scaled.y), hejlChannel(scaled.z));
     }
     if (op == TONEMAP_UNCHARTED2) {
-        return vec3(uncharted2Channel(scaled.x, whitePoint), uncharted2Channel(scaled.y, whitePoint),
-                    uncharted2Channel(scaled.z, whitePoint));
+        return vec3(uncharted2Channel(scaled.x, curve), uncharted2Channel(scaled.y, curve),
+                    uncharted2Channel(scaled.z, curve));
+    }
+    if (op == TONEMAP_REINHARD_DEVLIN) {
+        return photoreceptorOperator(scaled, curve);
     }
     float y = luminance(scaled);
     if (op == TONEMAP_REINHARD) {
@@ -179,17 +371,32 @@ LPV_INLINE vec3 applyTonemapOperator(vec3 scaled, uint op, float whitePoint, flo
     if (op == TONEMAP_EXPONENTIAL) {
         return recombineColor(scaled, y, exponentialCurve(y), saturation);
     }
+    if (op == TONEMAP_LOGARITHMIC) {
+        return recombineColor(scaled, y, logarithmicCurve(y, curve.maxLuminance), saturation);
+    }
+    if (op == TONEMAP_DRAGO) {
+        return recombineColor(scaled, y, dragoCurve(y, curve.maxLuminance, curve.dragoBias, curve.displayMax), saturation);
+    }
     return scaled;  // TONEMAP_LINEAR (and unknown ids): clamped below
 }
 
-// The one entry point: linear HDR RGB -> display-encoded RGB in [0, 1].
-LPV_INLINE vec3 tonemap(vec3 hdrRgb, uint op, float exposureScale, float whitePoint, float saturation) {
-    vec3 mapped = applyTonemapOperator(max(hdrRgb, vec3(0.0f)) * exposureScale, op, whitePoint, saturation);
+LPV_INLINE vec3 applyTonemapOperator(vec3 scaled, uint op, float whitePoint, float saturation) {
+    return applyToneCurve(scaled, makeToneCurve(op, whitePoint, saturation));
+}
+
+// The entry point: linear HDR RGB -> display-encoded RGB in [0, 1].
+LPV_INLINE vec3 tonemapWithCurve(vec3 hdrRgb, float exposureScale, ToneCurve curve) {
+    vec3 mapped = applyToneCurve(max(hdrRgb, vec3(0.0f)) * exposureScale, curve);
     vec3 display = clamp(mapped, 0.0f, 1.0f);
-    if (tonemapIncludesDisplayEncode(op)) {
+    if (tonemapIncludesDisplayEncode(curve.op)) {
         return display;
     }
-    return srgbEncode(display);
+    return displayEncode(display, curve.encoding);
+}
+
+// The operators that need no frame statistics, with the default encoding.
+LPV_INLINE vec3 tonemap(vec3 hdrRgb, uint op, float exposureScale, float whitePoint, float saturation) {
+    return tonemapWithCurve(hdrRgb, exposureScale, makeToneCurve(op, whitePoint, saturation));
 }
 
 #ifdef __cplusplus

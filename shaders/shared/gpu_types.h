@@ -115,9 +115,28 @@ struct LightPushConstants {
 #define TONEMAP_FILMIC_HEJL 3u
 #define TONEMAP_UNCHARTED2 4u
 #define TONEMAP_EXPONENTIAL 5u
+#define TONEMAP_LOGARITHMIC 6u
+#define TONEMAP_DRAGO 7u
+#define TONEMAP_REINHARD_DEVLIN 8u
+
+// Display encodings (tonemap.encoding): the exact sRGB curve, or the pow(1/2.2) approximation.
+#define DISPLAY_ENCODING_SRGB 0u
+#define DISPLAY_ENCODING_GAMMA22 1u
 
 #define EXPOSURE_MANUAL 0u
 #define EXPOSURE_AUTO 1u
+
+// Where auto exposure's key comes from (tonemap.key_mode): tonemap.key, Reinhard's estimate from
+// the 1 %-trimmed luminance range, or Krawczyk's formula of the log-average.
+#define EXPOSURE_KEY_FIXED 0u
+#define EXPOSURE_KEY_REINHARD 1u
+#define EXPOSURE_KEY_KRAWCZYK 2u
+
+// The luminance histogram behind the trimmed range: log2 Y from LUMINANCE_HISTOGRAM_MIN_LOG2 in
+// bins of 1 / LUMINANCE_HISTOGRAM_BINS_PER_STOP stops (2^-16 to 2^16, an eighth of a stop each).
+#define LUMINANCE_HISTOGRAM_BINS 256u
+#define LUMINANCE_HISTOGRAM_MIN_LOG2 (-16.0f)
+#define LUMINANCE_HISTOGRAM_BINS_PER_STOP 8.0f
 
 struct TonemapParams {
     uint op;
@@ -131,7 +150,25 @@ struct TonemapParams {
     uint debugView;  // DEBUG_VIEW_*
     float nearPlane;  // for the depth debug view
     float farPlane;
-    uint pad0;
+    float dragoBias;   // Drago's bias b (tonemap.drago_bias)
+    float displayMax;  // Drago's display maximum L_dmax, cd/m^2 (tonemap.display_max)
+    uint encoding;     // DISPLAY_ENCODING_*
+    float receptorIntensity;        // Reinhard-Devlin f' (tonemap.photoreceptor_intensity)
+    float receptorContrast;         // m, 0 = automatic (tonemap.photoreceptor_contrast)
+    float receptorLightAdaptation;  // a (tonemap.photoreceptor_light_adaptation)
+    float receptorColorAdaptation;  // c (tonemap.photoreceptor_color_adaptation)
+    float hableA;  // Uncharted 2 curve (tonemap.hable_*)
+    float hableB;
+    float hableC;
+    float hableD;
+    float hableE;
+    float hableF;
+    float hableExposureBias;
+    uint keyMode;          // EXPOSURE_KEY_* (tonemap.key_mode)
+    uint adaptation;       // 1: the exposure follows an adapted luminance (tonemap.adaptation)
+    float adaptationStep;  // seconds since the previous frame; 0 = start adapted to this frame
+    float rodTime;         // rods' adaptation time constant, s (tonemap.adaptation_rod_s)
+    float coneTime;        // cones' adaptation time constant, s (tonemap.adaptation_cone_s)
 };
 
 #define DEBUG_VIEW_FINAL 0u
@@ -162,7 +199,11 @@ struct LuminanceStats {
     float logAverage;  // exp(mean(log(delta + Y)))
     float minLum;
     float maxLum;
-    float exposureScale;  // the final multiplier applied to radiance before the operator
+    float exposureScale;     // the final multiplier applied to radiance before the operator
+    float trimmedMinLum;     // the 1 % quantile of the lit pixels' luminance (histogram bin centre)
+    float trimmedMaxLum;     // the 99 % quantile
+    float key;               // the key the exposure used (tonemap.key_mode)
+    float adaptedLuminance;  // the luminance the eye is adapted to (= logAverage without adaptation)
 };
 
 // Screen-space directional occlusion (shaders/ssdo.comp.glsl; shaders/shared/ssdo.h, docs/SSDO.md).

@@ -145,7 +145,8 @@ int runMethods(const std::vector<std::string>& args) {
             document["gi_method_summaries"][std::string(method.name)] = std::string(method.summary);
         document["config_keys"] = nlohmann::json::array();
         for (const ConfigKeyInfo& key : configKeyInfos())
-            document["config_keys"].push_back({{"name", key.name}, {"range", key.range}, {"help", key.help}});
+            document["config_keys"].push_back(
+                {{"name", key.name}, {"range", key.range}, {"allowed", key.allowed}, {"help", key.help}});
         std::printf("%s\n", document.dump(2).c_str());
         return 0;
     }

@@ -724,10 +724,8 @@ int ViewApp::run() {
             const HostImage hdr = renderer_->readback("hdr");
             lastError_ = reference_.score(hdr, errorWhy_);
             const gpu::LuminanceStats stats = renderer_->luminanceStats();
-            const DisplayMapping mapping{.op = tonemapOperatorId(config_.tonemapOperator),
-                                         .exposureScale = stats.exposureScale,
-                                         .whitePoint = config_.whitePoint,
-                                         .saturation = config_.saturation};
+            const DisplayMapping mapping{.exposureScale = stats.exposureScale,
+                                         .curve = gpu::toneCurveFromParams(renderer_->tonemapParams(), stats)};
             const std::vector<uint8_t> rgba = reference_.overlay(compare_, hdr, mapping);
             if (!rgba.empty()) overlay_.upload(hdr.width, hdr.height, rgba);
             else overlay_.release();

@@ -54,10 +54,12 @@ LuminanceSummary computeLuminanceStats(const float* pixels, size_t pixelCount, u
 
 const std::vector<std::string>& tonemapOperatorNames() {
     // Index = TONEMAP_* id.
-    static const std::vector<std::string> names = {"linear",      "reinhard",   "reinhard_extended",
-                                                   "filmic_hejl", "uncharted2", "exponential"};
+    static const std::vector<std::string> names = {"linear",      "reinhard",    "reinhard_extended", "filmic_hejl",
+                                                   "uncharted2", "exponential", "logarithmic",       "drago",
+                                                   "reinhard_devlin"};
     static_assert(TONEMAP_LINEAR == 0u && TONEMAP_REINHARD == 1u && TONEMAP_REINHARD_EXTENDED == 2u &&
-                  TONEMAP_FILMIC_HEJL == 3u && TONEMAP_UNCHARTED2 == 4u && TONEMAP_EXPONENTIAL == 5u);
+                  TONEMAP_FILMIC_HEJL == 3u && TONEMAP_UNCHARTED2 == 4u && TONEMAP_EXPONENTIAL == 5u &&
+                  TONEMAP_LOGARITHMIC == 6u && TONEMAP_DRAGO == 7u && TONEMAP_REINHARD_DEVLIN == 8u);
     return names;
 }
 
@@ -89,9 +91,17 @@ uint32_t exposureModeId(std::string_view name) {
                      "' (allowed: auto, manual)");
 }
 
+uint32_t exposureKeyModeId(std::string_view name) {
+    if (name == "fixed") return EXPOSURE_KEY_FIXED;
+    if (name == "reinhard") return EXPOSURE_KEY_REINHARD;
+    if (name == "krawczyk") return EXPOSURE_KEY_KRAWCZYK;
+    throw InputError("tonemap.key_mode: unknown mode '" + std::string(name) + "' (allowed: fixed, reinhard, krawczyk)");
+}
+
 float exposureScaleFor(const Config& config, const LuminanceSummary& stats) {
-    return gpu::exposureScaleFromStats(exposureModeId(config.exposureMode), config.exposureEv,
-                                       config.exposureKey, stats.logAverage);
+    const float key = gpu::exposureKeyFor(exposureKeyModeId(config.keyMode), config.exposureKey, stats.logAverage,
+                                          stats.minLum, stats.maxLum);
+    return gpu::exposureScaleFromStats(exposureModeId(config.exposureMode), config.exposureEv, key, stats.logAverage);
 }
 
 }  // namespace lpv

@@ -39,9 +39,12 @@ std::string_view tonemapOperatorName(uint32_t id);
 
 // "manual" -> EXPOSURE_MANUAL, "auto" -> EXPOSURE_AUTO; throws InputError otherwise.
 uint32_t exposureModeId(std::string_view name);
+// "fixed", "reinhard", "krawczyk" -> EXPOSURE_KEY_*; throws InputError otherwise.
+uint32_t exposureKeyModeId(std::string_view name);
 
 // The multiplier the renderer applies to radiance before the operator, for this config and
-// image statistics (same formula as the GPU exposure pass: gpu::exposureScaleFromStats).
+// image statistics, without temporal adaptation (same formulas as the GPU exposure pass:
+// gpu::exposureKeyFor, gpu::exposureScaleFromStats).
 float exposureScaleFor(const Config& config, const LuminanceSummary& stats);
 
 }  // namespace lpv

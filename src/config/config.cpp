@@ -89,11 +89,32 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "material.anisotropy", .member = &Config::textureAnisotropy, .minValue = 1, .maxValue = 16, .help = "texture anisotropic filtering", .scope = KeyScope::Scene},
         {.name = "tonemap.operator",
          .member = &Config::tonemapOperator,
-         .allowed = {"linear", "reinhard", "reinhard_extended", "filmic_hejl", "uncharted2", "exponential"}, .help = "tone-mapping curve (docs/CONVENTIONS.md)", .scope = KeyScope::Frame},
+         .allowed = {"linear", "reinhard", "reinhard_extended", "filmic_hejl", "uncharted2", "exponential", "logarithmic", "drago", "reinhard_devlin"},
+         .help = "tone-mapping curve (docs/CONVENTIONS.md)",
+         .scope = KeyScope::Frame},
         {.name = "tonemap.exposure_mode", .member = &Config::exposureMode, .allowed = {"auto", "manual"}, .help = "auto: from the log-average luminance; manual: exposure_ev", .scope = KeyScope::Frame},
         {.name = "tonemap.exposure_ev", .member = &Config::exposureEv, .minValue = -30, .maxValue = 30, .help = "exposure in stops (manual mode; added to auto)", .scope = KeyScope::Frame},
         {.name = "tonemap.key", .member = &Config::exposureKey, .minValue = 0.001, .maxValue = 10, .help = "middle grey the log-average luminance maps to (auto exposure)", .scope = KeyScope::Frame},
         {.name = "tonemap.white_point", .member = &Config::whitePoint, .minValue = 0.01, .maxValue = 1e6, .help = "luminance that maps to white (reinhard_extended, uncharted2)", .scope = KeyScope::Frame},
+        {.name = "tonemap.drago_bias", .member = &Config::dragoBias, .minValue = 0.5, .maxValue = 1.0, .help = "Drago's bias b: lower keeps more contrast in the darks (0.85 in the paper)", .scope = KeyScope::Frame},
+        {.name = "tonemap.display_max", .member = &Config::displayMax, .minValue = 1, .maxValue = 10000, .help = "Drago's display maximum L_dmax, cd/m^2 (100 maps the frame's brightest to white)", .scope = KeyScope::Frame},
+        {.name = "tonemap.encoding", .member = &Config::displayEncoding, .allowed = {"srgb", "gamma22"}, .help = "display encoding: the exact sRGB curve or pow(1/2.2)", .scope = KeyScope::Frame},
+        {.name = "tonemap.photoreceptor_intensity", .member = &Config::receptorIntensity, .minValue = -8, .maxValue = 8, .help = "Reinhard-Devlin intensity f' (f = exp(-f')): higher is brighter", .scope = KeyScope::Frame},
+        {.name = "tonemap.photoreceptor_contrast", .member = &Config::receptorContrast, .minValue = 0, .maxValue = 1, .help = "Reinhard-Devlin contrast m (0: 0.3 + 0.7 k^1.4 from the frame's key k)", .scope = KeyScope::Frame},
+        {.name = "tonemap.photoreceptor_light_adaptation", .member = &Config::receptorLightAdaptation, .minValue = 0, .maxValue = 1, .help = "Reinhard-Devlin light adaptation a: 1 adapts to each pixel, 0 to the frame's average", .scope = KeyScope::Frame},
+        {.name = "tonemap.photoreceptor_color_adaptation", .member = &Config::receptorColorAdaptation, .minValue = 0, .maxValue = 1, .help = "Reinhard-Devlin chromatic adaptation c: 1 adapts each channel, 0 to luminance", .scope = KeyScope::Frame},
+        {.name = "tonemap.hable_shoulder_strength", .member = &Config::hableA, .minValue = 0.01, .maxValue = 1, .help = "Uncharted 2 curve A (Hable: 0.15)", .scope = KeyScope::Frame},
+        {.name = "tonemap.hable_linear_strength", .member = &Config::hableB, .minValue = 0.01, .maxValue = 1, .help = "Uncharted 2 curve B (Hable: 0.50)", .scope = KeyScope::Frame},
+        {.name = "tonemap.hable_linear_angle", .member = &Config::hableC, .minValue = 0.01, .maxValue = 1, .help = "Uncharted 2 curve C (Hable: 0.10)", .scope = KeyScope::Frame},
+        {.name = "tonemap.hable_toe_strength", .member = &Config::hableD, .minValue = 0.01, .maxValue = 1, .help = "Uncharted 2 curve D (Hable: 0.20)", .scope = KeyScope::Frame},
+        {.name = "tonemap.hable_toe_numerator", .member = &Config::hableE, .minValue = 0, .maxValue = 1, .help = "Uncharted 2 curve E (Hable: 0.02; below C x F)", .scope = KeyScope::Frame},
+        {.name = "tonemap.hable_toe_denominator", .member = &Config::hableF, .minValue = 0.01, .maxValue = 1, .help = "Uncharted 2 curve F (Hable: 0.30)", .scope = KeyScope::Frame},
+        {.name = "tonemap.hable_exposure_bias", .member = &Config::hableExposureBias, .minValue = 0.01, .maxValue = 16, .help = "Uncharted 2 exposure bias (Hable: 2)", .scope = KeyScope::Frame},
+        {.name = "tonemap.key_mode", .member = &Config::keyMode, .allowed = {"fixed", "reinhard", "krawczyk"}, .help = "auto exposure's key: tonemap.key, Reinhard's estimate from the 1 %-trimmed range, or Krawczyk's formula", .scope = KeyScope::Frame},
+        {.name = "tonemap.adaptation", .member = &Config::adaptation, .help = "auto exposure follows a luminance adapted over time (rods and cones)", .scope = KeyScope::Frame},
+        {.name = "tonemap.adaptation_rod_s", .member = &Config::adaptationRodTime, .minValue = 0.01, .maxValue = 100, .help = "adaptation time constant of the rods (dark scenes), seconds", .scope = KeyScope::Frame},
+        {.name = "tonemap.adaptation_cone_s", .member = &Config::adaptationConeTime, .minValue = 0.01, .maxValue = 100, .help = "adaptation time constant of the cones (bright scenes), seconds", .scope = KeyScope::Frame},
+        {.name = "tonemap.adaptation_step_s", .member = &Config::adaptationStep, .minValue = 0, .maxValue = 10, .help = "adaptation time per frame, seconds (0: the measured frame time; a fixed step makes runs repeatable)", .scope = KeyScope::Frame},
         {.name = "tonemap.saturation", .member = &Config::saturation, .minValue = 0, .maxValue = 1, .help = "colour saturation after tone mapping", .scope = KeyScope::Frame},
         {.name = "gi.method", .member = &Config::giMethod, .allowed = giMethodNames(), .help = "the global illumination method (lpv methods lists them)", .scope = KeyScope::Resources},
         {.name = "vpl_gather.rsm_resolution", .member = &Config::vplGatherRsmResolution, .minValue = 16, .maxValue = 512, .help = "RSM texels per side per light of the brute-force VPL gather (cost: VPLs x pixels)", .scope = KeyScope::Resources},
@@ -519,6 +540,12 @@ void validateConfig(const Config& config) {
     if (config.lpvResolveResolution != "full" && parseGiMethod(config.giMethod).bentCone)
         throw InputError("lpv.resolve_resolution = " + config.lpvResolveResolution + " does not combine with gi.method = " +
                          config.giMethod + " (the bent cone is at full resolution); use full");
+    if (config.hableE >= config.hableC * config.hableF) {
+        // Then the curve is not positive for small inputs: (F - E) A x^2 + (C F - E) B x > 0 needs E < C F.
+        throw InputError("tonemap.hable_toe_numerator = " + formatBound(shortestDouble(config.hableE)) +
+                         " must be below hable_linear_angle x hable_toe_denominator = " +
+                         formatBound(shortestDouble(config.hableC) * shortestDouble(config.hableF)) + " (else the Uncharted 2 curve is not positive)");
+    }
     if (config.ambientEnvironment.empty()) {
         throw InputError("ambient.environment is empty (give a lat-long EXR path)");
     }

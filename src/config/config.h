@@ -51,12 +51,31 @@ struct Config {
     float textureAnisotropy = 8.0f;  // material.anisotropy [1, 16]
 
     // tonemap.*
-    std::string tonemapOperator = "filmic_hejl";  // tonemap.operator: linear, reinhard, reinhard_extended, filmic_hejl, uncharted2, exponential
+    std::string tonemapOperator = "filmic_hejl";  // tonemap.operator: linear, reinhard, reinhard_extended, filmic_hejl, uncharted2, exponential, logarithmic, drago, reinhard_devlin
     std::string exposureMode = "auto";            // tonemap.exposure_mode: auto, manual
     float exposureEv = 0.0f;                      // tonemap.exposure_ev [-30, 30]
     float exposureKey = 0.18f;                    // tonemap.key         [0.001, 10]
     float whitePoint = 11.2f;                     // tonemap.white_point [0.01, 1e6]
     float saturation = 1.0f;                      // tonemap.saturation  [0, 1]
+    float dragoBias = 0.85f;                      // tonemap.drago_bias  [0.5, 1] Drago et al. 2003's bias b
+    float displayMax = 100.0f;                    // tonemap.display_max [1, 10000] Drago's L_dmax, cd/m^2
+    std::string displayEncoding = "srgb";         // tonemap.encoding: srgb (exact curve), gamma22 (pow 1/2.2)
+    float receptorIntensity = 0.0f;               // tonemap.photoreceptor_intensity [-8, 8] Reinhard-Devlin f'
+    float receptorContrast = 0.0f;                // tonemap.photoreceptor_contrast [0, 1] m (0: from the frame)
+    float receptorLightAdaptation = 1.0f;         // tonemap.photoreceptor_light_adaptation [0, 1] a
+    float receptorColorAdaptation = 0.0f;         // tonemap.photoreceptor_color_adaptation [0, 1] c
+    float hableA = 0.15f;                         // tonemap.hable_shoulder_strength [0.01, 1] Uncharted 2's A
+    float hableB = 0.50f;                         // tonemap.hable_linear_strength   [0.01, 1] B
+    float hableC = 0.10f;                         // tonemap.hable_linear_angle      [0.01, 1] C
+    float hableD = 0.20f;                         // tonemap.hable_toe_strength      [0.01, 1] D
+    float hableE = 0.02f;                         // tonemap.hable_toe_numerator     [0, 1]    E (below C F)
+    float hableF = 0.30f;                         // tonemap.hable_toe_denominator   [0.01, 1] F
+    float hableExposureBias = 2.0f;               // tonemap.hable_exposure_bias     [0.01, 16]
+    std::string keyMode = "fixed";                // tonemap.key_mode: fixed (tonemap.key), reinhard, krawczyk
+    bool adaptation = false;                      // tonemap.adaptation: the exposure follows an adapted luminance
+    float adaptationRodTime = 0.4f;               // tonemap.adaptation_rod_s  [0.01, 100] rods' time constant
+    float adaptationConeTime = 0.1f;              // tonemap.adaptation_cone_s [0.01, 100] cones' time constant
+    float adaptationStep = 0.0f;                  // tonemap.adaptation_step_s [0, 10] 0: the measured frame time
 
     // gi.*
     // gi.method: none, ambient, ssao, ssdo, lpv, lpv+ssao, lpv+ssdo, lpv+ssdo+bentcone (docs/SSDO.md

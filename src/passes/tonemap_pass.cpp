@@ -19,17 +19,27 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
     partials = createBuffer(ctx, uint64_t(exposureBlocks) * 4 * sizeof(float), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, false,
                             "exposure partial sums");
 
-    exposureProgram = createComputeProgram(ctx, "exposure.comp", {{0, sampled, comp}, {1, sampled, comp}, {2, storage, comp}},
+    histogram = createBuffer(ctx, LUMINANCE_HISTOGRAM_BINS * sizeof(uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true,
+                             "luminance histogram");
+    // Zero once: from then on the reduction clears every bin after reading it.
+    std::memset(histogram.mapped, 0, LUMINANCE_HISTOGRAM_BINS * sizeof(uint32_t));
+    std::memset(stats.mapped, 0, sizeof(gpu::LuminanceStats));
+
+    exposureProgram = createComputeProgram(ctx, "exposure.comp",
+                                           {{0, sampled, comp}, {1, sampled, comp}, {2, storage, comp}, {3, storage, comp}},
                                            sizeof(gpu::TonemapParams));
     exposureSet = allocateSet(ctx, pool, exposureProgram.setLayout);
     writeImageDescriptor(ctx, exposureSet, 0, sampled, t.hdr.view, t.pointSampler, read);
     writeImageDescriptor(ctx, exposureSet, 1, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
     writeBufferDescriptor(ctx, exposureSet, 2, storage, partials.buffer);
-    exposureReduceProgram = createComputeProgram(ctx, "exposure_reduce.comp", {{0, storage, comp}, {1, storage, comp}},
+    writeBufferDescriptor(ctx, exposureSet, 3, storage, histogram.buffer);
+    exposureReduceProgram = createComputeProgram(ctx, "exposure_reduce.comp",
+                                                 {{0, storage, comp}, {1, storage, comp}, {2, storage, comp}},
                                                  sizeof(gpu::TonemapParams));
     exposureReduceSet = allocateSet(ctx, pool, exposureReduceProgram.setLayout);
     writeBufferDescriptor(ctx, exposureReduceSet, 0, storage, partials.buffer);
     writeBufferDescriptor(ctx, exposureReduceSet, 1, storage, stats.buffer);
+    writeBufferDescriptor(ctx, exposureReduceSet, 2, storage, histogram.buffer);
 
     tonemapProgram = createComputeProgram(ctx, "tonemap.comp",
                                           {{0, sampled, comp},
@@ -57,9 +67,11 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
 
 void TonemapPass::recordExposure(const PassRecorder& rec, const FrameData& frame, const gpu::TonemapParams& params) const {
     RenderTargets& t = *frame.targets;
-    rec.use({{&t.hdr, uses::kSampled}, {&t.depth, uses::kDepthReadOnly}}, {{&partials, uses::kStorageWrite}});
+    rec.use({{&t.hdr, uses::kSampled}, {&t.depth, uses::kDepthReadOnly}},
+            {{&partials, uses::kStorageWrite}, {&histogram, uses::kStorageReadWrite}});
     dispatchCompute1D(rec.cmd(), exposureProgram, exposureSet, exposureBlocks, 1, &params, sizeof(params));
-    rec.use({}, {{&partials, uses::kStorageRead}, {&stats, uses::kStorageWrite}});
+    // The stats are read too: the adapted luminance carries over from the previous frame.
+    rec.use({}, {{&partials, uses::kStorageRead}, {&histogram, uses::kStorageReadWrite}, {&stats, uses::kStorageReadWrite}});
     dispatchCompute1D(rec.cmd(), exposureReduceProgram, exposureReduceSet, 1, 1, &params, sizeof(params));
 }
 
@@ -89,6 +101,7 @@ void TonemapPass::destroy(VulkanContext& ctx) {
     destroyComputeProgram(ctx, tonemapProgram);
     destroyBuffer(ctx, stats);
     destroyBuffer(ctx, partials);
+    destroyBuffer(ctx, histogram);
 }
 
 }  // namespace lpv

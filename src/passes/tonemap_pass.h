@@ -1,7 +1,8 @@
 // Exposure and tone mapping (Schneider 2013, chapter 5), three compute dispatches:
-//   exposure: log-average luminance of the HDR image, per block of EXPOSURE_BLOCK_PIXELS pixels
-//             (exposure.comp), then over the blocks (exposure_reduce.comp) -> LuminanceStats
-//             (exposure scale);
+//   exposure: log-average luminance and luminance histogram of the HDR image, per block of
+//             EXPOSURE_BLOCK_PIXELS pixels (exposure.comp), then over the blocks
+//             (exposure_reduce.comp) -> LuminanceStats (trimmed range, key, adapted luminance,
+//             exposure scale);
 //   tonemap:  scale, operator and display encode into the 8-bit display image (or a debug view).
 // Inputs: hdr, depth, G-buffer and light buffers (debug views). Output: display (GENERAL).
 #pragma once
@@ -18,6 +19,7 @@ class VulkanContext;
 struct TonemapPass {
     Buffer stats;     // gpu::LuminanceStats, host-visible so the stats JSON can report it
     Buffer partials;  // one vec4 per exposure block: log sum, count, min, max
+    Buffer histogram;  // LUMINANCE_HISTOGRAM_BINS counts of lit pixels by log2 luminance; zero between frames
     uint32_t exposureBlocks = 0;
     ComputeProgram exposureProgram, exposureReduceProgram, tonemapProgram;
     VkDescriptorSet exposureSet = VK_NULL_HANDLE, exposureReduceSet = VK_NULL_HANDLE, tonemapSet = VK_NULL_HANDLE;

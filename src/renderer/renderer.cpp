@@ -77,6 +77,7 @@ Renderer::~Renderer() {
 }
 
 void Renderer::createSizedResources() {
+    adaptationStarted_ = false;  // a new stats buffer holds no adapted luminance
     uint32_t shadowLayers = 0, pointLights = 0;
     countShadowMaps(scene_, shadowLayers, pointLights);
     // The passes' and the GI method's sets (a dozen at most); the scene's material sets live in
@@ -205,7 +206,26 @@ void Renderer::prepareFrame() {
                                         .debugView = debugViewId(config_.debugView),
                                         .nearPlane = camera_.znear,
                                         .farPlane = camera_.zfar,
-                                        .pad0 = 0};
+                                        .dragoBias = config_.dragoBias,
+                                        .displayMax = config_.displayMax,
+                                        .encoding = config_.displayEncoding == "gamma22" ? DISPLAY_ENCODING_GAMMA22
+                                                                                         : DISPLAY_ENCODING_SRGB,
+                                        .receptorIntensity = config_.receptorIntensity,
+                                        .receptorContrast = config_.receptorContrast,
+                                        .receptorLightAdaptation = config_.receptorLightAdaptation,
+                                        .receptorColorAdaptation = config_.receptorColorAdaptation,
+                                        .hableA = config_.hableA,
+                                        .hableB = config_.hableB,
+                                        .hableC = config_.hableC,
+                                        .hableD = config_.hableD,
+                                        .hableE = config_.hableE,
+                                        .hableF = config_.hableF,
+                                        .hableExposureBias = config_.hableExposureBias,
+                                        .keyMode = exposureKeyModeId(config_.keyMode),
+                                        .adaptation = config_.adaptation ? 1u : 0u,
+                                        .adaptationStep = adaptationStep(),
+                                        .rodTime = config_.adaptationRodTime,
+                                        .coneTime = config_.adaptationConeTime};
 }
 
 void Renderer::recordFrame(VkCommandBuffer cmd) {
@@ -239,6 +259,15 @@ void Renderer::recordFrame(VkCommandBuffer cmd) {
         tonemapPass_.recordTonemap(rec, frame_, tonemapParams_);
     }
     if (gi_) gi_->recordDebugView(rec, frame_, tonemapParams_.debugView);
+}
+
+float Renderer::adaptationStep() {
+    const auto now = std::chrono::steady_clock::now();
+    const float measured = std::chrono::duration<float>(now - previousFrameStart_).count();
+    const float step = !adaptationStarted_ ? 0.0f : config_.adaptationStep > 0.0f ? config_.adaptationStep : measured;
+    previousFrameStart_ = now;
+    adaptationStarted_ = true;
+    return step;
 }
 
 void Renderer::renderFrame(bool countTimings) {

@@ -3,6 +3,8 @@
 // targets back; the interactive app copies `targets().display` into its swapchain.
 #pragma once
 
+#include <chrono>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -76,6 +78,8 @@ public:
     const CameraState& camera() const { return camera_; }
     const RenderTargets& targets() const { return targets_; }
     gpu::LuminanceStats luminanceStats() const { return tonemapPass_.lastStats(); }
+    // The last frame's tone-mapping parameters (with luminanceStats(): the curve it applied).
+    const gpu::TonemapParams& tonemapParams() const { return tonemapParams_; }
     uint64_t gpuMemoryBytes() const;
     const FrameData& frameData() const { return frame_; }
     // The GI method (null for gi.method = none).
@@ -87,6 +91,9 @@ public:
 
 private:
     HostImage readbackImageAs(const Image& image, uint32_t channels);
+    // The adaptation time of this frame: tonemap.adaptation_step_s, else the time since the
+    // previous frame began; 0 (start adapted) for the first frame of new resources.
+    float adaptationStep();
     void createSizedResources();
     void destroySizedResources();
 
@@ -110,6 +117,8 @@ private:
     FrameData frame_;
     CameraState camera_;
     gpu::TonemapParams tonemapParams_{};
+    std::chrono::steady_clock::time_point previousFrameStart_{};
+    bool adaptationStarted_ = false;  // false until the first frame after createSizedResources()
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;
 };

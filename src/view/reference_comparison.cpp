@@ -89,9 +89,9 @@ std::vector<uint8_t> ReferenceComparison::overlay(CompareMode mode, const HostIm
         const glm::vec3 x(hdr.pixels[i * hdr.channels], hdr.pixels[i * hdr.channels + 1], hdr.pixels[i * hdr.channels + 2]);
         glm::vec3 shown;
         if (mode == CompareMode::Split) {
-            shown = gpu::tonemap(y, mapping.op, mapping.exposureScale, mapping.whitePoint, mapping.saturation);
+            shown = gpu::tonemapWithCurve(y, mapping.exposureScale, mapping.curve);
         } else if (mode == CompareMode::Difference) {
-            shown = gpu::tonemap(glm::abs(x - y), mapping.op, mapping.exposureScale, mapping.whitePoint, mapping.saturation);
+            shown = gpu::tonemapWithCurve(glm::abs(x - y), mapping.exposureScale, mapping.curve);
         } else {
             shown = heat(gpu::luminance(glm::abs(x - y)) * inverseMean);
         }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "color/color.h"
 #include "io/image_io.h"
 #include "renderer/host_image.h"
 
@@ -24,10 +25,8 @@ const char* compareModeName(CompareMode mode);
 
 // How the frame was tone mapped, so that the reference is shown the same way.
 struct DisplayMapping {
-    uint32_t op = 0;
     float exposureScale = 1.0f;
-    float whitePoint = 11.2f;
-    float saturation = 1.0f;
+    gpu::ToneCurve curve = gpu::makeToneCurve(TONEMAP_FILMIC_HEJL, 11.2f, 1.0f);
 };
 
 class ReferenceComparison {
