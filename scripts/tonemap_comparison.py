@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""Every tone-mapping operator side by side on one scene: docs/tonemap_operators.png.
+"""Every tone-mapping operator and post effect side by side on one scene: docs/tonemap_operators.png.
 
 Usage: .venv/bin/python scripts/tonemap_comparison.py [OUT.png] [--scene FILE] [--size WxH]
 
 Renders the scene once per operator with build/lpv (the defaults otherwise: auto exposure,
-key 0.18, sRGB encoding) and lays the frames out three to a row, each labelled with its
-operator name. The operator list is read from `lpv methods --json`, so a new operator shows up
-without editing this script.
+key 0.18, sRGB encoding), then once per post effect (with the default operator), and lays the
+frames out three to a row, each labelled. The operator list is read from `lpv methods --json`,
+so a new operator shows up without editing this script; effects are listed in EFFECTS.
 """
 import argparse
 import json
@@ -19,6 +19,11 @@ from PIL import Image, ImageDraw
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LPV = os.path.join(REPO, "build", "lpv")
+
+# Post effects shown after the operators: label -> --set assignments.
+EFFECTS = {
+    "bloom (threshold 0.6, intensity 0.8)": ["post.bloom=true", "post.bloom_threshold=0.6", "post.bloom_intensity=0.8"],
+}
 
 
 def operator_names():
@@ -37,16 +42,18 @@ def main():
     args = parser.parse_args()
     width, height = (int(v) for v in args.size.split("x"))
     label_height = 16
-    names = operator_names()
+    panels = [(name, ["tonemap.operator=" + name]) for name in operator_names()] + list(EFFECTS.items())
     columns = 3
-    rows = (len(names) + columns - 1) // columns
+    rows = (len(panels) + columns - 1) // columns
     sheet = Image.new("RGB", (columns * width, rows * (height + label_height)), "white")
     draw = ImageDraw.Draw(sheet)
     with tempfile.TemporaryDirectory() as scratch:
-        for i, name in enumerate(names):
-            out = os.path.join(scratch, name)
-            subprocess.run([LPV, "render", "--scene", args.scene, "--width", str(width), "--height", str(height),
-                            "--set", "tonemap.operator=" + name, "--out", out], check=True, stdout=subprocess.DEVNULL)
+        for i, (name, assignments) in enumerate(panels):
+            out = os.path.join(scratch, str(i))
+            command = [LPV, "render", "--scene", args.scene, "--width", str(width), "--height", str(height), "--out", out]
+            for assignment in assignments:
+                command += ["--set", assignment]
+            subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
             x, y = (i % columns) * width, (i // columns) * (height + label_height)
             sheet.paste(Image.open(os.path.join(out, "frame.png")).convert("RGB"), (x, y + label_height))
             draw.text((x + 4, y + 2), name, fill="black")

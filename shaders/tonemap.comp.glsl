@@ -17,7 +17,14 @@ layout(set = 0, binding = 6, std140) uniform Stats { LuminanceStats stats; };
 layout(set = 0, binding = 7, rgba8) uniform writeonly image2D displayImage;
 layout(set = 0, binding = 8) uniform sampler2D indirectLight;
 
+layout(set = 0, binding = 9) uniform sampler2D bloom;  // the bloom chain's first level (bilinear)
+
 layout(push_constant) uniform Push { TonemapParams params; };
+
+// The operator is compiled in (one pipeline per operator, made when first used): with the id
+// only known at run time, lavapipe ran every operator's code for each pixel and the pass took
+// 1.8x as long. params.op is the same id, for the CPU side.
+layout(constant_id = 0) const uint TONEMAP_OPERATOR = TONEMAP_FILMIC_HEJL;
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
@@ -38,7 +45,13 @@ void main() {
                    : view == DEBUG_VIEW_SPECULAR_LIGHT ? texelFetch(specularLight, p, 0).rgb
                    : view == DEBUG_VIEW_INDIRECT_LIGHT ? texelFetch(indirectLight, p, 0).rgb
                                                        : texelFetch(hdrRadiance, p, 0).rgb;
-        display = tonemapWithCurve(hdr, stats.exposureScale, toneCurveFromParams(params, stats));
+        if (view == DEBUG_VIEW_FINAL && params.bloomLevels > 0u) {
+            vec2 uv = (vec2(p) + 0.5) / vec2(params.width, params.height);
+            hdr += params.bloomIntensity / float(params.bloomLevels) * textureLod(bloom, uv, 0.0).rgb;
+        }
+        ToneCurve curve = toneCurveFromParams(params, stats);
+        curve.op = TONEMAP_OPERATOR;
+        display = tonemapWithCurve(hdr, stats.exposureScale, curve);
     }
     imageStore(displayImage, p, vec4(clamp(display, 0.0, 1.0), 1.0));
 }

@@ -144,6 +144,13 @@ TEST_P(ToneOperatorGolden, MatchesGolden) {
 INSTANTIATE_TEST_SUITE_P(RenderImages, ToneOperatorGolden, ::testing::ValuesIn(tonemapOperatorNames()),
                          [](const auto& info) { return info.param; });
 
+TEST(RenderImages, CornellBoxBloomMatchesGolden) {
+    RenderedFrame frame = renderSceneForTest(scene("cornell_box.gltf"), 160, 120,
+                                             goldenSettings({"post.bloom=true", "post.bloom_threshold=0.6", "post.bloom_intensity=0.8"}));
+    EXPECT_EQ(frame.validationMessages, 0u);
+    EXPECT_TRUE(matchesGolden(frame.display, "post_bloom"));
+}
+
 TEST(RenderImages, CornellBoxAoViewMatchesGolden) {
     RenderedFrame frame = renderSceneForTest(scene("cornell_box.gltf"), 160, 120,
                                              goldenSettings({"gi.method=ssdo", "render.debug_view=ao"}));

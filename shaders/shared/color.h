@@ -158,6 +158,16 @@ LPV_INLINE float adaptLuminance(float adapted, float target, float step, float r
     return adapted + (target - adapted) * (1.0f - exp(-step / tau));
 }
 
+// Bloom's bright pass: the part of a pixel's radiance whose exposure-scaled luminance exceeds
+// the threshold, C (Y_s - T) / Y_s, so colour is kept and the pass is continuous at T.
+LPV_INLINE vec3 bloomBrightPass(vec3 radiance, float exposureScale, float threshold) {
+    float y = luminance(max(radiance, vec3(0.0f))) * exposureScale;
+    if (y <= threshold) {
+        return vec3(0.0f);
+    }
+    return max(radiance, vec3(0.0f)) * ((y - threshold) / y);
+}
+
 // ---- operators --------------------------------------------------------------------------
 
 // Everything an operator needs besides the pixel: its id and parameters, and the frame's

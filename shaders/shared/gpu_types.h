@@ -118,6 +118,7 @@ struct LightPushConstants {
 #define TONEMAP_LOGARITHMIC 6u
 #define TONEMAP_DRAGO 7u
 #define TONEMAP_REINHARD_DEVLIN 8u
+#define TONEMAP_OPERATOR_COUNT 9u
 
 // Display encodings (tonemap.encoding): the exact sRGB curve, or the pow(1/2.2) approximation.
 #define DISPLAY_ENCODING_SRGB 0u
@@ -169,6 +170,23 @@ struct TonemapParams {
     float adaptationStep;  // seconds since the previous frame; 0 = start adapted to this frame
     float rodTime;         // rods' adaptation time constant, s (tonemap.adaptation_rod_s)
     float coneTime;        // cones' adaptation time constant, s (tonemap.adaptation_cone_s)
+    float bloomIntensity;  // post.bloom_intensity
+    uint bloomLevels;      // the bloom chain's levels; 0 = no bloom
+};
+
+// Bloom (shaders/bloom_downsample.comp.glsl, bloom_upsample.comp.glsl; src/passes/bloom_pass):
+// a chain of half-size levels, the first from the HDR image's bright pass, added back up.
+#define BLOOM_MAX_LEVELS 8u
+
+struct BloomParams {
+    uint sourceWidth;
+    uint sourceHeight;
+    uint targetWidth;
+    uint targetHeight;
+    float threshold;  // exposure-scaled luminance above which light blooms (post.bloom_threshold)
+    uint brightPass;  // 1 for the first level, which reads the HDR image
+    uint pad0;
+    uint pad1;
 };
 
 #define DEBUG_VIEW_FINAL 0u

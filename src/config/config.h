@@ -77,6 +77,12 @@ struct Config {
     float adaptationConeTime = 0.1f;              // tonemap.adaptation_cone_s [0.01, 100] cones' time constant
     float adaptationStep = 0.0f;                  // tonemap.adaptation_step_s [0, 10] 0: the measured frame time
 
+    // post.* (effects on the display image; the HDR outputs and the error metrics are before them)
+    bool bloom = false;            // post.bloom
+    float bloomThreshold = 1.0f;   // post.bloom_threshold [0, 1000] exposure-scaled luminance that starts to bloom
+    float bloomIntensity = 0.3f;   // post.bloom_intensity [0, 10]
+    int bloomLevels = 5;           // post.bloom_levels    [1, 8] half-size levels (blur radius ~2^levels pixels)
+
     // gi.*
     // gi.method: none, ambient, ssao, ssdo, lpv, lpv+ssao, lpv+ssdo, lpv+ssdo+bentcone (docs/SSDO.md
     // gives the composition of each), vpl_gather (the brute-force reference, docs/VPL_GATHER.md),

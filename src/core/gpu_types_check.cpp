@@ -9,6 +9,7 @@ static_assert(sizeof(gpu::LightParams) == 64 + 5 * 16);
 static_assert(sizeof(gpu::ObjectTransform) == 128);
 static_assert(sizeof(gpu::DrawPushConstants) == 16);
 static_assert(sizeof(gpu::LightPushConstants) == 16);
-static_assert(sizeof(gpu::TonemapParams) == 120);  // push constants: within the 128 bytes every device has
+static_assert(sizeof(gpu::TonemapParams) == 128);  // push constants: within the 128 bytes every device has
 static_assert(sizeof(gpu::LuminanceStats) == 32);
+static_assert(sizeof(gpu::BloomParams) == 32);
 static_assert(alignof(gpu::Vertex) <= 16);

@@ -112,13 +112,22 @@ VkPipeline createGraphicsPipeline(VulkanContext& ctx, const GraphicsPipelineDesc
     return pipeline;
 }
 
-VkPipeline createComputePipeline(VulkanContext& ctx, const std::string& shader, VkPipelineLayout layout) {
+VkPipeline createComputePipeline(VulkanContext& ctx, const std::string& shader, VkPipelineLayout layout,
+                                 const std::vector<uint32_t>& specialization) {
     VkShaderModule module = loadShaderModule(ctx, shader);
+    std::vector<VkSpecializationMapEntry> entries;
+    for (uint32_t i = 0; i < specialization.size(); ++i)
+        entries.push_back({.constantID = i, .offset = uint32_t(i * sizeof(uint32_t)), .size = sizeof(uint32_t)});
+    const VkSpecializationInfo specializationInfo{.mapEntryCount = uint32_t(entries.size()),
+                                                  .pMapEntries = entries.data(),
+                                                  .dataSize = specialization.size() * sizeof(uint32_t),
+                                                  .pData = specialization.data()};
     VkComputePipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
                                      .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
                                                .stage = VK_SHADER_STAGE_COMPUTE_BIT,
                                                .module = module,
-                                               .pName = "main"},
+                                               .pName = "main",
+                                               .pSpecializationInfo = specialization.empty() ? nullptr : &specializationInfo},
                                      .layout = layout};
     VkPipeline pipeline;
     VK_CHECK(vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));

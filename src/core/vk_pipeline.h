@@ -33,7 +33,10 @@ struct GraphicsPipelineDesc {
 };
 
 VkPipeline createGraphicsPipeline(VulkanContext& ctx, const GraphicsPipelineDesc& desc);
-VkPipeline createComputePipeline(VulkanContext& ctx, const std::string& shader, VkPipelineLayout layout);
+// `specialization`: values of the shader's uint specialization constants 0, 1, ... (none: the
+// shader's defaults).
+VkPipeline createComputePipeline(VulkanContext& ctx, const std::string& shader, VkPipelineLayout layout,
+                                 const std::vector<uint32_t>& specialization = {});
 
 struct BindingDesc {
     uint32_t binding;

@@ -1,5 +1,6 @@
 #include "passes/tonemap_pass.h"
 
+#include <cassert>
 #include <cstring>
 
 #include "core/resource_sync.h"
@@ -41,7 +42,7 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
     writeBufferDescriptor(ctx, exposureReduceSet, 1, storage, stats.buffer);
     writeBufferDescriptor(ctx, exposureReduceSet, 2, storage, histogram.buffer);
 
-    tonemapProgram = createComputeProgram(ctx, "tonemap.comp",
+    const std::vector<BindingDesc> tonemapBindings =
                                           {{0, sampled, comp},
                                            {1, sampled, comp},
                                            {2, sampled, comp},
@@ -50,8 +51,12 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
                                            {5, sampled, comp},
                                            {6, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, comp},
                                            {7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp},
-                                           {8, sampled, comp}},
-                                          sizeof(gpu::TonemapParams));
+                                           {8, sampled, comp},
+                                           {9, sampled, comp}};
+    // The layouts only: the pipelines, one per operator, come with prepareOperator().
+    tonemapProgram.setLayout = createSetLayout(ctx, tonemapBindings);
+    tonemapProgram.layout =
+        createPipelineLayout(ctx, {tonemapProgram.setLayout}, sizeof(gpu::TonemapParams), VK_SHADER_STAGE_COMPUTE_BIT);
     tonemapSet = allocateSet(ctx, pool, tonemapProgram.setLayout);
     writeImageDescriptor(ctx, tonemapSet, 0, sampled, t.hdr.view, t.pointSampler, read);
     writeImageDescriptor(ctx, tonemapSet, 1, sampled, t.depth.view, t.pointSampler, VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL);
@@ -63,6 +68,18 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
     writeImageDescriptor(ctx, tonemapSet, 7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, t.display.view, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
     writeImageDescriptor(ctx, tonemapSet, 8, sampled, t.indirectLight.view, t.pointSampler, VK_IMAGE_LAYOUT_GENERAL);
+}
+
+void TonemapPass::bindBloom(VulkanContext& ctx, const Image& bloomImage, VkSampler linearSampler) {
+    bloom = &bloomImage;
+    writeImageDescriptor(ctx, tonemapSet, 9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, bloomImage.view, linearSampler,
+                         VK_IMAGE_LAYOUT_GENERAL);
+}
+
+void TonemapPass::prepareOperator(VulkanContext& ctx, uint32_t op) {
+    assert(op < operatorPipelines.size());
+    if (operatorPipelines[op] == VK_NULL_HANDLE)
+        operatorPipelines[op] = createComputePipeline(ctx, "tonemap.comp", tonemapProgram.layout, {op});
 }
 
 void TonemapPass::recordExposure(const PassRecorder& rec, const FrameData& frame, const gpu::TonemapParams& params) const {
@@ -84,9 +101,13 @@ void TonemapPass::recordTonemap(const PassRecorder& rec, const FrameData& frame,
              {&t.diffuseLight, uses::kSampled},
              {&t.specularLight, uses::kSampled},
              {&t.indirectLight, uses::kSampledGeneral},
-             {&t.display, uses::kStorageImageWrite}},
+             {&t.display, uses::kStorageImageWrite},
+             {bloom, uses::kSampledGeneral}},
             {{&stats, uses::kUniformRead}});
-    dispatchCompute2D(rec.cmd(), tonemapProgram, tonemapSet, t.width, t.height, 8, &params, sizeof(params));
+    ComputeProgram program = tonemapProgram;
+    program.pipeline = operatorPipelines.at(params.op);
+    assert(program.pipeline != VK_NULL_HANDLE);  // prepareOperator(params.op) came first
+    dispatchCompute2D(rec.cmd(), program, tonemapSet, t.width, t.height, 8, &params, sizeof(params));
 }
 
 gpu::LuminanceStats TonemapPass::lastStats() const {
@@ -98,6 +119,10 @@ gpu::LuminanceStats TonemapPass::lastStats() const {
 void TonemapPass::destroy(VulkanContext& ctx) {
     destroyComputeProgram(ctx, exposureProgram);
     destroyComputeProgram(ctx, exposureReduceProgram);
+    for (VkPipeline& pipeline : operatorPipelines) {
+        if (pipeline != VK_NULL_HANDLE) vkDestroyPipeline(ctx.device, pipeline, nullptr);
+        pipeline = VK_NULL_HANDLE;
+    }
     destroyComputeProgram(ctx, tonemapProgram);
     destroyBuffer(ctx, stats);
     destroyBuffer(ctx, partials);

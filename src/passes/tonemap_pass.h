@@ -3,9 +3,12 @@
 //             EXPOSURE_BLOCK_PIXELS pixels (exposure.comp), then over the blocks
 //             (exposure_reduce.comp) -> LuminanceStats (trimmed range, key, adapted luminance,
 //             exposure scale);
-//   tonemap:  scale, operator and display encode into the 8-bit display image (or a debug view).
+//   tonemap:  bloom (BloomPass, when on), scale, operator and display encode into the 8-bit
+//             display image (or a debug view).
 // Inputs: hdr, depth, G-buffer and light buffers (debug views). Output: display (GENERAL).
 #pragma once
+
+#include <array>
 
 #include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
@@ -21,10 +24,19 @@ struct TonemapPass {
     Buffer partials;  // one vec4 per exposure block: log sum, count, min, max
     Buffer histogram;  // LUMINANCE_HISTOGRAM_BINS counts of lit pixels by log2 luminance; zero between frames
     uint32_t exposureBlocks = 0;
-    ComputeProgram exposureProgram, exposureReduceProgram, tonemapProgram;
+    ComputeProgram exposureProgram, exposureReduceProgram;
+    ComputeProgram tonemapProgram;  // its layouts; the pipeline is per operator:
+    std::array<VkPipeline, TONEMAP_OPERATOR_COUNT> operatorPipelines{};  // made on first use
     VkDescriptorSet exposureSet = VK_NULL_HANDLE, exposureReduceSet = VK_NULL_HANDLE, tonemapSet = VK_NULL_HANDLE;
 
+    const Image* bloom = nullptr;  // the bloom pass's result (bindBloom)
+
     void create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& targets);
+    // The image the tone map adds as bloom (BloomPass::result(); a 1x1 placeholder without bloom).
+    void bindBloom(VulkanContext& ctx, const Image& bloomImage, VkSampler linearSampler);
+    // Makes the tone map's pipeline for operator `op` (TONEMAP_*) unless it exists; before a
+    // frame that uses it.
+    void prepareOperator(VulkanContext& ctx, uint32_t op);
     void recordExposure(const PassRecorder& rec, const FrameData& frame, const gpu::TonemapParams& params) const;
     void recordTonemap(const PassRecorder& rec, const FrameData& frame, const gpu::TonemapParams& params) const;
     void destroy(VulkanContext& ctx);

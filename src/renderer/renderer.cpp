@@ -96,6 +96,18 @@ void Renderer::createSizedResources() {
     lightPrepass_.create(ctx_, framePool_, gpuScene_, targets_, lightsBuffer_);
     composePass_.create(ctx_, framePool_, gpuScene_, targets_);
     tonemapPass_.create(ctx_, framePool_, targets_);
+    bloomPass_.create(ctx_, targets_, tonemapPass_.stats, config_.bloom ? uint32_t(config_.bloomLevels) : 0u);
+    // Without bloom the tone map binds the 1x1 placeholder: zero, in the layout it is read in.
+    ctx_.submitAndWait([&](VkCommandBuffer cmd) {
+        PassRecorder rec(cmd, sync_);
+        const VkClearColorValue zero{};
+        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        for (const Image& level : bloomPass_.levels) {
+            rec.use({{&level, uses::kTransferDestination}});
+            vkCmdClearColorImage(cmd, level.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
+        }
+    });
+    tonemapPass_.bindBloom(ctx_, bloomPass_.result(), bloomPass_.linearSampler);
     const GiMethodInfo& method = findGiMethod(config_.giMethod);
     if (method.create) {
         const Camera& cam = scene_.cameras.at(size_t(config_.cameraIndex));
@@ -114,6 +126,7 @@ void Renderer::createSizedResources() {
 
 void Renderer::destroySizedResources() {
     gi_.reset();
+    bloomPass_.destroy(ctx_);
     tonemapPass_.destroy(ctx_);
     composePass_.destroy(ctx_);
     lightPrepass_.destroy(ctx_);
@@ -225,7 +238,10 @@ void Renderer::prepareFrame() {
                                         .adaptation = config_.adaptation ? 1u : 0u,
                                         .adaptationStep = adaptationStep(),
                                         .rodTime = config_.adaptationRodTime,
-                                        .coneTime = config_.adaptationConeTime};
+                                        .coneTime = config_.adaptationConeTime,
+                                        .bloomIntensity = config_.bloomIntensity,
+                                        .bloomLevels = bloomPass_.enabled() ? uint32_t(bloomPass_.levels.size()) : 0u};
+    tonemapPass_.prepareOperator(ctx_, tonemapParams_.op);
 }
 
 void Renderer::recordFrame(VkCommandBuffer cmd) {
@@ -253,6 +269,10 @@ void Renderer::recordFrame(VkCommandBuffer cmd) {
     {
         auto scope = rec.scope("exposure");
         tonemapPass_.recordExposure(rec, frame_, tonemapParams_);
+    }
+    if (bloomPass_.enabled()) {
+        auto scope = rec.scope("bloom");
+        bloomPass_.record(rec, frame_, tonemapPass_.stats, config_.bloomThreshold);
     }
     {
         auto scope = rec.scope("tonemap");
@@ -289,6 +309,7 @@ void Renderer::renderFrame(bool countTimings) {
 HostImage Renderer::readback(const std::string& name) {
     if (name == "display") return readbackImageAs(targets_.display, 4);
     if (name == "hdr") return readbackImageAs(targets_.hdr, 3);
+    if (name == "bloom" && bloomPass_.enabled()) return readbackImageAs(bloomPass_.result(), 3);
     if (name == "indirect") return readbackImageAs(targets_.indirectRadiance, 3);
     if (name == "direct") {
         // Direct = scene radiance minus the GI's part (both RGBA16F: the difference carries their
@@ -316,7 +337,7 @@ HostImage Renderer::readbackImageAs(const Image& target, uint32_t channels) {
     uint32_t bytes = image->format == kNormalFormat || image->format == kHdrFormat ? 8 : 4;
     std::vector<uint8_t> raw = readbackImage(ctx_, *image, bytes);
 
-    HostImage out{targets_.width, targets_.height, channels, {}};
+    HostImage out{image->extent.width, image->extent.height, channels, {}};
     size_t pixels = size_t(out.width) * out.height;
     out.pixels.resize(pixels * channels);
     for (size_t i = 0; i < pixels; ++i) {

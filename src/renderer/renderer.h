@@ -12,6 +12,7 @@
 #include "config/config.h"
 #include "core/gpu_timer.h"
 #include "core/resource_sync.h"
+#include "passes/bloom_pass.h"
 #include "passes/compose_pass.h"
 #include "passes/gbuffer_pass.h"
 #include "passes/light_prepass.h"
@@ -71,7 +72,9 @@ public:
     // "hdr", "direct" (hdr minus indirect), "indirect" (the GI's radiance alone), "albedo",
     // "normal" (3 channels), "depth" (1 channel, view distance along -Z); with SSAO or SSDO:
     // "ao" (1 channel, visibility V), "bent_normal" (3 channels, world), and when asked for at
-    // construction "ssdo_direct", "ssdo_bounce" (radiance: albedo times the term).
+    // construction "ssdo_direct", "ssdo_bounce" (radiance: albedo times the term); with post.bloom:
+    // "bloom" (the chain's first level, half size: the sum of every level, before the division
+    // by their count).
     HostImage readback(const std::string& name);
 
     const GpuTimer& timer() const { return *timer_; }
@@ -113,6 +116,7 @@ private:
     LightPrepass lightPrepass_;
     ComposePass composePass_;
     TonemapPass tonemapPass_;
+    BloomPass bloomPass_;
     std::unique_ptr<IndirectLighting> gi_;
     FrameData frame_;
     CameraState camera_;
