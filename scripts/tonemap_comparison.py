@@ -23,6 +23,7 @@ LPV = os.path.join(REPO, "build", "lpv")
 # Post effects shown after the operators: label -> --set assignments.
 EFFECTS = {
     "bloom (threshold 0.6, intensity 0.8)": ["post.bloom=true", "post.bloom_threshold=0.6", "post.bloom_intensity=0.8"],
+    "film grain (strength 0.08, seed 7)": ["post.grain=true", "post.grain_strength=0.08", "post.grain_seed=7"],
 }
 
 
@@ -38,7 +39,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("out", nargs="?", default=os.path.join(REPO, "docs", "tonemap_operators.png"))
     parser.add_argument("--scene", default=os.path.join(REPO, "scenes", "cornell_box.gltf"))
-    parser.add_argument("--size", default="240x180")
+    parser.add_argument("--size", default="200x150")
     args = parser.parse_args()
     width, height = (int(v) for v in args.size.split("x"))
     label_height = 16

@@ -108,7 +108,8 @@ TEST_F(Reconfigure, EachChangeGivesTheFrameOfARendererMadeWithIt) {
                                  Change{"gi.method=ssdo", true}, Change{"ambient.intensity=0.5", false},
                                  Change{"gi.method=none", true}, Change{"tonemap.operator=drago", false},
                                  Change{"tonemap.key_mode=reinhard", false}, Change{"post.bloom=true", true},
-                                 Change{"post.bloom_intensity=0.9", false}, Change{"tonemap.operator=reinhard_devlin", false}}) {
+                                 Change{"post.bloom_intensity=0.9", false}, Change{"tonemap.operator=reinhard_devlin", false},
+                                 Change{"post.grain_seed=9", false}, Change{"post.grain=true", false}}) {
         SCOPED_TRACE(change.assignment);
         applyOverride(config, change.assignment);
         const IndirectLighting* before = live.gi();

@@ -168,6 +168,28 @@ LPV_INLINE vec3 bloomBrightPass(vec3 radiance, float exposureScale, float thresh
     return max(radiance, vec3(0.0f)) * ((y - threshold) / y);
 }
 
+// Film grain: an integer hash of the pixel and the frame's seed (the "lowbias32" mixer of
+// Wellons' hash prospector), turned into a uniform offset in [-strength, strength) that is added
+// to every channel of the display value (monochrome grain), then clamped.
+LPV_INLINE uint grainHash(uint x, uint y, uint seed) {
+    uint h = x * 1973u + y * 9277u + seed * 26699u;
+    h ^= h >> 16u;
+    h *= 0x7feb352du;
+    h ^= h >> 15u;
+    h *= 0x846ca68bu;
+    h ^= h >> 16u;
+    return h;
+}
+
+LPV_INLINE float grainOffset(uint x, uint y, uint seed, float strength) {
+    float unit = float(grainHash(x, y, seed) >> 8u) * (1.0f / 16777216.0f);  // 24 bits: exact in float
+    return strength * (2.0f * unit - 1.0f);
+}
+
+LPV_INLINE vec3 applyFilmGrain(vec3 display, float offset) {
+    return clamp(display + vec3(offset), 0.0f, 1.0f);
+}
+
 // ---- operators --------------------------------------------------------------------------
 
 // Everything an operator needs besides the pixel: its id and parameters, and the frame's

@@ -178,6 +178,15 @@ struct TonemapParams {
 // a chain of half-size levels, the first from the HDR image's bright pass, added back up.
 #define BLOOM_MAX_LEVELS 8u
 
+// Film grain (shaders/film_grain.comp.glsl, src/passes/film_grain_pass): per-pixel noise on the
+// display image, after the tone map.
+struct FilmGrainParams {
+    uint width;
+    uint height;
+    uint seed;       // the frame's pattern (post.grain_seed, or a new one each frame)
+    float strength;  // largest change of a display value (post.grain_strength)
+};
+
 struct BloomParams {
     uint sourceWidth;
     uint sourceHeight;

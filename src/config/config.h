@@ -82,6 +82,9 @@ struct Config {
     float bloomThreshold = 1.0f;   // post.bloom_threshold [0, 1000] exposure-scaled luminance that starts to bloom
     float bloomIntensity = 0.3f;   // post.bloom_intensity [0, 10]
     int bloomLevels = 5;           // post.bloom_levels    [1, 8] half-size levels (blur radius ~2^levels pixels)
+    bool grain = false;            // post.grain
+    float grainStrength = 0.04f;   // post.grain_strength  [0, 0.5] largest change of a display value
+    int grainSeed = 0;             // post.grain_seed      [0, 1000000000] 0: a new pattern every frame
 
     // gi.*
     // gi.method: none, ambient, ssao, ssdo, lpv, lpv+ssao, lpv+ssdo, lpv+ssdo+bentcone (docs/SSDO.md

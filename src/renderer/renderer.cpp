@@ -97,6 +97,7 @@ void Renderer::createSizedResources() {
     composePass_.create(ctx_, framePool_, gpuScene_, targets_);
     tonemapPass_.create(ctx_, framePool_, targets_);
     bloomPass_.create(ctx_, targets_, tonemapPass_.stats, config_.bloom ? uint32_t(config_.bloomLevels) : 0u);
+    filmGrainPass_.create(ctx_, targets_);
     // Without bloom the tone map binds the 1x1 placeholder: zero, in the layout it is read in.
     ctx_.submitAndWait([&](VkCommandBuffer cmd) {
         PassRecorder rec(cmd, sync_);
@@ -127,6 +128,7 @@ void Renderer::createSizedResources() {
 void Renderer::destroySizedResources() {
     gi_.reset();
     bloomPass_.destroy(ctx_);
+    filmGrainPass_.destroy(ctx_);
     tonemapPass_.destroy(ctx_);
     composePass_.destroy(ctx_);
     lightPrepass_.destroy(ctx_);
@@ -242,6 +244,8 @@ void Renderer::prepareFrame() {
                                         .bloomIntensity = config_.bloomIntensity,
                                         .bloomLevels = bloomPass_.enabled() ? uint32_t(bloomPass_.levels.size()) : 0u};
     tonemapPass_.prepareOperator(ctx_, tonemapParams_.op);
+    // A fixed grain pattern, or a new one every frame (any seed but 0 would do; the hash mixes it).
+    grainSeed_ = config_.grainSeed != 0 ? uint32_t(config_.grainSeed) : ++grainFrame_ * 2654435761u;
 }
 
 void Renderer::recordFrame(VkCommandBuffer cmd) {
@@ -277,6 +281,10 @@ void Renderer::recordFrame(VkCommandBuffer cmd) {
     {
         auto scope = rec.scope("tonemap");
         tonemapPass_.recordTonemap(rec, frame_, tonemapParams_);
+    }
+    if (config_.grain && tonemapParams_.debugView == DEBUG_VIEW_FINAL) {
+        auto scope = rec.scope("film_grain");
+        filmGrainPass_.record(rec, frame_, grainSeed_, config_.grainStrength);
     }
     if (gi_) gi_->recordDebugView(rec, frame_, tonemapParams_.debugView);
 }

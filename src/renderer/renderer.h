@@ -14,6 +14,7 @@
 #include "core/resource_sync.h"
 #include "passes/bloom_pass.h"
 #include "passes/compose_pass.h"
+#include "passes/film_grain_pass.h"
 #include "passes/gbuffer_pass.h"
 #include "passes/light_prepass.h"
 #include "passes/shadow_pass.h"
@@ -117,6 +118,9 @@ private:
     ComposePass composePass_;
     TonemapPass tonemapPass_;
     BloomPass bloomPass_;
+    FilmGrainPass filmGrainPass_;
+    uint32_t grainFrame_ = 0;  // frames rendered, for a new grain pattern each frame
+    uint32_t grainSeed_ = 0;   // this frame's grain pattern
     std::unique_ptr<IndirectLighting> gi_;
     FrameData frame_;
     CameraState camera_;
