@@ -18,6 +18,7 @@ layout(set = 0, binding = 7, rgba8) uniform writeonly image2D displayImage;
 layout(set = 0, binding = 8) uniform sampler2D indirectLight;
 
 layout(set = 0, binding = 9) uniform sampler2D bloom;  // the bloom chain's first level (bilinear)
+layout(set = 0, binding = 10) uniform samplerBuffer filmCurve;  // Duiker's table over the log axis
 
 layout(push_constant) uniform Push { TonemapParams params; };
 
@@ -25,6 +26,14 @@ layout(push_constant) uniform Push { TonemapParams params; };
 // only known at run time, lavapipe ran every operator's code for each pixel and the pass took
 // 1.8x as long. params.op is the same id, for the CPU side.
 layout(constant_id = 0) const uint TONEMAP_OPERATOR = TONEMAP_FILMIC_HEJL;
+
+// The film curve at a log-axis position, interpolated as lpv::sampleFilmCurve does on the CPU.
+float filmCurveAt(float position) {
+    uint count = uint(textureSize(filmCurve));
+    uint below = filmCurveEntryBelow(position, count);
+    return filmCurveInterpolate(texelFetch(filmCurve, int(below)).r, texelFetch(filmCurve, int(below + 1u)).r,
+                                filmCurveWeightAbove(position, count));
+}
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
@@ -49,9 +58,15 @@ void main() {
             vec2 uv = (vec2(p) + 0.5) / vec2(params.width, params.height);
             hdr += params.bloomIntensity / float(params.bloomLevels) * textureLod(bloom, uv, 0.0).rgb;
         }
-        ToneCurve curve = toneCurveFromParams(params, stats);
-        curve.op = TONEMAP_OPERATOR;
-        display = tonemapWithCurve(hdr, stats.exposureScale, curve);
+        if (TONEMAP_OPERATOR == TONEMAP_DUIKER) {
+            vec3 scaled = max(hdr, vec3(0.0)) * stats.exposureScale;
+            display = vec3(filmCurveAt(duikerLogCode(scaled.r)), filmCurveAt(duikerLogCode(scaled.g)),
+                           filmCurveAt(duikerLogCode(scaled.b)));
+        } else {
+            ToneCurve curve = toneCurveFromParams(params, stats);
+            curve.op = TONEMAP_OPERATOR;
+            display = tonemapWithCurve(hdr, stats.exposureScale, curve);
+        }
     }
     imageStore(displayImage, p, vec4(clamp(display, 0.0, 1.0), 1.0));
 }

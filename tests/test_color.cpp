@@ -6,10 +6,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <tuple>
 #include <vector>
 
 #include "color/color.h"
 #include "config/config.h"
+#include "core/input_error.h"
 
 namespace {
 
@@ -340,10 +344,101 @@ TEST(ColorTonemap, HejlIsZeroAtBlackAndMonotone) {
     EXPECT_LT(previous, 1.0f);
 }
 
-TEST(ColorTonemap, OnlyHejlIncludesDisplayEncode) {
-    for (uint32_t op = TONEMAP_LINEAR; op <= TONEMAP_REINHARD_DEVLIN; ++op) {
-        EXPECT_EQ(gpu::tonemapIncludesDisplayEncode(op), op == TONEMAP_FILMIC_HEJL) << op;
+TEST(ColorTonemap, OnlyTheFilmCurvesIncludeDisplayEncode) {
+    for (uint32_t op = 0; op < TONEMAP_OPERATOR_COUNT; ++op) {
+        EXPECT_EQ(gpu::tonemapIncludesDisplayEncode(op), op == TONEMAP_FILMIC_HEJL || op == TONEMAP_DUIKER) << op;
     }
+}
+
+// Duiker's log axis against its definition in double precision: code = log10(0.4 c / 0.18) /
+// 0.002 * 0.45 + 444 over 1023, clamped; grey (0.18 / 0.4) sits at code 444; one decade is 225
+// codes; the inverse returns the input over the axis' whole span.
+TEST(ColorDuiker, LogAxisMatchesTheCineonStyleFormula) {
+    for (double c = 1e-3; c < 500.0; c *= 1.07) {
+        const double code = std::log10(0.4 * c / 0.18) / 0.002 * 0.45 + 444.0;
+        const double expected = std::clamp(code / 1023.0, 0.0, 1.0);
+        EXPECT_NEAR(gpu::duikerLogCode(float(c)), expected, 2e-6) << c;
+        if (expected > 0.0 && expected < 1.0) {
+            EXPECT_NEAR(gpu::duikerLinearFromLogCode(float(expected)) / c, 1.0, 2e-5) << c;
+        }
+    }
+    EXPECT_NEAR(gpu::duikerLogCode(0.45f) * 1023.0f, 444.0f, 1e-3f);
+    EXPECT_NEAR((gpu::duikerLogCode(4.5f) - gpu::duikerLogCode(0.45f)) * 1023.0f, 225.0f, 1e-3f);
+    EXPECT_EQ(gpu::duikerLogCode(0.0f), 0.0f);  // black: the table's first entry
+    EXPECT_EQ(gpu::duikerLogCode(1e6f), 1.0f);
+}
+
+// The table lookup is exact at the entries and linear between them; positions outside 0..1
+// (never produced, but clamped by duikerLogCode) would still index inside the table.
+TEST(ColorDuiker, TableLookupInterpolatesLinearlyBetweenEntries) {
+    const std::vector<float> table = {0.0f, 0.2f, 0.3f, 1.0f};
+    for (size_t i = 0; i < table.size(); ++i)
+        EXPECT_FLOAT_EQ(lpv::sampleFilmCurve(table, float(i) / 3.0f), table[i]) << i;
+    EXPECT_NEAR(lpv::sampleFilmCurve(table, 0.5f), 0.25f, 1e-6f);
+    EXPECT_NEAR(lpv::sampleFilmCurve(table, 5.0f / 6.0f), 0.65f, 1e-6f);
+    EXPECT_EQ(gpu::filmCurveEntryBelow(1.0f, 4), 2u);
+    EXPECT_FLOAT_EQ(gpu::filmCurveWeightAbove(1.0f, 4), 1.0f);
+}
+
+// The built-in table holds Hejl and Burgess-Dawson's fit of Duiker's curve: through the table,
+// the operator stays within the fit's own interpolation error of the fit itself wherever the
+// log axis reaches (0.0048 .. 168 after exposure), monotone, black at black, white at the top.
+TEST(ColorDuiker, BuiltInCurveReproducesHejlsFitOfIt) {
+    const std::vector<float> table = lpv::builtinFilmCurve();
+    ASSERT_EQ(table.size(), size_t(FILM_CURVE_BUILTIN_SIZE));
+    const gpu::ToneCurve duiker = gpu::makeToneCurve(TONEMAP_DUIKER, 11.2f, 1.0f);
+    double worst = 0.0;
+    float previous = -1.0f;
+    for (double c = 0.005; c < 160.0; c *= 1.01) {
+        const float got = lpv::tonemapPixel(gpu::vec3(float(c)), 1.0f, duiker, table).x;
+        worst = std::max(worst, std::fabs(double(got) - refHejl(c)));
+        EXPECT_GE(got, previous) << c;
+        previous = got;
+    }
+    // 256 entries over 4.5 decades: the fit's curvature between entries stays under 0.3 %.
+    EXPECT_LT(worst, 3e-3) << "largest difference from Hejl's fit " << worst;
+    EXPECT_LT(lpv::tonemapPixel(gpu::vec3(0.0f), 1.0f, duiker, table).x, 0.01f);
+    EXPECT_GT(lpv::tonemapPixel(gpu::vec3(1000.0f), 1.0f, duiker, table).x, 0.99f);
+    // The exposure scale applies before the log axis.
+    EXPECT_FLOAT_EQ(lpv::tonemapPixel(gpu::vec3(0.1f), 4.0f, duiker, table).y,
+                    lpv::tonemapPixel(gpu::vec3(0.4f), 1.0f, duiker, table).y);
+    // Other operators go through the shared formula untouched.
+    const gpu::ToneCurve reinhard = gpu::makeToneCurve(TONEMAP_REINHARD, 11.2f, 1.0f);
+    EXPECT_EQ(lpv::tonemapPixel(gpu::vec3(0.3f, 0.2f, 0.1f), 2.0f, reinhard, table).x,
+              gpu::tonemapWithCurve(gpu::vec3(0.3f, 0.2f, 0.1f), 2.0f, reinhard).x);
+}
+
+// A measured curve: a file of display values; comments and any whitespace; bad files refused
+// with the file and the reason.
+TEST(ColorDuiker, FilmCurveFilesLoadAndBadOnesAreRefused) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "lpv_film_curve_test";
+    std::filesystem::create_directories(dir);
+    auto write = [&](const std::string& name, const std::string& text) {
+        std::ofstream(dir / name) << text;
+        return (dir / name).string();
+    };
+    const std::vector<float> curve = lpv::loadFilmCurve(write("good.txt", "# a ramp\n0 0.25\n 0.5\t0.75 # comment\n1\n"));
+    EXPECT_EQ(curve, (std::vector<float>{0.0f, 0.25f, 0.5f, 0.75f, 1.0f}));
+    for (const auto& [name, text, reason] :
+         std::vector<std::tuple<std::string, std::string, std::string>>{{"one.txt", "0.5\n", "at least 2"},
+                                                                        {"empty.txt", "# nothing\n", "at least 2"},
+                                                                        {"range.txt", "0 1.5\n", "'1.5' is not a display value"},
+                                                                        {"nan.txt", "0 nan 1\n", "'nan' is not"},
+                                                                        {"word.txt", "0 0.5x 1\n", "'0.5x' is not"},
+                                                                        {"negative.txt", "-0.1 1\n", "'-0.1' is not"}}) {
+        try {
+            lpv::loadFilmCurve(write(name, text));
+            ADD_FAILURE() << name << " loaded";
+        } catch (const lpv::InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << name << ": " << e.what();
+            EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+        }
+    }
+    std::string many;
+    for (size_t i = 0; i <= lpv::kMaxFilmCurveEntries; ++i) many += "0.5\n";
+    EXPECT_THROW(lpv::loadFilmCurve(write("many.txt", many)), lpv::InputError);
+    EXPECT_THROW(lpv::loadFilmCurve((dir / "missing.txt").string()), lpv::InputError);
+    std::filesystem::remove_all(dir);
 }
 
 TEST(ColorTonemap, WhitePointsMapToOne) {
@@ -477,8 +572,9 @@ TEST(ColorNames, OperatorNamesRoundTripAndMatchIds) {
     EXPECT_EQ(lpv::tonemapOperatorId("logarithmic"), TONEMAP_LOGARITHMIC);
     EXPECT_EQ(lpv::tonemapOperatorId("drago"), TONEMAP_DRAGO);
     EXPECT_EQ(lpv::tonemapOperatorId("reinhard_devlin"), TONEMAP_REINHARD_DEVLIN);
-    EXPECT_EQ(lpv::tonemapOperatorNames().size(), size_t(TONEMAP_REINHARD_DEVLIN + 1));
-    for (uint32_t id = TONEMAP_LINEAR; id <= TONEMAP_REINHARD_DEVLIN; ++id) {
+    EXPECT_EQ(lpv::tonemapOperatorId("duiker"), TONEMAP_DUIKER);
+    EXPECT_EQ(lpv::tonemapOperatorNames().size(), size_t(TONEMAP_OPERATOR_COUNT));
+    for (uint32_t id = 0; id < TONEMAP_OPERATOR_COUNT; ++id) {
         EXPECT_EQ(lpv::tonemapOperatorId(lpv::tonemapOperatorName(id)), id);
     }
     EXPECT_THROW(lpv::tonemapOperatorId("aces"), lpv::InputError);

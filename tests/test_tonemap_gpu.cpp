@@ -36,6 +36,7 @@ TEST_F(TonemapOnGpu, EveryOperatorMatchesTheCpuFormulaOnEveryPixel) {
     variants.push_back({"tonemap.operator=uncharted2", "tonemap.hable_shoulder_strength=0.22", "tonemap.hable_linear_strength=0.3",
                         "tonemap.hable_toe_numerator=0.01", "tonemap.hable_exposure_bias=1.5", "tonemap.white_point=6"});
     variants.push_back({"tonemap.operator=logarithmic", "tonemap.exposure_mode=manual", "tonemap.exposure_ev=1.5"});
+    variants.push_back({"tonemap.operator=duiker", "tonemap.film_curve=" + std::string(LPV_TEST_DATA_DIR) + "/film_curve_sigmoid.txt"});
 
     for (const std::vector<std::string>& variant : variants) {
         Config next;
@@ -58,7 +59,7 @@ TEST_F(TonemapOnGpu, EveryOperatorMatchesTheCpuFormulaOnEveryPixel) {
         float previous = -1.0f;
         for (size_t p = 0; p < size_t(hdr.width) * hdr.height; ++p) {
             const gpu::vec3 radiance(hdr.pixels[3 * p], hdr.pixels[3 * p + 1], hdr.pixels[3 * p + 2]);
-            const gpu::vec3 expected = gpu::tonemapWithCurve(radiance, stats.exposureScale, curve);
+            const gpu::vec3 expected = tonemapPixel(radiance, stats.exposureScale, curve, renderer.filmCurve());
             for (int c = 0; c < 3; ++c) {
                 const double got = display.pixels[4 * p + c];
                 const double difference = std::fabs(got - double(std::round(expected[c] * 255.0f)) / 255.0);

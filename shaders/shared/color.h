@@ -364,10 +364,46 @@ LPV_INLINE vec3 photoreceptorOperator(vec3 scaled, ToneCurve k) {
     return (v - vec3(lo)) / (hi - lo);
 }
 
+// Duiker 2003 (the film curve of "The Matrix Reloaded", in Schneider 2013, section 5.4): each
+// channel goes to a Cineon-style log code, 0.002 density per code value, a 0.45 negative gamma and
+// 18 % grey at code 444 of 1023, and the code indexes a 1-D table of the print's display values.
+// 0.45 / 0.002 = 225 codes per decade: codes 0..1023 span 0.18/0.4 * 10^(-444/225 .. 579/225),
+// linear 0.0048 .. 168 after the exposure scale; below and above, the table's ends hold.
+#define DUIKER_CODES_PER_DECADE 225.0f
+#define DUIKER_GREY_CODE 444.0f
+#define DUIKER_MAX_CODE 1023.0f
+#define DUIKER_LINEAR_SCALE 0.45f  // 0.18 / 0.4: linear value at the grey code
+// The table the tone map uses without tonemap.film_curve (color.cpp builtinFilmCurve).
+#define FILM_CURVE_BUILTIN_SIZE 256u
+
+// Exposure-scaled linear value -> position on the log axis, 0..1 (clamped).
+LPV_INLINE float duikerLogCode(float c) {
+    float code = log(max(c, 1e-20f) / DUIKER_LINEAR_SCALE) / log(10.0f) * DUIKER_CODES_PER_DECADE + DUIKER_GREY_CODE;
+    return clamp(code / DUIKER_MAX_CODE, 0.0f, 1.0f);
+}
+
+// The inverse on 0..1: the linear value a log-axis position stands for.
+LPV_INLINE float duikerLinearFromLogCode(float position) {
+    return DUIKER_LINEAR_SCALE * pow(10.0f, (position * DUIKER_MAX_CODE - DUIKER_GREY_CODE) / DUIKER_CODES_PER_DECADE);
+}
+
+// Where a log-axis position falls in a table of `count` entries spread evenly over 0..1, entry i
+// at i / (count - 1) (the thesis' texture lookup with half-texel padding): the entry below and the
+// weight of the one above. count >= 2.
+LPV_INLINE uint filmCurveEntryBelow(float position, uint count) {
+    return min(uint(position * float(count - 1u)), count - 2u);
+}
+LPV_INLINE float filmCurveWeightAbove(float position, uint count) {
+    return position * float(count - 1u) - float(filmCurveEntryBelow(position, count));
+}
+LPV_INLINE float filmCurveInterpolate(float below, float above, float weightAbove) {
+    return below + (above - below) * weightAbove;
+}
+
 // True where the operator's curve produces display-encoded values, so the pipeline must not
-// sRGB-encode them a second time.
+// sRGB-encode them a second time (Hejl's fit and Duiker's table hold the display gamma).
 LPV_INLINE bool tonemapIncludesDisplayEncode(uint op) {
-    return op == TONEMAP_FILMIC_HEJL;
+    return op == TONEMAP_FILMIC_HEJL || op == TONEMAP_DUIKER;
 }
 
 LPV_INLINE vec3 displayEncode(vec3 linearRgb, uint encoding) {
@@ -409,7 +445,9 @@ LPV_INLINE vec3 applyToneCurve(vec3 scaled, ToneCurve curve) {
     if (op == TONEMAP_DRAGO) {
         return recombineColor(scaled, y, dragoCurve(y, curve.maxLuminance, curve.dragoBias, curve.displayMax), saturation);
     }
-    return scaled;  // TONEMAP_LINEAR (and unknown ids): clamped below
+    // TONEMAP_LINEAR, and unknown ids: clamped below. TONEMAP_DUIKER reads its table, which this
+    // header cannot hold: the tone map shader and lpv::tonemapPixel (CPU) apply it instead.
+    return scaled;
 }
 
 LPV_INLINE vec3 applyTonemapOperator(vec3 scaled, uint op, float whitePoint, float saturation) {

@@ -118,7 +118,8 @@ struct LightPushConstants {
 #define TONEMAP_LOGARITHMIC 6u
 #define TONEMAP_DRAGO 7u
 #define TONEMAP_REINHARD_DEVLIN 8u
-#define TONEMAP_OPERATOR_COUNT 9u
+#define TONEMAP_DUIKER 9u  // film curve through a 1-D lookup table (tonemapDuikerChannel)
+#define TONEMAP_OPERATOR_COUNT 10u
 
 // Display encodings (tonemap.encoding): the exact sRGB curve, or the pow(1/2.2) approximation.
 #define DISPLAY_ENCODING_SRGB 0u

@@ -725,7 +725,8 @@ int ViewApp::run() {
             lastError_ = reference_.score(hdr, errorWhy_);
             const gpu::LuminanceStats stats = renderer_->luminanceStats();
             const DisplayMapping mapping{.exposureScale = stats.exposureScale,
-                                         .curve = gpu::toneCurveFromParams(renderer_->tonemapParams(), stats)};
+                                         .curve = gpu::toneCurveFromParams(renderer_->tonemapParams(), stats),
+                                         .filmCurve = renderer_->filmCurve()};
             const std::vector<uint8_t> rgba = reference_.overlay(compare_, hdr, mapping);
             if (!rgba.empty()) overlay_.upload(hdr.width, hdr.height, rgba);
             else overlay_.release();

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "config/config.h"
 #include "core/input_error.h"
@@ -56,10 +58,11 @@ const std::vector<std::string>& tonemapOperatorNames() {
     // Index = TONEMAP_* id.
     static const std::vector<std::string> names = {"linear",      "reinhard",    "reinhard_extended", "filmic_hejl",
                                                    "uncharted2", "exponential", "logarithmic",       "drago",
-                                                   "reinhard_devlin"};
+                                                   "reinhard_devlin", "duiker"};
     static_assert(TONEMAP_LINEAR == 0u && TONEMAP_REINHARD == 1u && TONEMAP_REINHARD_EXTENDED == 2u &&
                   TONEMAP_FILMIC_HEJL == 3u && TONEMAP_UNCHARTED2 == 4u && TONEMAP_EXPONENTIAL == 5u &&
-                  TONEMAP_LOGARITHMIC == 6u && TONEMAP_DRAGO == 7u && TONEMAP_REINHARD_DEVLIN == 8u);
+                  TONEMAP_LOGARITHMIC == 6u && TONEMAP_DRAGO == 7u && TONEMAP_REINHARD_DEVLIN == 8u &&
+                  TONEMAP_DUIKER == 9u && TONEMAP_OPERATOR_COUNT == 10u);
     return names;
 }
 
@@ -96,6 +99,65 @@ uint32_t exposureKeyModeId(std::string_view name) {
     if (name == "reinhard") return EXPOSURE_KEY_REINHARD;
     if (name == "krawczyk") return EXPOSURE_KEY_KRAWCZYK;
     throw InputError("tonemap.key_mode: unknown mode '" + std::string(name) + "' (allowed: fixed, reinhard, krawczyk)");
+}
+
+std::vector<float> builtinFilmCurve() {
+    std::vector<float> table(FILM_CURVE_BUILTIN_SIZE);
+    for (size_t i = 0; i < table.size(); ++i) {
+        const float position = float(i) / float(table.size() - 1);
+        table[i] = std::clamp(gpu::hejlChannel(gpu::duikerLinearFromLogCode(position)), 0.0f, 1.0f);
+    }
+    return table;
+}
+
+std::vector<float> loadFilmCurve(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError("tonemap.film_curve: cannot open '" + path + "'");
+    std::vector<float> table;
+    std::string line;
+    size_t lineNumber = 0;
+    // Bounded reads: a line longer than any number list a person writes is refused, not buffered.
+    constexpr size_t kMaxLineLength = 1 << 16;
+    while (std::getline(in, line)) {
+        ++lineNumber;
+        if (line.size() > kMaxLineLength)
+            throw InputError("tonemap.film_curve: '" + path + "' line " + std::to_string(lineNumber) + " is too long");
+        line = line.substr(0, line.find('#'));
+        std::istringstream words(line);
+        std::string word;
+        while (words >> word) {
+            char* end = nullptr;
+            const double value = std::strtod(word.c_str(), &end);
+            if (end != word.c_str() + word.size() || !std::isfinite(value) || value < 0.0 || value > 1.0)
+                throw InputError("tonemap.film_curve: '" + path + "' line " + std::to_string(lineNumber) + ": '" + word +
+                                 "' is not a display value in [0, 1]");
+            if (table.size() == kMaxFilmCurveEntries)
+                throw InputError("tonemap.film_curve: '" + path + "' holds more than " +
+                                 std::to_string(kMaxFilmCurveEntries) + " values");
+            table.push_back(float(value));
+        }
+    }
+    if (table.size() < 2)
+        throw InputError("tonemap.film_curve: '" + path + "' holds " + std::to_string(table.size()) +
+                         " values (a curve needs at least 2)");
+    return table;
+}
+
+float sampleFilmCurve(const std::vector<float>& table, float position) {
+    assert(table.size() >= 2);
+    const uint32_t count = uint32_t(table.size());
+    const uint32_t below = gpu::filmCurveEntryBelow(position, count);
+    const float weight = gpu::filmCurveWeightAbove(position, count);
+    return gpu::filmCurveInterpolate(table[below], table[below + 1], weight);
+}
+
+gpu::vec3 tonemapPixel(gpu::vec3 hdrRgb, float exposureScale, const gpu::ToneCurve& curve,
+                       const std::vector<float>& filmCurve) {
+    if (curve.op != TONEMAP_DUIKER) return gpu::tonemapWithCurve(hdrRgb, exposureScale, curve);
+    const gpu::vec3 scaled = gpu::max(hdrRgb, gpu::vec3(0.0f)) * exposureScale;
+    return gpu::vec3(sampleFilmCurve(filmCurve, gpu::duikerLogCode(scaled.x)),
+                     sampleFilmCurve(filmCurve, gpu::duikerLogCode(scaled.y)),
+                     sampleFilmCurve(filmCurve, gpu::duikerLogCode(scaled.z)));
 }
 
 float exposureScaleFor(const Config& config, const LuminanceSummary& stats) {

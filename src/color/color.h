@@ -42,6 +42,29 @@ uint32_t exposureModeId(std::string_view name);
 // "fixed", "reinhard", "krawczyk" -> EXPOSURE_KEY_*; throws InputError otherwise.
 uint32_t exposureKeyModeId(std::string_view name);
 
+// ---- Duiker's film curve (TONEMAP_DUIKER) ----
+// A film curve is a table of display-encoded values in [0, 1] over the log axis of
+// gpu::duikerLogCode, entry i at position i / (size - 1), read with linear interpolation.
+
+// The curve without tonemap.film_curve: FILM_CURVE_BUILTIN_SIZE entries of Hejl and
+// Burgess-Dawson's fit of Duiker's print curve (gpu::hejlChannel, display gamma included) at the
+// linear value each position stands for. Its own fit is the oracle for the table machinery.
+std::vector<float> builtinFilmCurve();
+
+// Reads a film curve from a text file: whitespace-separated numbers, '#' starts a comment to the
+// end of the line; 2 to kMaxFilmCurveEntries values, each finite and in [0, 1]. Throws InputError
+// naming the file and what is wrong.
+inline constexpr size_t kMaxFilmCurveEntries = 4096;
+std::vector<float> loadFilmCurve(const std::string& path);
+
+// The table's value at a log-axis position in [0, 1], the GPU's arithmetic.
+float sampleFilmCurve(const std::vector<float>& table, float position);
+
+// Linear HDR RGB -> display RGB for any operator, Duiker's through `filmCurve`, the others through
+// gpu::tonemapWithCurve: what the tone map shader computes for the final view.
+gpu::vec3 tonemapPixel(gpu::vec3 hdrRgb, float exposureScale, const gpu::ToneCurve& curve,
+                       const std::vector<float>& filmCurve);
+
 // The multiplier the renderer applies to radiance before the operator, for this config and
 // image statistics, without temporal adaptation (same formulas as the GPU exposure pass:
 // gpu::exposureKeyFor, gpu::exposureScaleFromStats).

@@ -51,7 +51,11 @@ struct Config {
     float textureAnisotropy = 8.0f;  // material.anisotropy [1, 16]
 
     // tonemap.*
-    std::string tonemapOperator = "filmic_hejl";  // tonemap.operator: linear, reinhard, reinhard_extended, filmic_hejl, uncharted2, exponential, logarithmic, drago, reinhard_devlin
+    std::string tonemapOperator = "filmic_hejl";  // tonemap.operator: linear, reinhard, reinhard_extended, filmic_hejl, uncharted2, exponential, logarithmic, drago, reinhard_devlin, duiker
+    // tonemap.film_curve: Duiker's film curve as a text file of display values over the log axis
+    // (lpv::loadFilmCurve; relative to the repository root like ambient.environment); empty:
+    // the built-in curve (lpv::builtinFilmCurve).
+    std::string filmCurve;
     std::string exposureMode = "auto";            // tonemap.exposure_mode: auto, manual
     float exposureEv = 0.0f;                      // tonemap.exposure_ev [-30, 30]
     float exposureKey = 0.18f;                    // tonemap.key         [0.001, 10]

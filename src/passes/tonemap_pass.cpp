@@ -9,7 +9,8 @@
 
 namespace lpv {
 
-void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& t) {
+void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& t,
+                         const std::vector<float>& filmCurveTable) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkImageLayout read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
@@ -25,6 +26,11 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
     // Zero once: from then on the reduction clears every bin after reading it.
     std::memset(histogram.mapped, 0, LUMINANCE_HISTOGRAM_BINS * sizeof(uint32_t));
     std::memset(stats.mapped, 0, sizeof(gpu::LuminanceStats));
+    // A uniform texel buffer: lavapipe serves a texel fetch to all SIMD lanes at once.
+    filmCurve = createBuffer(ctx, filmCurveTable.size() * sizeof(float), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, true,
+                             "film curve");
+    std::memcpy(filmCurve.mapped, filmCurveTable.data(), filmCurveTable.size() * sizeof(float));
+    createTexelView(ctx, filmCurve, VK_FORMAT_R32_SFLOAT, sizeof(float));
 
     exposureProgram = createComputeProgram(ctx, "exposure.comp",
                                            {{0, sampled, comp}, {1, sampled, comp}, {2, storage, comp}, {3, storage, comp}},
@@ -52,7 +58,8 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
                                            {6, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, comp},
                                            {7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, comp},
                                            {8, sampled, comp},
-                                           {9, sampled, comp}};
+                                           {9, sampled, comp},
+                                           {10, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, comp}};
     // The layouts only: the pipelines, one per operator, come with prepareOperator().
     tonemapProgram.setLayout = createSetLayout(ctx, tonemapBindings);
     tonemapProgram.layout =
@@ -68,6 +75,7 @@ void TonemapPass::create(VulkanContext& ctx, VkDescriptorPool pool, const Render
     writeImageDescriptor(ctx, tonemapSet, 7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, t.display.view, VK_NULL_HANDLE,
                          VK_IMAGE_LAYOUT_GENERAL);
     writeImageDescriptor(ctx, tonemapSet, 8, sampled, t.indirectLight.view, t.pointSampler, VK_IMAGE_LAYOUT_GENERAL);
+    writeTexelBufferDescriptor(ctx, tonemapSet, 10, filmCurve.texelView);
 }
 
 void TonemapPass::bindBloom(VulkanContext& ctx, const Image& bloomImage, VkSampler linearSampler) {
@@ -127,6 +135,7 @@ void TonemapPass::destroy(VulkanContext& ctx) {
     destroyBuffer(ctx, stats);
     destroyBuffer(ctx, partials);
     destroyBuffer(ctx, histogram);
+    destroyBuffer(ctx, filmCurve);
 }
 
 }  // namespace lpv

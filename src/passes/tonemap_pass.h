@@ -4,11 +4,12 @@
 //             (exposure_reduce.comp) -> LuminanceStats (trimmed range, key, adapted luminance,
 //             exposure scale);
 //   tonemap:  bloom (BloomPass, when on), scale, operator and display encode into the 8-bit
-//             display image (or a debug view).
+//             display image (or a debug view); Duiker's operator reads its film curve table.
 // Inputs: hdr, depth, G-buffer and light buffers (debug views). Output: display (GENERAL).
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "core/vk_pipeline.h"
 #include "core/vk_resources.h"
@@ -23,6 +24,7 @@ struct TonemapPass {
     Buffer stats;     // gpu::LuminanceStats, host-visible so the stats JSON can report it
     Buffer partials;  // one vec4 per exposure block: log sum, count, min, max
     Buffer histogram;  // LUMINANCE_HISTOGRAM_BINS counts of lit pixels by log2 luminance; zero between frames
+    Buffer filmCurve;  // Duiker's table (lpv::loadFilmCurve / builtinFilmCurve), an R32F texel buffer
     uint32_t exposureBlocks = 0;
     ComputeProgram exposureProgram, exposureReduceProgram;
     ComputeProgram tonemapProgram;  // its layouts; the pipeline is per operator:
@@ -31,7 +33,8 @@ struct TonemapPass {
 
     const Image* bloom = nullptr;  // the bloom pass's result (bindBloom)
 
-    void create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& targets);
+    void create(VulkanContext& ctx, VkDescriptorPool pool, const RenderTargets& targets,
+                const std::vector<float>& filmCurveTable);
     // The image the tone map adds as bloom (BloomPass::result(); a 1x1 placeholder without bloom).
     void bindBloom(VulkanContext& ctx, const Image& bloomImage, VkSampler linearSampler);
     // Makes the tone map's pipeline for operator `op` (TONEMAP_*) unless it exists; before a

@@ -7,6 +7,7 @@
 
 #include "color/color.h"
 #include "color.h"
+#include "core/repository_path.h"
 #include "core/vk_check.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
@@ -78,6 +79,8 @@ Renderer::~Renderer() {
 
 void Renderer::createSizedResources() {
     adaptationStarted_ = false;  // a new stats buffer holds no adapted luminance
+    // First, before anything is made: a film curve file that does not load changes nothing.
+    filmCurve_ = config_.filmCurve.empty() ? builtinFilmCurve() : loadFilmCurve(resolveRepositoryPath(config_.filmCurve));
     uint32_t shadowLayers = 0, pointLights = 0;
     countShadowMaps(scene_, shadowLayers, pointLights);
     // The passes' and the GI method's sets (a dozen at most); the scene's material sets live in
@@ -95,7 +98,7 @@ void Renderer::createSizedResources() {
     });
     lightPrepass_.create(ctx_, framePool_, gpuScene_, targets_, lightsBuffer_);
     composePass_.create(ctx_, framePool_, gpuScene_, targets_);
-    tonemapPass_.create(ctx_, framePool_, targets_);
+    tonemapPass_.create(ctx_, framePool_, targets_, filmCurve_);
     bloomPass_.create(ctx_, targets_, tonemapPass_.stats, config_.bloom ? uint32_t(config_.bloomLevels) : 0u);
     filmGrainPass_.create(ctx_, targets_);
     // Without bloom the tone map binds the 1x1 placeholder: zero, in the layout it is read in.

@@ -84,6 +84,8 @@ public:
     gpu::LuminanceStats luminanceStats() const { return tonemapPass_.lastStats(); }
     // The last frame's tone-mapping parameters (with luminanceStats(): the curve it applied).
     const gpu::TonemapParams& tonemapParams() const { return tonemapParams_; }
+    // Duiker's film curve table the tone map reads (tonemap.film_curve or the built-in one).
+    const std::vector<float>& filmCurve() const { return filmCurve_; }
     uint64_t gpuMemoryBytes() const;
     const FrameData& frameData() const { return frame_; }
     // The GI method (null for gi.method = none).
@@ -124,6 +126,7 @@ private:
     std::unique_ptr<IndirectLighting> gi_;
     FrameData frame_;
     CameraState camera_;
+    std::vector<float> filmCurve_;
     gpu::TonemapParams tonemapParams_{};
     std::chrono::steady_clock::time_point previousFrameStart_{};
     bool adaptationStarted_ = false;  // false until the first frame after createSizedResources()

@@ -89,9 +89,9 @@ std::vector<uint8_t> ReferenceComparison::overlay(CompareMode mode, const HostIm
         const glm::vec3 x(hdr.pixels[i * hdr.channels], hdr.pixels[i * hdr.channels + 1], hdr.pixels[i * hdr.channels + 2]);
         glm::vec3 shown;
         if (mode == CompareMode::Split) {
-            shown = gpu::tonemapWithCurve(y, mapping.exposureScale, mapping.curve);
+            shown = tonemapPixel(y, mapping.exposureScale, mapping.curve, mapping.filmCurve);
         } else if (mode == CompareMode::Difference) {
-            shown = gpu::tonemapWithCurve(glm::abs(x - y), mapping.exposureScale, mapping.curve);
+            shown = tonemapPixel(glm::abs(x - y), mapping.exposureScale, mapping.curve, mapping.filmCurve);
         } else {
             shown = heat(gpu::luminance(glm::abs(x - y)) * inverseMean);
         }

@@ -27,6 +27,7 @@ const char* compareModeName(CompareMode mode);
 struct DisplayMapping {
     float exposureScale = 1.0f;
     gpu::ToneCurve curve = gpu::makeToneCurve(TONEMAP_FILMIC_HEJL, 11.2f, 1.0f);
+    std::vector<float> filmCurve = builtinFilmCurve();  // the duiker operator's table
 };
 
 class ReferenceComparison {
