@@ -384,6 +384,20 @@ fs::path copySceneWithExtraCamera(const fs::path& scenePath, const fs::path& dir
     return copy;
 }
 
+std::unique_ptr<CornellBoxRenderer> makeCornellBoxRenderer(VulkanContext& ctx, uint32_t width, uint32_t height,
+                                                           const std::vector<std::string>& overrides) {
+    auto box = std::make_unique<CornellBoxRenderer>();
+    applyOverride(box->config, "render.width=" + std::to_string(width));
+    applyOverride(box->config, "render.height=" + std::to_string(height));
+    applyOverride(box->config, "gi.method=none");
+    for (const std::string& o : overrides) applyOverride(box->config, o);
+    validateConfig(box->config);
+    box->scene = loadGltfScene(std::string(LPV_SCENES_DIR) + "/cornell_box.gltf");
+    addDefaultCameraAndLights(box->scene, box->config, float(width) / float(height));
+    box->renderer = std::make_unique<Renderer>(ctx, box->scene, box->config);
+    return box;
+}
+
 RenderedFrame renderSmallFrame(VulkanContext& ctx, const std::filesystem::path& file, const std::vector<std::string>& overrides,
                                const std::function<void(const Renderer&)>& inspect) {
     Config config;

@@ -17,6 +17,7 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
+#include "config/config.h"
 #include "core/vk_context.h"
 #include "io/image_io.h"
 #include "core/resource_sync.h"
@@ -54,6 +55,17 @@ RenderedFrame renderSceneForTest(const std::string& scenePath, uint32_t width, u
 // (to read buffers such as the VPLs).
 RenderedFrame renderSmallFrame(VulkanContext& ctx, const std::filesystem::path& file, const std::vector<std::string>& overrides,
                                const std::function<void(const Renderer&)>& inspect = {});
+
+// The Cornell box with the CLI's default camera and lights at width x height, gi.method=none and
+// the overrides over the default config (validated): the colour pipeline's tests render it frame
+// by frame and read the renderer's state. Not movable: the renderer holds the scene.
+struct CornellBoxRenderer {
+    Scene scene;
+    Config config;
+    std::unique_ptr<Renderer> renderer;
+};
+std::unique_ptr<CornellBoxRenderer> makeCornellBoxRenderer(VulkanContext& ctx, uint32_t width, uint32_t height,
+                                                           const std::vector<std::string>& overrides = {});
 
 // Continuous pixel coordinates of a world point (pixel (x, y) covers [x, x+1) x [y, y+1), row
 // 0 at the top) and its view depth along -Z, using the frame's own camera.

@@ -83,13 +83,9 @@ protected:
         gpu::LuminanceStats stats{};
     };
     Frame render(const std::vector<std::string>& overrides) {
-        Config config;
-        for (const char* o : {"render.width=96", "render.height=72", "gi.method=none"}) applyOverride(config, o);
-        for (const std::string& o : overrides) applyOverride(config, o);
-        validateConfig(config);
-        Scene scene = loadGltfScene(std::string(LPV_SCENES_DIR) + "/cornell_box.gltf");
-        addDefaultCameraAndLights(scene, config, 96.0f / 72.0f);
-        Renderer renderer(*ctx_, scene, config);
+        const auto box = makeCornellBoxRenderer(*ctx_, 96, 72, overrides);
+        Renderer& renderer = *box->renderer;
+        const Config& config = box->config;
         renderer.renderFrame(true);
         Frame frame{renderer.readback("hdr"), renderer.readback("display"), {}, renderer.luminanceStats()};
         if (config.bloom) {

@@ -48,13 +48,9 @@ TEST(FilmGrainFormula, OffsetsAreUniformAndZeroMean) {
 class FilmGrain : public GpuSuite {
 protected:
     std::vector<std::vector<float>> render(const std::vector<std::string>& overrides, int frames = 1) {
-        Config config;
-        for (const char* o : {"render.width=64", "render.height=48", "gi.method=none"}) applyOverride(config, o);
-        for (const std::string& o : overrides) applyOverride(config, o);
-        validateConfig(config);
-        Scene scene = loadGltfScene(std::string(LPV_SCENES_DIR) + "/cornell_box.gltf");
-        addDefaultCameraAndLights(scene, config, 64.0f / 48.0f);
-        Renderer renderer(*ctx_, scene, config);
+        const auto box = makeCornellBoxRenderer(*ctx_, 64, 48, overrides);
+        Renderer& renderer = *box->renderer;
+        const Config& config = box->config;
         std::vector<std::vector<float>> displays;
         for (int f = 0; f < frames; ++f) {
             renderer.renderFrame(false);

@@ -151,6 +151,16 @@ TEST(RenderImages, CornellBoxBloomMatchesGolden) {
     EXPECT_TRUE(matchesGolden(frame.display, "post_bloom"));
 }
 
+TEST(RenderImages, CornellBoxColorGradingMatchesGolden) {
+    const std::string luts = std::string(LPV_TEST_DATA_DIR) + "/luts/";
+    RenderedFrame frame = renderSceneForTest(
+        scene("cornell_box.gltf"), 160, 120,
+        goldenSettings({"post.grading=true", "post.grading_lut=" + luts + "sepia_contrast.cube", "post.grading_lut_b=" + luts + "affine_warm.cube",
+                        "post.grading_blend=0.3", "post.levels_gamma=1.3"}));
+    EXPECT_EQ(frame.validationMessages, 0u);
+    EXPECT_TRUE(matchesGolden(frame.display, "post_grading"));
+}
+
 TEST(RenderImages, CornellBoxAoViewMatchesGolden) {
     RenderedFrame frame = renderSceneForTest(scene("cornell_box.gltf"), 160, 120,
                                              goldenSettings({"gi.method=ssdo", "render.debug_view=ao"}));

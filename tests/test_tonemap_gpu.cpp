@@ -98,14 +98,6 @@ LitPixels litPixels(const HostImage& hdr) {
     return lit;
 }
 
-Renderer makeCornellRenderer(VulkanContext& ctx, Scene& scene, const std::vector<std::string>& overrides) {
-    Config config;
-    for (const char* o : {"render.width=96", "render.height=72", "gi.method=none"}) applyOverride(config, o);
-    for (const std::string& o : overrides) applyOverride(config, o);
-    scene = loadGltfScene(std::string(LPV_SCENES_DIR) + "/cornell_box.gltf");
-    addDefaultCameraAndLights(scene, config, 96.0f / 72.0f);
-    return Renderer(ctx, scene, config);
-}
 
 // The histogram's 1 % and 99 % quantiles against the sorted luminances of the same pixels: the
 // exact quantile lies in the bin whose centre the GPU reports, so they differ by at most half a
@@ -113,8 +105,8 @@ Renderer makeCornellRenderer(VulkanContext& ctx, Scene& scene, const std::vector
 TEST_F(TonemapOnGpu, TrimmedRangeAndKeysMatchTheCpuOnTheFramesPixels) {
     for (const char* mode : {"fixed", "reinhard", "krawczyk"}) {
         SCOPED_TRACE(mode);
-        Scene scene;
-        Renderer renderer = makeCornellRenderer(*ctx_, scene, {std::string("tonemap.key_mode=") + mode});
+        const auto box = makeCornellBoxRenderer(*ctx_, 96, 72, {std::string("tonemap.key_mode=") + mode});
+        Renderer& renderer = *box->renderer;
         renderer.renderFrame(false);
         const LitPixels lit = litPixels(renderer.readback("hdr"));
         const gpu::LuminanceStats stats = renderer.luminanceStats();
@@ -143,15 +135,15 @@ TEST_F(TonemapOnGpu, TrimmedRangeAndKeysMatchTheCpuOnTheFramesPixels) {
 // luminance follows Y_a += (Y - Y_a)(1 - e^(-T / tau)), tau between the rods' and the cones'
 // constants, frame by frame; the exposure scale is key / Y_a throughout.
 TEST_F(TonemapOnGpu, AdaptationFollowsItsStepResponse) {
-    Scene scene;
-    Renderer renderer = makeCornellRenderer(*ctx_, scene, {"tonemap.adaptation=true", "tonemap.adaptation_step_s=0.05",
-                                                          "tonemap.adaptation_rod_s=0.8", "tonemap.adaptation_cone_s=0.1"});
+    const auto box = makeCornellBoxRenderer(*ctx_, 96, 72, {"tonemap.adaptation=true", "tonemap.adaptation_step_s=0.05",
+                                                            "tonemap.adaptation_rod_s=0.8", "tonemap.adaptation_cone_s=0.1"});
+    Renderer& renderer = *box->renderer;
     renderer.renderFrame(false);
     gpu::LuminanceStats stats = renderer.luminanceStats();
     EXPECT_EQ(stats.adaptedLuminance, stats.logAverage);  // the first frame starts adapted
     double adapted = stats.adaptedLuminance;
     const double before = stats.logAverage;
-    for (Light& light : scene.lights) light.intensity *= 16.0f;
+    for (Light& light : box->scene.lights) light.intensity *= 16.0f;
     double previousGap = 1e30;
     for (int frame = 0; frame < 8; ++frame) {
         renderer.renderFrame(false);

@@ -190,6 +190,49 @@ LPV_INLINE vec3 applyFilmGrain(vec3 display, float offset) {
     return clamp(display + vec3(offset), 0.0f, 1.0f);
 }
 
+// ---- colour grading: 3-D lookup tables and levels (after the tone map, display-encoded) ----
+
+// Where a display colour falls in a table of `size` entries per axis over [domainMin, domainMax]:
+// the continuous entry coordinate, clamped to the table (0 .. size - 1 per axis).
+LPV_INLINE vec3 gradingLutCoordinate(vec3 display, vec3 domainMin, vec3 domainMax, uint size) {
+    vec3 unit = clamp((display - domainMin) / max(domainMax - domainMin, vec3(1e-6f)), 0.0f, 1.0f);
+    return unit * float(size - 1u);
+}
+// The corner entry below a coordinate (each axis at most size - 2, so the corner above exists).
+LPV_INLINE vec3 gradingLutCorner(vec3 coordinate, uint size) {
+    return min(floor(coordinate), vec3(float(size - 2u)));
+}
+// Entry (x, y, z) of a table stored red-fastest, as .cube files list them.
+LPV_INLINE uint gradingLutIndex(uint x, uint y, uint z, uint size) {
+    return x + size * (y + size * z);
+}
+// Trilinear mix of the eight corner values c_xyz with weights w (the fraction above the corner).
+// Exact for any affine colour transform baked into the table, whatever its size.
+LPV_INLINE vec3 gradingTrilinear(vec3 c000, vec3 c100, vec3 c010, vec3 c110, vec3 c001, vec3 c101, vec3 c011,
+                                 vec3 c111, vec3 w) {
+    vec3 c00 = c000 + (c100 - c000) * w.x;
+    vec3 c10 = c010 + (c110 - c010) * w.x;
+    vec3 c01 = c001 + (c101 - c001) * w.x;
+    vec3 c11 = c011 + (c111 - c011) * w.x;
+    vec3 c0 = c00 + (c10 - c00) * w.y;
+    vec3 c1 = c01 + (c11 - c01) * w.y;
+    return c0 + (c1 - c0) * w.z;
+}
+
+// Levels, as in image editors: input range [inBlack, inWhite] stretched to [0, 1], midtone gamma
+// (x^(1/gamma): above 1 brightens), then output range [outBlack, outWhite].
+LPV_INLINE float levelsChannel(float value, float inBlack, float inWhite, float gamma, float outBlack, float outWhite) {
+    float stretched = clamp((value - inBlack) / max(inWhite - inBlack, 1e-6f), 0.0f, 1.0f);
+    // Black stays black for any gamma: a floor under pow() would lift it to floor^(1/gamma).
+    float midtones = stretched > 0.0f ? pow(stretched, 1.0f / gamma) : 0.0f;
+    return outBlack + (outWhite - outBlack) * midtones;
+}
+LPV_INLINE vec3 applyLevels(vec3 display, float inBlack, float inWhite, float gamma, float outBlack, float outWhite) {
+    return vec3(levelsChannel(display.x, inBlack, inWhite, gamma, outBlack, outWhite),
+                levelsChannel(display.y, inBlack, inWhite, gamma, outBlack, outWhite),
+                levelsChannel(display.z, inBlack, inWhite, gamma, outBlack, outWhite));
+}
+
 // ---- operators --------------------------------------------------------------------------
 
 // Everything an operator needs besides the pixel: its id and parameters, and the frame's

@@ -188,6 +188,27 @@ struct FilmGrainParams {
     float strength;  // largest change of a display value (post.grain_strength)
 };
 
+// Colour grading (shaders/color_grading.comp.glsl, src/passes/color_grading_pass): two 3-D
+// lookup tables blended, then levels, on the display image after the tone map.
+struct ColorGradingParams {
+    uint width;
+    uint height;
+    uint lutSizeA;    // entries per axis of table A (2..GRADING_LUT_MAX_SIZE)
+    uint lutSizeB;    // of table B; 0: no second table
+    vec4 domainMinA;  // xyz: the input that maps to the first entry (the .cube DOMAIN_MIN)
+    vec4 domainMaxA;  // xyz: to the last (DOMAIN_MAX); w unused
+    vec4 domainMinB;
+    vec4 domainMaxB;
+    float blend;        // weight of table B (post.grading_blend)
+    float inBlack;      // levels: input black and white points, midtone gamma, output range
+    float inWhite;
+    float gamma;
+    float outBlack;
+    float outWhite;
+    float pad0;
+    float pad1;
+};
+
 struct BloomParams {
     uint sourceWidth;
     uint sourceHeight;

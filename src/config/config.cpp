@@ -124,6 +124,15 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "post.grain", .member = &Config::grain, .help = "film grain: uniform noise on the display image after the tone map", .scope = KeyScope::Frame},
         {.name = "post.grain_strength", .member = &Config::grainStrength, .minValue = 0, .maxValue = 0.5, .help = "largest change the grain makes to a display value (0..1 units)", .scope = KeyScope::Frame},
         {.name = "post.grain_seed", .member = &Config::grainSeed, .minValue = 0, .maxValue = 1000000000, .help = "the grain's pattern: 0 draws a new one every frame, any other value fixes it (tests, sweeps)", .scope = KeyScope::Frame},
+        {.name = "post.grading", .member = &Config::grading, .help = "colour grading of the display image: 3-D lookup table(s), then levels", .scope = KeyScope::Frame},
+        {.name = "post.grading_lut", .member = &Config::gradingLut, .help = ".cube 3-D lookup table (empty: identity, levels only)", .scope = KeyScope::Resources},
+        {.name = "post.grading_lut_b", .member = &Config::gradingLutB, .help = "a second .cube table blended in with post.grading_blend (empty: none)", .scope = KeyScope::Resources},
+        {.name = "post.grading_blend", .member = &Config::gradingBlend, .minValue = 0, .maxValue = 1, .help = "weight of the second table: 0 table A only, 1 table B only", .scope = KeyScope::Frame},
+        {.name = "post.levels_in_black", .member = &Config::levelsInBlack, .minValue = 0, .maxValue = 1, .help = "levels: display value that becomes black", .scope = KeyScope::Frame},
+        {.name = "post.levels_in_white", .member = &Config::levelsInWhite, .minValue = 0, .maxValue = 1, .help = "levels: display value that becomes white (above levels_in_black)", .scope = KeyScope::Frame},
+        {.name = "post.levels_gamma", .member = &Config::levelsGamma, .minValue = 0.1, .maxValue = 10, .help = "levels: midtone gamma, x^(1/gamma) (above 1 brightens)", .scope = KeyScope::Frame},
+        {.name = "post.levels_out_black", .member = &Config::levelsOutBlack, .minValue = 0, .maxValue = 1, .help = "levels: output value of black", .scope = KeyScope::Frame},
+        {.name = "post.levels_out_white", .member = &Config::levelsOutWhite, .minValue = 0, .maxValue = 1, .help = "levels: output value of white", .scope = KeyScope::Frame},
         {.name = "gi.method", .member = &Config::giMethod, .allowed = giMethodNames(), .help = "the global illumination method (lpv methods lists them)", .scope = KeyScope::Resources},
         {.name = "vpl_gather.rsm_resolution", .member = &Config::vplGatherRsmResolution, .minValue = 16, .maxValue = 512, .help = "RSM texels per side per light of the brute-force VPL gather (cost: VPLs x pixels)", .scope = KeyScope::Resources},
         {.name = "radiance_hints.rsm_resolution",
@@ -553,6 +562,11 @@ void validateConfig(const Config& config) {
         throw InputError("tonemap.hable_toe_numerator = " + formatBound(shortestDouble(config.hableE)) +
                          " must be below hable_linear_angle x hable_toe_denominator = " +
                          formatBound(shortestDouble(config.hableC) * shortestDouble(config.hableF)) + " (else the Uncharted 2 curve is not positive)");
+    }
+    if (config.levelsInWhite < config.levelsInBlack + 1.0f / 255.0f) {
+        throw InputError("post.levels_in_white = " + formatBound(shortestDouble(config.levelsInWhite)) +
+                         " must be at least one 8-bit level above post.levels_in_black = " +
+                         formatBound(shortestDouble(config.levelsInBlack)));
     }
     if (config.ambientEnvironment.empty()) {
         throw InputError("ambient.environment is empty (give a lat-long EXR path)");

@@ -89,6 +89,17 @@ struct Config {
     bool grain = false;            // post.grain
     float grainStrength = 0.04f;   // post.grain_strength  [0, 0.5] largest change of a display value
     int grainSeed = 0;             // post.grain_seed      [0, 1000000000] 0: a new pattern every frame
+    // Colour grading on the display image (lpv::GradingLuts): table A blended towards table B,
+    // then levels. Tables are .cube files (relative to the repository root); empty A: identity.
+    bool grading = false;            // post.grading
+    std::string gradingLut;          // post.grading_lut
+    std::string gradingLutB;         // post.grading_lut_b   (empty: no second table)
+    float gradingBlend = 0.5f;       // post.grading_blend   [0, 1] weight of table B
+    float levelsInBlack = 0.0f;      // post.levels_in_black [0, 1]
+    float levelsInWhite = 1.0f;      // post.levels_in_white [0, 1] above levels_in_black
+    float levelsGamma = 1.0f;        // post.levels_gamma    [0.1, 10] midtones x^(1/gamma)
+    float levelsOutBlack = 0.0f;     // post.levels_out_black [0, 1]
+    float levelsOutWhite = 1.0f;     // post.levels_out_white [0, 1]
 
     // gi.*
     // gi.method: none, ambient, ssao, ssdo, lpv, lpv+ssao, lpv+ssdo, lpv+ssdo+bentcone (docs/SSDO.md

@@ -57,6 +57,7 @@ void ComposePass::record(const PassRecorder& rec, const FrameData& frame) const 
 void ComposePass::destroy(VulkanContext& ctx) {
     destroyGeometryPipelines(ctx, pipelines);
     vkDestroyDescriptorSetLayout(ctx.device, lightSetLayout, nullptr);
+    *this = {};  // destroying twice (a failed rebuild's clean-up) is harmless
 }
 
 }  // namespace lpv

@@ -67,6 +67,7 @@ void LightPrepass::destroy(VulkanContext& ctx) {
     vkDestroyPipeline(ctx.device, pipeline, nullptr);
     vkDestroyPipelineLayout(ctx.device, layout, nullptr);
     vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    *this = {};  // destroying twice (a failed rebuild's clean-up) is harmless
 }
 
 }  // namespace lpv

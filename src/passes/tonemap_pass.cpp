@@ -136,6 +136,7 @@ void TonemapPass::destroy(VulkanContext& ctx) {
     destroyBuffer(ctx, partials);
     destroyBuffer(ctx, histogram);
     destroyBuffer(ctx, filmCurve);
+    *this = {};  // destroying twice (a failed rebuild's clean-up) is harmless
 }
 
 }  // namespace lpv

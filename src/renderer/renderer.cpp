@@ -81,6 +81,7 @@ void Renderer::createSizedResources() {
     adaptationStarted_ = false;  // a new stats buffer holds no adapted luminance
     // First, before anything is made: a film curve file that does not load changes nothing.
     filmCurve_ = config_.filmCurve.empty() ? builtinFilmCurve() : loadFilmCurve(resolveRepositoryPath(config_.filmCurve));
+    gradingLuts_ = loadGradingLuts(config_);
     uint32_t shadowLayers = 0, pointLights = 0;
     countShadowMaps(scene_, shadowLayers, pointLights);
     // The passes' and the GI method's sets (a dozen at most); the scene's material sets live in
@@ -100,6 +101,7 @@ void Renderer::createSizedResources() {
     composePass_.create(ctx_, framePool_, gpuScene_, targets_);
     tonemapPass_.create(ctx_, framePool_, targets_, filmCurve_);
     bloomPass_.create(ctx_, targets_, tonemapPass_.stats, config_.bloom ? uint32_t(config_.bloomLevels) : 0u);
+    colorGradingPass_.create(ctx_, targets_, gradingLuts_);
     filmGrainPass_.create(ctx_, targets_);
     // Without bloom the tone map binds the 1x1 placeholder: zero, in the layout it is read in.
     ctx_.submitAndWait([&](VkCommandBuffer cmd) {
@@ -131,6 +133,7 @@ void Renderer::createSizedResources() {
 void Renderer::destroySizedResources() {
     gi_.reset();
     bloomPass_.destroy(ctx_);
+    colorGradingPass_.destroy(ctx_);
     filmGrainPass_.destroy(ctx_);
     tonemapPass_.destroy(ctx_);
     composePass_.destroy(ctx_);
@@ -247,6 +250,7 @@ void Renderer::prepareFrame() {
                                         .bloomIntensity = config_.bloomIntensity,
                                         .bloomLevels = bloomPass_.enabled() ? uint32_t(bloomPass_.levels.size()) : 0u};
     tonemapPass_.prepareOperator(ctx_, tonemapParams_.op);
+    gradingParams_ = gradingParamsFor(config_, gradingLuts_, config_.width, config_.height);
     // A fixed grain pattern, or a new one every frame (any seed but 0 would do; the hash mixes it).
     grainSeed_ = config_.grainSeed != 0 ? uint32_t(config_.grainSeed) : ++grainFrame_ * 2654435761u;
 }
@@ -284,6 +288,10 @@ void Renderer::recordFrame(VkCommandBuffer cmd) {
     {
         auto scope = rec.scope("tonemap");
         tonemapPass_.recordTonemap(rec, frame_, tonemapParams_);
+    }
+    if (config_.grading && tonemapParams_.debugView == DEBUG_VIEW_FINAL) {
+        auto scope = rec.scope("color_grading");
+        colorGradingPass_.record(rec, frame_, gradingParams_);
     }
     if (config_.grain && tonemapParams_.debugView == DEBUG_VIEW_FINAL) {
         auto scope = rec.scope("film_grain");

@@ -14,6 +14,7 @@
 #include "core/resource_sync.h"
 #include "passes/bloom_pass.h"
 #include "passes/compose_pass.h"
+#include "passes/color_grading_pass.h"
 #include "passes/film_grain_pass.h"
 #include "passes/gbuffer_pass.h"
 #include "passes/light_prepass.h"
@@ -86,6 +87,10 @@ public:
     const gpu::TonemapParams& tonemapParams() const { return tonemapParams_; }
     // Duiker's film curve table the tone map reads (tonemap.film_curve or the built-in one).
     const std::vector<float>& filmCurve() const { return filmCurve_; }
+    // The colour grading tables (post.grading_lut, post.grading_lut_b) and the last frame's
+    // grading parameters: with them, lpv::gradeColor is what the grading pass computed.
+    const GradingLuts& gradingLuts() const { return gradingLuts_; }
+    const gpu::ColorGradingParams& gradingParams() const { return gradingParams_; }
     uint64_t gpuMemoryBytes() const;
     const FrameData& frameData() const { return frame_; }
     // The GI method (null for gi.method = none).
@@ -120,6 +125,7 @@ private:
     ComposePass composePass_;
     TonemapPass tonemapPass_;
     BloomPass bloomPass_;
+    ColorGradingPass colorGradingPass_;
     FilmGrainPass filmGrainPass_;
     uint32_t grainFrame_ = 0;  // frames rendered, for a new grain pattern each frame
     uint32_t grainSeed_ = 0;   // this frame's grain pattern
@@ -127,6 +133,8 @@ private:
     FrameData frame_;
     CameraState camera_;
     std::vector<float> filmCurve_;
+    GradingLuts gradingLuts_;
+    gpu::ColorGradingParams gradingParams_{};
     gpu::TonemapParams tonemapParams_{};
     std::chrono::steady_clock::time_point previousFrameStart_{};
     bool adaptationStarted_ = false;  // false until the first frame after createSizedResources()
