@@ -161,6 +161,12 @@ TEST(RenderImages, CornellBoxColorGradingMatchesGolden) {
     EXPECT_TRUE(matchesGolden(frame.display, "post_grading"));
 }
 
+TEST(RenderImages, CornellBoxFxaaMatchesGolden) {
+    RenderedFrame frame = renderSceneForTest(scene("cornell_box.gltf"), 160, 120, goldenSettings({"post.fxaa=true"}));
+    EXPECT_EQ(frame.validationMessages, 0u);
+    EXPECT_TRUE(matchesGolden(frame.display, "post_fxaa"));
+}
+
 TEST(RenderImages, CornellBoxAoViewMatchesGolden) {
     RenderedFrame frame = renderSceneForTest(scene("cornell_box.gltf"), 160, 120,
                                              goldenSettings({"gi.method=ssdo", "render.debug_view=ao"}));

@@ -209,6 +209,18 @@ struct ColorGradingParams {
     float pad1;
 };
 
+// Anti-aliasing (shaders/fxaa.comp.glsl, src/passes/fxaa_pass; shaders/shared/fxaa.h).
+struct FxaaParams {
+    uint width;
+    uint height;
+    float edgeThreshold;     // post.fxaa_edge_threshold
+    float edgeThresholdMin;  // post.fxaa_edge_threshold_min
+    float subpixel;          // post.fxaa_subpixel
+    float pad0;
+    float pad1;
+    float pad2;
+};
+
 struct BloomParams {
     uint sourceWidth;
     uint sourceHeight;

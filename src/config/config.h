@@ -100,6 +100,11 @@ struct Config {
     float levelsGamma = 1.0f;        // post.levels_gamma    [0.1, 10] midtones x^(1/gamma)
     float levelsOutBlack = 0.0f;     // post.levels_out_black [0, 1]
     float levelsOutWhite = 1.0f;     // post.levels_out_white [0, 1]
+    // FXAA on the display image (shaders/shared/fxaa.h); thresholds as in Lottes' defaults.
+    bool fxaa = false;                     // post.fxaa
+    float fxaaEdgeThreshold = 0.166f;      // post.fxaa_edge_threshold     [0.03, 0.5] relative contrast of an edge
+    float fxaaEdgeThresholdMin = 0.0833f;  // post.fxaa_edge_threshold_min [0, 0.25] absolute floor (darks)
+    float fxaaSubpixel = 0.75f;            // post.fxaa_subpixel           [0, 1] sub-pixel aliasing removed
 
     // gi.*
     // gi.method: none, ambient, ssao, ssdo, lpv, lpv+ssao, lpv+ssdo, lpv+ssdo+bentcone (docs/SSDO.md

@@ -12,5 +12,6 @@ static_assert(sizeof(gpu::LightPushConstants) == 16);
 static_assert(sizeof(gpu::TonemapParams) == 128);  // push constants: within the 128 bytes every device has
 static_assert(sizeof(gpu::LuminanceStats) == 32);
 static_assert(sizeof(gpu::BloomParams) == 32);
+static_assert(sizeof(gpu::FxaaParams) == 32);
 static_assert(sizeof(gpu::ColorGradingParams) == 112);  // push constants
 static_assert(alignof(gpu::Vertex) <= 16);

@@ -102,6 +102,7 @@ void Renderer::createSizedResources() {
     tonemapPass_.create(ctx_, framePool_, targets_, filmCurve_);
     bloomPass_.create(ctx_, targets_, tonemapPass_.stats, config_.bloom ? uint32_t(config_.bloomLevels) : 0u);
     colorGradingPass_.create(ctx_, targets_, gradingLuts_);
+    fxaaPass_.create(ctx_, targets_);
     filmGrainPass_.create(ctx_, targets_);
     // Without bloom the tone map binds the 1x1 placeholder: zero, in the layout it is read in.
     ctx_.submitAndWait([&](VkCommandBuffer cmd) {
@@ -134,6 +135,7 @@ void Renderer::destroySizedResources() {
     gi_.reset();
     bloomPass_.destroy(ctx_);
     colorGradingPass_.destroy(ctx_);
+    fxaaPass_.destroy(ctx_);
     filmGrainPass_.destroy(ctx_);
     tonemapPass_.destroy(ctx_);
     composePass_.destroy(ctx_);
@@ -293,11 +295,23 @@ void Renderer::recordFrame(VkCommandBuffer cmd) {
         auto scope = rec.scope("color_grading");
         colorGradingPass_.record(rec, frame_, gradingParams_);
     }
+    if (config_.fxaa && tonemapParams_.debugView == DEBUG_VIEW_FINAL) {
+        auto scope = rec.scope("fxaa");
+        fxaaPass_.record(rec, frame_, fxaaParams());
+    }
     if (config_.grain && tonemapParams_.debugView == DEBUG_VIEW_FINAL) {
         auto scope = rec.scope("film_grain");
         filmGrainPass_.record(rec, frame_, grainSeed_, config_.grainStrength);
     }
     if (gi_) gi_->recordDebugView(rec, frame_, tonemapParams_.debugView);
+}
+
+gpu::FxaaParams Renderer::fxaaParams() const {
+    return gpu::FxaaParams{.width = config_.width,
+                           .height = config_.height,
+                           .edgeThreshold = config_.fxaaEdgeThreshold,
+                           .edgeThresholdMin = config_.fxaaEdgeThresholdMin,
+                           .subpixel = config_.fxaaSubpixel};
 }
 
 float Renderer::adaptationStep() {

@@ -16,6 +16,7 @@
 #include "passes/compose_pass.h"
 #include "passes/color_grading_pass.h"
 #include "passes/film_grain_pass.h"
+#include "passes/fxaa_pass.h"
 #include "passes/gbuffer_pass.h"
 #include "passes/light_prepass.h"
 #include "passes/shadow_pass.h"
@@ -91,6 +92,8 @@ public:
     // grading parameters: with them, lpv::gradeColor is what the grading pass computed.
     const GradingLuts& gradingLuts() const { return gradingLuts_; }
     const gpu::ColorGradingParams& gradingParams() const { return gradingParams_; }
+    // The anti-aliasing pass's parameters (post.fxaa_*): with them, lpv::fxaaImage is its CPU reference.
+    gpu::FxaaParams fxaaParams() const;
     uint64_t gpuMemoryBytes() const;
     const FrameData& frameData() const { return frame_; }
     // The GI method (null for gi.method = none).
@@ -126,6 +129,7 @@ private:
     TonemapPass tonemapPass_;
     BloomPass bloomPass_;
     ColorGradingPass colorGradingPass_;
+    FxaaPass fxaaPass_;
     FilmGrainPass filmGrainPass_;
     uint32_t grainFrame_ = 0;  // frames rendered, for a new grain pattern each frame
     uint32_t grainSeed_ = 0;   // this frame's grain pattern
