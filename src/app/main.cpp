@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/cli.h"
+#include "app/encode_hdr.h"
 #include "app/frame_outputs.h"
 #include "app/run_watchdog.h"
 #include "app/stats_json.h"
@@ -184,6 +185,7 @@ int main(int argc, char** argv) {
             return lpv::runView(rest);
         }
         if (args[0] == "devices") return runDevices();
+        if (args[0] == "encode-hdr") return lpv::runEncodeHdr(std::vector<std::string>(args.begin() + 1, args.end()));
         if (args[0] == "methods") return runMethods(std::vector<std::string>(args.begin() + 1, args.end()));
         throw lpv::InputError("unknown command '" + args[0] + "' (see lpv --help)");
     } catch (const lpv::InputError& e) {

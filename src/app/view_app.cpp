@@ -24,6 +24,7 @@
 #include "core/repository_path.h"
 #include "core/vk_check.h"
 #include "core/vk_context.h"
+#include "lpv/sh_environment.h"
 #include "renderer/renderer.h"
 #include "scene/camera_file.h"
 #include "scene/gltf_loader.h"
@@ -393,8 +394,14 @@ void ViewApp::startReferenceJob() {
                                         std::to_string(config_.height), "--spp", std::to_string(referenceSpp_),
                                         "--images", "full", "--out", referenceJobOut_};
     if (config_.ambientEnabled) {  // the path tracer sees the same sky
-        command.insert(command.end(), {"--environment", resolveRepositoryPath(config_.ambientEnvironment), "--environment-scale",
-                                       std::to_string(config_.ambientIntensity)});
+        std::string environment = resolveRepositoryPath(config_.ambientEnvironment);
+        if (config_.ambientEnvironmentEncoding != "float") {  // it reads EXR: hand over the decoded map
+            const FloatRgbImage decoded =
+                readEnvironmentMap(environment, config_.ambientEnvironmentEncoding, config_.ambientEnvironmentRange);
+            environment = workPath("environment.exr");
+            writeExr(environment, decoded.width, decoded.height, decoded.rgb.data(), 3);
+        }
+        command.insert(command.end(), {"--environment", environment, "--environment-scale", std::to_string(config_.ambientIntensity)});
     }
     referenceJob_.start(command, workPath("reference.log"));
 }

@@ -149,7 +149,9 @@ const std::vector<KeyDescriptor>& keyTable() {
          .minValue = 0,
          .maxValue = 2, .help = "cells along the normal the probes are looked up at", .scope = KeyScope::Frame},
         {.name = "ambient.enabled", .member = &Config::ambientEnabled, .help = "SH ambient light from ambient.environment (off: a glTF scene names no environment)", .scope = KeyScope::Resources},
-        {.name = "ambient.environment", .member = &Config::ambientEnvironment, .help = "lat-long EXR of the environment (relative to the repository root)", .scope = KeyScope::Resources},
+        {.name = "ambient.environment", .member = &Config::ambientEnvironment, .help = "lat-long environment map, EXR or an encoded PNG (ambient.environment_encoding; relative to the repository root)", .scope = KeyScope::Resources},
+        {.name = "ambient.environment_encoding", .member = &Config::ambientEnvironmentEncoding, .allowed = {"float", "rgbm", "rgbd", "rgbe", "logluv"}, .help = "how ambient.environment stores HDR: float (EXR) or an encoded 8-bit RGBA PNG", .scope = KeyScope::Resources},
+        {.name = "ambient.environment_range", .member = &Config::ambientEnvironmentRange, .minValue = 1, .maxValue = 65536, .help = "largest value an rgbm or rgbd environment holds (as it was encoded)", .scope = KeyScope::Resources},
         {.name = "ambient.intensity", .member = &Config::ambientIntensity, .minValue = 0, .maxValue = 100, .help = "scale of the environment radiance", .scope = KeyScope::Frame},
         {.name = "ssdo.samples", .member = &Config::ssdoSamples, .minValue = 2, .maxValue = 64, .help = "samples per pixel of SSAO/SSDO", .scope = KeyScope::Frame},
         {.name = "ssdo.radius", .member = &Config::ssdoRadius, .minValue = 0.01, .maxValue = 10, .help = "sampling radius r_max, world metres", .scope = KeyScope::Frame},
@@ -573,7 +575,7 @@ void validateConfig(const Config& config) {
                          formatBound(shortestDouble(config.levelsInBlack)));
     }
     if (config.ambientEnvironment.empty()) {
-        throw InputError("ambient.environment is empty (give a lat-long EXR path)");
+        throw InputError("ambient.environment is empty (give a lat-long EXR or encoded PNG path)");
     }
     if (config.lpvDebugCascade >= config.lpvCascades && config.lpvMode == "manual") {
         throw InputError("lpv.debug_cascade = " + std::to_string(config.lpvDebugCascade) + " is not below lpv.cascades = " +

@@ -133,6 +133,11 @@ struct Config {
     // ambient.environment: lat-long EXR; a relative path is relative to the repository root
     // (LPV_DATA_DIR overrides it), an absolute path is used as given.
     std::string ambientEnvironment = "scenes/environments/sky.exr";
+    // ambient.environment_encoding: float (an EXR) or rgbm, rgbd, rgbe, logluv (an 8-bit RGBA PNG,
+    // color/hdr_encoding.h; `lpv encode-hdr` writes one); ambient.environment_range: the largest
+    // value rgbm and rgbd hold.
+    std::string ambientEnvironmentEncoding = "float";
+    float ambientEnvironmentRange = 6.0f;
     float ambientIntensity = 1.0f;   // ambient.intensity [0, 100] multiplies the environment radiance
 
     // ssdo.* (screen-space occlusion, docs/SSDO.md): used by the methods with ssao or ssdo.

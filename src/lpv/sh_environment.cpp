@@ -5,6 +5,7 @@
 #include <numbers>
 #include <utility>
 
+#include "color/hdr_encoding.h"
 #include "core/input_error.h"
 #include "io/image_io.h"
 
@@ -72,6 +73,27 @@ gpu::SH9Color projectLatLong(const LatLongImage& image, const std::string& sourc
 
 gpu::SH9Color loadEnvironmentSh(const std::string& path) {
     FloatRgbImage file = readLatLongExr(path);
+    LatLongImage image{file.width, file.height, std::move(file.rgb)};
+    return projectLatLong(image, path);
+}
+
+FloatRgbImage readEnvironmentMap(const std::string& path, const std::string& encoding, float range) {
+    if (encoding == "float") return readLatLongExr(path);
+    const HdrEncoding hdr = parseHdrEncoding(encoding, "ambient.environment_encoding");
+    const Rgba8Image encoded = readPng(path);
+    if (encoded.width != 2 * encoded.height || encoded.height == 0)
+        throw InputError("'" + path + "' is " + std::to_string(encoded.width) + "x" + std::to_string(encoded.height) +
+                         "; a lat-long environment map is twice as wide as high");
+    FloatRgbImage image{encoded.width, encoded.height, std::vector<float>(size_t(encoded.width) * encoded.height * 3)};
+    for (size_t i = 0; i < size_t(encoded.width) * encoded.height; ++i) {
+        const glm::vec3 rgb = decodeHdr(hdr, {encoded.rgba[4 * i], encoded.rgba[4 * i + 1], encoded.rgba[4 * i + 2], encoded.rgba[4 * i + 3]}, range);
+        for (int c = 0; c < 3; ++c) image.rgb[3 * i + size_t(c)] = rgb[c];
+    }
+    return image;
+}
+
+gpu::SH9Color loadEnvironmentSh(const std::string& path, const std::string& encoding, float range) {
+    FloatRgbImage file = readEnvironmentMap(path, encoding, range);
     LatLongImage image{file.width, file.height, std::move(file.rgb)};
     return projectLatLong(image, path);
 }

@@ -12,6 +12,8 @@
 
 #include <cstdint>
 #include <string>
+
+#include "io/image_io.h"
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -47,6 +49,14 @@ gpu::SH9Color projectLatLong(const LatLongImage& image, const std::string& sourc
 // failure (missing, unreadable or malformed file, not 2:1, non-finite texels) throws InputError
 // naming the file.
 gpu::SH9Color loadEnvironmentSh(const std::string& path);
+
+// The lat-long map ambient.environment names, as linear RGB: with encoding "float" an EXR
+// (readLatLongExr), else an 8-bit RGBA PNG in that HDR encoding (rgbm, rgbd, rgbe, logluv;
+// color/hdr_encoding.h) with `range` for rgbm and rgbd, decoded texel by texel. Throws InputError
+// naming the file (not 2:1, unreadable, unknown encoding).
+FloatRgbImage readEnvironmentMap(const std::string& path, const std::string& encoding, float range);
+// readEnvironmentMap, then projectLatLong.
+gpu::SH9Color loadEnvironmentSh(const std::string& path, const std::string& encoding, float range);
 
 // Irradiance E(n) = integral of L(w) max(0, n.w) for a unit normal n (A_l form of sh.h).
 glm::vec3 environmentIrradiance(const gpu::SH9Color& radiance, glm::vec3 normal);

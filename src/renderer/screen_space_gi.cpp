@@ -27,7 +27,8 @@ ScreenSpaceGi::ScreenSpaceGi(VulkanContext& ctx, VkDescriptorPool pool, const Co
     : ctx_(ctx), config_(config), targets_(t), method_(parseGiMethod(config.giMethod)) {
     if (method_.ambient && config.ambientEnabled) {
         try {
-            ambient_ = loadEnvironmentSh(resolveRepositoryPath(config.ambientEnvironment));
+            ambient_ = loadEnvironmentSh(resolveRepositoryPath(config.ambientEnvironment), config.ambientEnvironmentEncoding,
+                                         config.ambientEnvironmentRange);
         } catch (const InputError& e) {
             throw InputError("ambient.environment: " + e.text);
         }
