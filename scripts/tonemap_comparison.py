@@ -24,6 +24,12 @@ LPV = os.path.join(REPO, "build", "lpv")
 EFFECTS = {
     "bloom (threshold 0.6, intensity 0.8)": ["post.bloom=true", "post.bloom_threshold=0.6", "post.bloom_intensity=0.8"],
     "film grain (strength 0.08, seed 7)": ["post.grain=true", "post.grain_strength=0.08", "post.grain_seed=7"],
+    "duiker, a measured-curve file": ["tonemap.operator=duiker", "tonemap.film_curve=tests/data/film_curve_sigmoid.txt"],
+    "grading: sepia 3-D table + levels": ["post.grading=true", "post.grading_lut=tests/data/luts/sepia_contrast.cube",
+                                          "post.levels_gamma=1.3"],
+    "grading: two tables blended 0.3": ["post.grading=true", "post.grading_lut=tests/data/luts/sepia_contrast.cube",
+                                        "post.grading_lut_b=tests/data/luts/affine_warm.cube", "post.grading_blend=0.3"],
+    "FXAA": ["post.fxaa=true"],
 }
 
 

@@ -93,6 +93,10 @@ TEST_F(Reconfigure, EachChangeGivesTheFrameOfARendererMadeWithIt) {
         const char* assignment;
         bool rebuildsGi;
     };
+    const std::string data = LPV_TEST_DATA_DIR;
+    const std::string filmCurve = "tonemap.film_curve=" + data + "/film_curve_sigmoid.txt";
+    const std::string lutA = "post.grading_lut=" + data + "/luts/sepia_contrast.cube";
+    const std::string lutB = "post.grading_lut_b=" + data + "/luts/affine_warm.cube";
     // Every key a GI method reads per frame is a Frame key, so each of those is here once.
     for (const Change& change : {Change{"tonemap.exposure_ev=1.5", false}, Change{"render.debug_view=albedo", false},
                                  Change{"lpv.cells=8", true}, Change{"lpv.intensity=0.7", false},
@@ -109,7 +113,11 @@ TEST_F(Reconfigure, EachChangeGivesTheFrameOfARendererMadeWithIt) {
                                  Change{"gi.method=none", true}, Change{"tonemap.operator=drago", false},
                                  Change{"tonemap.key_mode=reinhard", false}, Change{"post.bloom=true", true},
                                  Change{"post.bloom_intensity=0.9", false}, Change{"tonemap.operator=reinhard_devlin", false},
-                                 Change{"post.grain_seed=9", false}, Change{"post.grain=true", false}}) {
+                                 Change{"post.grain_seed=9", false}, Change{"post.grain=true", false},
+                                 Change{"tonemap.operator=duiker", false}, Change{filmCurve.c_str(), true},
+                                 Change{"post.grading=true", false}, Change{lutA.c_str(), true}, Change{lutB.c_str(), true},
+                                 Change{"post.grading_blend=0.3", false}, Change{"post.levels_gamma=1.3", false},
+                                 Change{"post.fxaa=true", false}, Change{"post.fxaa_subpixel=0.5", false}}) {
         SCOPED_TRACE(change.assignment);
         applyOverride(config, change.assignment);
         const IndirectLighting* before = live.gi();

@@ -89,14 +89,6 @@ void Renderer::createSizedResources() {
     framePool_ = createDescriptorPool(ctx_, 32);
     targets_ = createRenderTargets(ctx_, config_.width, config_.height, shadowLayers, config_.shadowResolution, pointLights,
                                    config_.pointShadowResolution);
-    // Without a GI pass nothing writes the indirect light: it stays zero.
-    ctx_.submitAndWait([&](VkCommandBuffer cmd) {
-        PassRecorder rec(cmd, sync_);
-        rec.use({{&targets_.indirectLight, uses::kTransferDestination}});
-        const VkClearColorValue zero{};
-        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        vkCmdClearColorImage(cmd, targets_.indirectLight.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
-    });
     lightPrepass_.create(ctx_, framePool_, gpuScene_, targets_, lightsBuffer_);
     composePass_.create(ctx_, framePool_, gpuScene_, targets_);
     tonemapPass_.create(ctx_, framePool_, targets_, filmCurve_);
@@ -104,14 +96,17 @@ void Renderer::createSizedResources() {
     colorGradingPass_.create(ctx_, targets_, gradingLuts_);
     fxaaPass_.create(ctx_, targets_);
     filmGrainPass_.create(ctx_, targets_);
-    // Without bloom the tone map binds the 1x1 placeholder: zero, in the layout it is read in.
+    // Images that start as zero: the indirect light (without a GI pass nothing writes it) and the
+    // bloom levels (without bloom the tone map binds the 1x1 placeholder), one submission.
     ctx_.submitAndWait([&](VkCommandBuffer cmd) {
         PassRecorder rec(cmd, sync_);
         const VkClearColorValue zero{};
         const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        for (const Image& level : bloomPass_.levels) {
-            rec.use({{&level, uses::kTransferDestination}});
-            vkCmdClearColorImage(cmd, level.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
+        std::vector<const Image*> zeroed = {&targets_.indirectLight};
+        for (const Image& level : bloomPass_.levels) zeroed.push_back(&level);
+        for (const Image* image : zeroed) {
+            rec.use({{image, uses::kTransferDestination}});
+            vkCmdClearColorImage(cmd, image->image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
         }
     });
     tonemapPass_.bindBloom(ctx_, bloomPass_.result(), bloomPass_.linearSampler);
