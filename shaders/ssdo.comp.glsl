@@ -1,6 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Screen-space ambient / directional occlusion, bent normal and bent cone, one invocation per
+// Screen-space ambient / directional occlusion (or HBAO's horizons), bent normal and bent cone, one invocation per
 // pixel of the (possibly downsampled) G-buffer. The same estimate as the CPU reference
 // src/ssdo/ssdo_reference.cpp (its header states the formulas; docs/SSDO.md derives them), with
 // the samples of shaders/shared/ssdo.h (tabulated in the uniforms). Outputs (all RGBA16F, written for every pixel):
@@ -46,6 +46,42 @@ SH9Color ambientSh() {
     return sh;
 }
 
+// HBAO's visibility (shaders/shared/ssdo.h; the CPU reference's hbaoVisibility), marching in
+// this pass's pixel grid (of `size`; positions through worldPosition at any factor).
+float hbaoVisibility(ivec2 pixel, ivec2 size, vec2 fullSize, vec3 position, vec3 normal, uint pattern) {
+    vec2 sizeF = vec2(size);
+    vec3 cameraUp = vec3(params.view.viewFromWorld[0][1], params.view.viewFromWorld[1][1], params.view.viewFromWorld[2][1]);
+    float radius = params.radius;
+    vec4 clipCentre = params.view.clipFromWorld * vec4(position, 1.0);
+    vec4 clipUp = params.view.clipFromWorld * vec4(position + radius * cameraUp, 1.0);
+    vec2 pixelCentre = (clipCentre.xy / clipCentre.w * 0.5 + 0.5) * sizeF;
+    float radiusPixels = length((clipUp.xy / clipUp.w * 0.5 + 0.5) * sizeF - pixelCentre);
+    uint directions = clamp(params.hbaoDirections, 2u, HBAO_MAX_DIRECTIONS);
+    uint steps = clamp(params.hbaoSteps, 2u, HBAO_MAX_STEPS);
+    vec2 centre = vec2(pixel) + 0.5;
+    float occlusion = 0.0;
+    for (uint d = 0u; d < directions; ++d) {
+        vec2 direction = hbaoDirection(pattern, d, directions);
+        float horizon = params.hbaoSinBias;
+        for (uint s = 1u; s <= steps; ++s) {
+            vec2 at = centre + direction * hbaoStepDistance(pattern, s, steps, radiusPixels);
+            ivec2 q = ivec2(floor(at));
+            if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) break;
+            float sampleDepth = texelFetch(depthTexture, q, 0).r;
+            if (sampleDepth >= 1.0) continue;
+            vec3 toSample = worldPosition(q, fullSize, sampleDepth, texelFetch(normalTexture, q, 0).w) - position;
+            float distanceSquared = dot(toSample, toSample);
+            if (distanceSquared >= radius * radius || distanceSquared <= 0.0) continue;
+            float sinElevation = dot(toSample, normal) / sqrt(distanceSquared);
+            if (sinElevation > horizon) {
+                occlusion += hbaoFalloff(distanceSquared, radius) * (sinElevation - horizon);
+                horizon = sinElevation;
+            }
+        }
+    }
+    return clamp(1.0 - occlusion / float(directions), 0.0, 1.0);
+}
+
 void main() {
     ivec2 size = textureSize(depthTexture, 0);
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -72,6 +108,15 @@ void main() {
     uint pattern = ssdoPattern(pixel.x, pixel.y);
     bool ssdo = params.mode == SSDO_MODE_SSDO;
     SH9Color sh = ambientSh();
+    if (params.mode == SSDO_MODE_HBAO) {  // visibility from horizons; the rest as in ao mode
+        float v = hbaoVisibility(pixel, size, fullSize, position, normal, pattern);
+        vec3 directTerm = v * max(shIrradiance3(sh, normal), vec3(0.0)) / SSDO_PI;
+        imageStore(giImage, pixel, vec4(directTerm, v));
+        imageStore(directImage, pixel, vec4(directTerm, v));
+        imageStore(bounceImage, pixel, vec4(0.0, 0.0, 0.0, 1.0));
+        imageStore(bentConeImage, pixel, vec4(normal, 1.0 - v));
+        return;
+    }
     // The LPV's radiance at this point, once; each unblocked sample evaluates it towards itself.
     bool gatherLpv = ssdo && (params.flags & SSDO_FLAG_LPV_GATHER) != 0u;
     vec4 lpvRadiance[3] = vec4[3](vec4(0.0), vec4(0.0), vec4(0.0));

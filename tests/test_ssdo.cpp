@@ -185,7 +185,8 @@ double meanOf(const Readback& r, const lpv::SsdoBuffers& b, int channel, bool fl
 TEST_F(SsdoGpu, FlatPlaneMatchesReference) {
     EXPECT_TRUE(ctx_->validationEnabled());  // "validation clean" below means something
     const uint32_t w = 96, h = 54;
-    for (uint32_t mode : {SSDO_MODE_AO, SSDO_MODE_SSDO}) expectMatchesReference(lpv::test::flatPlaneScene(w, h), w, h, settingsFor(mode, false));
+    for (uint32_t mode : {SSDO_MODE_AO, SSDO_MODE_SSDO, SSDO_MODE_HBAO})
+        expectMatchesReference(lpv::test::flatPlaneScene(w, h), w, h, settingsFor(mode, false));
 }
 
 TEST_F(SsdoGpu, CornerMatchesReferenceInEveryMode) {
@@ -193,6 +194,12 @@ TEST_F(SsdoGpu, CornerMatchesReferenceInEveryMode) {
     expectMatchesReference(lpv::test::cornerScene(w, h), w, h, settingsFor(SSDO_MODE_AO, false, 8));
     expectMatchesReference(lpv::test::cornerScene(w, h), w, h, settingsFor(SSDO_MODE_SSDO, false, 16));
     expectMatchesReference(lpv::test::cornerScene(w, h), w, h, settingsFor(SSDO_MODE_SSDO, true, 32));
+    lpv::SsdoSettings hbao = settingsFor(SSDO_MODE_HBAO, false);
+    expectMatchesReference(lpv::test::cornerScene(w, h), w, h, hbao);
+    hbao.hbaoDirections = 16;
+    hbao.hbaoSteps = 24;
+    hbao.hbaoAngleBiasDeg = 0.0f;
+    expectMatchesReference(lpv::test::cornerScene(w, h), w, h, hbao);
 }
 
 TEST_F(SsdoGpu, BlurRemovesInterleavingWithoutCrossingTheCorner) {

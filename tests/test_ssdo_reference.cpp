@@ -7,7 +7,9 @@
 // - cone-limited SH irradiance (sh.h shConeIrradiance*) against numerical integration.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <numbers>
 #include <random>
 
@@ -331,4 +333,125 @@ TEST(SsdoCone, TwoBandConeLookupsMatchIntegrationAndFaceAgainstTheAxisForIntensi
                     2e-3 / (cellSize * cellSize))
             << degrees;
     }
+}
+
+// ---- HBAO
+
+namespace {
+
+// HBAO's estimate in a 90-degree corner (floor y = 0, wall x = 0, the point at distance a from
+// the wall) for vertical slices at uniform azimuth: in a slice at azimuth phi towards the wall,
+// the wall stands at horizontal distance d = a / |cos phi|, its point at height z has
+// sin h = z / sqrt(d^2 + z^2) and falloff W = 1 - (d^2 + z^2) / R^2 = 1 - d^2 / ((1 - sin^2 h) R^2), so
+// the slice's occlusion integral of W d(sin h) from the bias to the horizon at r = R is
+// (t_max - t_0) - (d^2 / R^2)(atanh t_max - atanh t_0), t_max = sqrt(1 - d^2 / R^2).
+double hbaoCornerOracle(double a, double radius, double sinBias) {
+    const int phiSteps = 20000;
+    double occlusion = 0.0;
+    for (int k = 0; k < phiSteps; ++k) {
+        const double phi = 2.0 * kPi * (k + 0.5) / phiSteps;
+        if (std::cos(phi) >= 0.0) continue;  // facing away from the wall: an open floor
+        const double d = a / -std::cos(phi);
+        if (d >= radius) continue;
+        if (d <= 0.0) {  // on the corner line: the wall rises to the zenith at no distance
+            occlusion += 1.0 - sinBias;
+            continue;
+        }
+        const double tMax = std::sqrt(1.0 - d * d / (radius * radius));
+        if (tMax <= sinBias) continue;
+        occlusion += (tMax - sinBias) - d * d / (radius * radius) * (std::atanh(tMax) - std::atanh(sinBias));
+    }
+    return 1.0 - occlusion / phiSteps;
+}
+
+}  // namespace
+
+TEST(HbaoReference, FlatPlaneIsUnoccludedForAnySettings) {
+    const uint32_t w = 96, h = 54;
+    lpv::test::SyntheticScene scene = lpv::test::flatPlaneScene(w, h);
+    lpv::SsdoBuffers buffers = lpv::test::rayCast(scene, w, h);
+    gpu::ViewUniforms view = lpv::viewUniformsFor(scene.camera, w, h);
+    for (const auto& [directions, steps, bias] : {std::tuple{4u, 4u, 10.0f}, std::tuple{16u, 32u, 0.0f}}) {
+        lpv::SsdoSettings settings;
+        settings.mode = SSDO_MODE_HBAO;
+        settings.hbaoDirections = directions;
+        settings.hbaoSteps = steps;
+        settings.hbaoAngleBiasDeg = bias;
+        settings.ambient = constantAmbient(glm::vec3(1.0f));
+        const std::vector<lpv::SsdoPixel> result = lpv::ssdoReference(buffers, view, settings);
+        int foreground = 0;
+        for (size_t i = 0; i < result.size(); ++i) {
+            if (buffers.depth[i] >= 1.0f) continue;
+            ++foreground;
+            // With a bias the plane is exactly open; without, the float noise of the reconstructed
+            // positions (depth precision) raises a few horizons a hair above the plane: V 0.9999.
+            if (bias > 0.0f) EXPECT_EQ(result[i].visibility, 1.0f) << "pixel " << i;
+            else EXPECT_NEAR(result[i].visibility, 1.0f, 1e-3f) << "pixel " << i;
+            EXPECT_NEAR(result[i].direct.x, 1.0f, 1e-3f);  // E / pi = L for a constant sky
+        }
+        EXPECT_GT(foreground, int(w * h / 2));
+    }
+}
+
+TEST(HbaoReference, OracleAgreesWithSsaoAtTheCornerLineAndOpensWithDistance) {
+    // On the corner line the wall hides half the hemisphere's solid angle (the falloff vanishes
+    // as the wall comes to no distance): 0.5, as SSAO's oracle; past the radius nothing is hidden.
+    EXPECT_NEAR(hbaoCornerOracle(0.0, 0.5, 0.0), 0.5, 1e-9);
+    EXPECT_NEAR(hbaoCornerOracle(1e-4, 0.5, 0.0), 0.5, 1e-3);
+    EXPECT_NEAR(hbaoCornerOracle(0.5, 0.5, 0.0), 1.0, 1e-9);
+    double previous = 0.0;
+    for (double a = 0.0; a < 0.5; a += 0.05) {  // opens monotonically
+        const double v = hbaoCornerOracle(a, 0.5, 0.0);
+        EXPECT_GE(v, previous);
+        previous = v;
+    }
+}
+
+// The oracle takes vertical slices about the floor's normal; HBAO's slices contain the view ray,
+// and with this camera (2.5 m up and out, looking down at the corner) they cut the wall
+// obliquely and find lower horizons: HBAO is never more occluded than the oracle, and the gap,
+// 0.126 in V on the corner line (0.651 against 0.526), closes smoothly to under 0.01 by a = 0.6 R
+// (measured at 320x180, 16 directions, 32 steps, no bias, 16 patterns averaged). A discretisation
+// bug (steps, radius in pixels, falloff, bias) would show as noise or as a gap away from the wall.
+TEST(HbaoReference, InsideCornerFollowsTheHorizonOracle) {
+    const uint32_t w = 320, h = 180;
+    const float radius = 0.5f;
+    lpv::test::SyntheticScene scene = lpv::test::cornerScene(w, h);
+    lpv::SsdoBuffers buffers = lpv::test::rayCast(scene, w, h);
+    gpu::ViewUniforms view = lpv::viewUniformsFor(scene.camera, w, h);
+    lpv::SsdoSettings settings;
+    settings.mode = SSDO_MODE_HBAO;
+    settings.radius = radius;
+    settings.hbaoDirections = 16;
+    settings.hbaoSteps = 32;
+    settings.hbaoAngleBiasDeg = 0.0f;
+    settings.ambient = constantAmbient(glm::vec3(1.0f));
+    int checked = 0;
+    double previousGap = 1.0, previousV = 0.0, smallestA = 1.0;
+    const int x = int(w / 2);
+    for (int y = 0; y < int(h); ++y) {  // from the corner line outwards (a grows with y here)
+        const size_t i = buffers.index(x, y);
+        if (buffers.depth[i] >= 1.0f || buffers.normal[i].y < 0.5f) continue;  // floor pixels only
+        const glm::vec3 p = lpv::reconstructWorldPosition(view, w, h, x, y, buffers.depth[i]);
+        const double a = p.x;
+        if (a > 0.7) continue;
+        double v = 0.0;
+        for (uint32_t pattern = 0; pattern < SSDO_PATTERN_COUNT; ++pattern)
+            v += lpv::ssdoReferencePixel(buffers, view, settings, x, y, pattern).visibility;
+        v /= SSDO_PATTERN_COUNT;
+        const double gap = v - hbaoCornerOracle(a, radius, 0.0);
+        EXPECT_GT(gap, -0.01) << "a = " << a << ": more occluded than the oracle";
+        EXPECT_LT(gap, 0.15) << "a = " << a;
+        if (a > 0.3) EXPECT_LT(std::fabs(gap), 0.01) << "a = " << a;
+        if (checked > 0) {
+            EXPECT_LT(gap, previousGap + 0.005) << "a = " << a << ": the gap must close with distance";
+            EXPECT_GT(v, previousV - 1e-3) << "a = " << a << ": V must grow with distance";
+        }
+        previousGap = gap;
+        previousV = v;
+        smallestA = std::min(smallestA, a);
+        ++checked;
+    }
+    EXPECT_GT(checked, 10);
+    EXPECT_LT(smallestA, 0.02);  // the corner line is among the checked pixels
 }

@@ -280,7 +280,11 @@ struct SsdoUniforms {
     uint flags;           // SSDO_FLAG_*
     uint factor;          // 1 at full resolution; 2 or 4 on the downsampled G-buffer (view.viewport
                           // is then the full size, and normal.w the chosen pixel of each block)
+    uint hbaoDirections;  // SSDO_MODE_HBAO: directions (2..HBAO_MAX_DIRECTIONS)
+    uint hbaoSteps;       // steps along each (2..HBAO_MAX_STEPS)
+    float hbaoSinBias;    // sin(angle bias)
     uint pad0;
+    uint pad1;
     // ssdoSample(p, k, sampleCount) of shaders/shared/ssdo.h at [p * 64 + k] (64 = SSDO_MAX_SAMPLES),
     // evaluated once on the CPU: the shader reads the table instead of evaluating cos, sin and
     // sqrt for every sample of every pixel (costly on a CPU rasteriser).

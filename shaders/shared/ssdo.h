@@ -38,6 +38,7 @@ using glm::sqrt;
 // Modes (SsdoUniforms.mode).
 #define SSDO_MODE_AO 0u    // ambient occlusion: direct term = V * E_ambient(n); no bounce
 #define SSDO_MODE_SSDO 1u  // directional occlusion: unblocked samples gather the ambient, blocked ones bounce
+#define SSDO_MODE_HBAO 2u  // horizon-based AO: V from the horizons along screen directions, then as ao
 
 // Flags (SsdoUniforms.flags).
 #define SSDO_FLAG_LPV_GATHER 2u  // unblocked samples also gather the LPV's radiance from their direction
@@ -88,6 +89,32 @@ LPV_INLINE vec4 ssdoSample(uint pattern, uint k, uint count) {
     float sinTheta = sqrt(max(0.0f, 1.0f - cosTheta * cosTheta));
     float phi = 2.0f * SSDO_PI * u2;
     return vec4(sinTheta * cos(phi), sinTheta * sin(phi), cosTheta, mix(SSDO_MIN_DISTANCE, 1.0f, u3));
+}
+
+// ---- HBAO (Bavoil and Sainz 2008, "Image-Space Horizon-Based Ambient Occlusion") -------------
+// Per pixel, D screen-space directions; along each, S pixels out to the projected radius. The
+// horizon is tracked as sin(elevation above the surface's tangent plane), h_0 = the angle bias;
+// each sample Q that rises above it adds W(|Q - P|) (sin h_new - sin h_old), W(r) = 1 - r^2/R^2,
+// and becomes the horizon. V = 1 - (sum over directions) / D: with W = 1 this is the fraction
+// of the hemisphere's solid angle above the horizon, the quantity SSAO estimates too.
+#define HBAO_MAX_DIRECTIONS 16u
+#define HBAO_MAX_STEPS 32u
+
+// Direction d of `count` in screen space (pixels, +y down), rotated per interleave pattern.
+LPV_INLINE vec2 hbaoDirection(uint pattern, uint d, uint count) {
+    float angle = 2.0f * SSDO_PI * (float(d) + fract(float(pattern) * SSDO_R3_A1)) / float(count);
+    return vec2(cos(angle), sin(angle));
+}
+
+// Distance in pixels of step s (1..steps) along a direction: from one pixel out, evenly to the
+// projected radius, shifted per pattern.
+LPV_INLINE float hbaoStepDistance(uint pattern, uint s, uint steps, float radiusPixels) {
+    float stride = max(radiusPixels - 1.0f, 0.0f) / float(steps);
+    return 1.0f + (float(s) - 1.0f + fract(float(pattern) * SSDO_R3_A2)) * stride;
+}
+
+LPV_INLINE float hbaoFalloff(float distanceSquared, float radius) {
+    return max(0.0f, 1.0f - distanceSquared / (radius * radius));
 }
 
 // Tangent frame direction to world, about the unit normal n (Duff et al. 2017, branchless

@@ -148,6 +148,10 @@ struct Config {
     float ssdoBounceStrength = 1.0f;       // ssdo.bounce_strength [0, 4] one-bounce term (1 = physical)
     bool ssdoTemporal = false;             // ssdo.temporal        accumulation with reprojection
     float ssdoTemporalBlend = 0.2f;        // ssdo.temporal_blend  [0.01, 1] weight of the new frame
+    // hbao.* (horizon-based AO, docs/SSDO.md): the methods with hbao; its radius is ssdo.radius.
+    uint32_t hbaoDirections = 8;           // hbao.directions      [2, 16] screen-space directions per pixel
+    uint32_t hbaoSteps = 6;                // hbao.steps           [2, 32] samples along each direction
+    float hbaoAngleBiasDeg = 10.0f;        // hbao.angle_bias_deg  [0, 60] horizons below this elevation count as open
 
     // lpv.* (docs/LPV.md). In auto mode the cascade count, extents and iterations come from the
     // scene bounds and the camera (src/lpv/lpv_cascades.h); the manual keys are then ignored.
@@ -178,7 +182,7 @@ struct Config {
 };
 
 // What a gi.method string turns on (docs/SSDO.md, "Composition order").
-enum class GiOcclusion { None, Ssao, Ssdo };
+enum class GiOcclusion { None, Ssao, Ssdo, Hbao };
 struct GiMethod {
     bool lpv = false;      // the LPV's irradiance
     bool vplGather = false;  // every VPL to every pixel (the reference of the LPV's transport)

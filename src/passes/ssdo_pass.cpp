@@ -10,7 +10,7 @@
 #include "lpv_types.h"
 
 // The std140 layout ssdo.comp.glsl assumes: ViewUniforms (224), 9 vec4, two 16-byte groups.
-static_assert(sizeof(gpu::SsdoUniforms) == 224 + 9 * 16 + 32 + SSDO_PATTERN_COUNT * SSDO_MAX_SAMPLES * 16);
+static_assert(sizeof(gpu::SsdoUniforms) == 224 + 9 * 16 + 48 + SSDO_PATTERN_COUNT * SSDO_MAX_SAMPLES * 16);
 static_assert(offsetof(gpu::SsdoUniforms, radius) == 224 + 9 * 16);
 
 namespace lpv {
@@ -43,6 +43,9 @@ gpu::SsdoUniforms ssdoUniformsFor(const gpu::ViewUniforms& view, const SsdoSetti
     u.mode = settings.mode;
     u.flags = (settings.bentCone ? SSDO_FLAG_BENT_CONE : 0u) | (settings.gatherLpv ? SSDO_FLAG_LPV_GATHER : 0u);
     u.factor = factor;
+    u.hbaoDirections = std::clamp(settings.hbaoDirections, 2u, HBAO_MAX_DIRECTIONS);
+    u.hbaoSteps = std::clamp(settings.hbaoSteps, 2u, HBAO_MAX_STEPS);
+    u.hbaoSinBias = std::sin(glm::radians(settings.hbaoAngleBiasDeg));
     for (uint32_t p = 0; p < SSDO_PATTERN_COUNT; ++p)
         for (uint32_t k = 0; k < u.sampleCount; ++k) u.samples[p * SSDO_MAX_SAMPLES + k] = gpu::ssdoSample(p, k, u.sampleCount);
     return u;

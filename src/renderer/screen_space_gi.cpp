@@ -37,9 +37,14 @@ ScreenSpaceGi::ScreenSpaceGi(VulkanContext& ctx, VkDescriptorPool pool, const Co
     settings_ = SsdoSettings{.sampleCount = config.ssdoSamples,
                              .radius = config.ssdoRadius,
                              .bounceStrength = config.ssdoBounceStrength,
-                             .mode = method_.occlusion == GiOcclusion::Ssao ? SSDO_MODE_AO : SSDO_MODE_SSDO,
+                             .mode = method_.occlusion == GiOcclusion::Ssao   ? SSDO_MODE_AO
+                                     : method_.occlusion == GiOcclusion::Hbao ? SSDO_MODE_HBAO
+                                                                              : SSDO_MODE_SSDO,
                              .bentCone = method_.bentCone,
                              .gatherLpv = gatherLpv_,
+                             .hbaoDirections = config.hbaoDirections,
+                             .hbaoSteps = config.hbaoSteps,
+                             .hbaoAngleBiasDeg = config.hbaoAngleBiasDeg,
                              .ambient = ambient_,
                              .ambientIntensity = config.ambientIntensity};
 
@@ -108,6 +113,9 @@ void ScreenSpaceGi::applyFrameKeys(const Config& next) {
     settings_.radius = config_.ssdoRadius;
     settings_.bounceStrength = config_.ssdoBounceStrength;
     settings_.sampleCount = config_.ssdoSamples;
+    settings_.hbaoDirections = config_.hbaoDirections;
+    settings_.hbaoSteps = config_.hbaoSteps;
+    settings_.hbaoAngleBiasDeg = config_.hbaoAngleBiasDeg;
     settings_.ambientIntensity = config_.ambientIntensity;
     combinePass_.update(combineParams());
 }

@@ -41,7 +41,7 @@ void SsdoChain::record(const PassRecorder& rec, const gpu::ViewUniforms& view, c
         downsample.record(rec, downsampleJob, targets);
     }
     {
-        auto scope = rec.scope(settings.mode == SSDO_MODE_AO ? "ssao" : "ssdo");
+        auto scope = rec.scope(settings.mode == SSDO_MODE_AO ? "ssao" : settings.mode == SSDO_MODE_HBAO ? "hbao" : "ssdo");
         ssdo.record(rec, ssdoBindings, ssdoUniformsFor(view, settings, targets.factor));
     }
     if (blurJob.vertical) {

@@ -15,6 +15,48 @@ glm::vec3 ambientRadiance(const SsdoSettings& settings, glm::vec3 w) {
     return glm::max(gpu::shEvaluate3(settings.ambient, w), glm::vec3(0.0f)) * settings.ambientIntensity;
 }
 
+// Continuous pixel coordinates of a world point in a width x height grid (the convention of
+// reconstructWorldPosition: pixel (x, y) covers [x, x + 1) x [y, y + 1)).
+glm::vec2 pixelOf(const gpu::ViewUniforms& view, glm::vec3 world, glm::vec2 size) {
+    glm::vec4 clip = view.clipFromWorld * glm::vec4(world, 1.0f);
+    return (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * size;
+}
+
+// HBAO's visibility at pixel (x, y) with surface point P and normal n (ssdo.h states the estimate).
+float hbaoVisibility(const SsdoBuffers& buffers, const gpu::ViewUniforms& view, const SsdoSettings& settings, int x, int y,
+                     uint32_t pattern, glm::vec3 position, glm::vec3 normal) {
+    const glm::vec2 size(float(buffers.width), float(buffers.height));
+    const glm::vec3 cameraUp(view.viewFromWorld[0][1], view.viewFromWorld[1][1], view.viewFromWorld[2][1]);
+    const float radius = settings.radius;
+    const float radiusPixels = glm::length(pixelOf(view, position + radius * cameraUp, size) - pixelOf(view, position, size));
+    const uint32_t directions = std::clamp(settings.hbaoDirections, 2u, HBAO_MAX_DIRECTIONS);
+    const uint32_t steps = std::clamp(settings.hbaoSteps, 2u, HBAO_MAX_STEPS);
+    const float sinBias = std::sin(glm::radians(settings.hbaoAngleBiasDeg));
+    const glm::vec2 centre = glm::vec2(float(x), float(y)) + 0.5f;
+    float occlusion = 0.0f;
+    for (uint32_t d = 0; d < directions; ++d) {
+        const glm::vec2 direction = gpu::hbaoDirection(pattern, d, directions);
+        float horizon = sinBias;
+        for (uint32_t s = 1; s <= steps; ++s) {
+            const glm::vec2 at = centre + direction * gpu::hbaoStepDistance(pattern, s, steps, radiusPixels);
+            const int qx = int(std::floor(at.x)), qy = int(std::floor(at.y));
+            if (qx < 0 || qy < 0 || qx >= int(buffers.width) || qy >= int(buffers.height)) break;
+            const float depth = buffers.depth[buffers.index(qx, qy)];
+            if (depth >= 1.0f) continue;
+            const glm::vec3 toSample =
+                reconstructWorldPosition(view, buffers.width, buffers.height, qx, qy, depth) - position;
+            const float distanceSquared = glm::dot(toSample, toSample);
+            if (distanceSquared >= radius * radius || distanceSquared <= 0.0f) continue;
+            const float sinElevation = glm::dot(toSample, normal) / std::sqrt(distanceSquared);
+            if (sinElevation > horizon) {
+                occlusion += gpu::hbaoFalloff(distanceSquared, radius) * (sinElevation - horizon);
+                horizon = sinElevation;
+            }
+        }
+    }
+    return std::clamp(1.0f - occlusion / float(directions), 0.0f, 1.0f);
+}
+
 }  // namespace
 
 gpu::ViewUniforms viewUniformsFor(const PinholeCamera& camera, uint32_t width, uint32_t height) {
@@ -47,6 +89,15 @@ SsdoPixel ssdoReferencePixel(const SsdoBuffers& buffers, const gpu::ViewUniforms
     const glm::vec3 normal = glm::normalize(buffers.normal[buffers.index(x, y)]);
     const float sampleArea = kPi * radius * radius / float(count);  // A_s
     const float minDistance = gpu::SSDO_BOUNCE_MIN_DISTANCE * radius;
+    if (settings.mode == SSDO_MODE_HBAO) {  // visibility from horizons; the rest as in ao mode
+        result.visibility = hbaoVisibility(buffers, view, settings, x, y, pattern, position, normal);
+        result.cosAperture = 1.0f - result.visibility;
+        result.bentNormal = normal;
+        const glm::vec3 irradiance = gpu::shIrradiance3(settings.ambient, normal) * settings.ambientIntensity;
+        result.direct = result.visibility * glm::max(irradiance, glm::vec3(0.0f)) / kPi;
+        result.gi = result.direct;
+        return result;
+    }
 
     uint32_t unblocked = 0;
     glm::vec3 bentSum(0.0f), direct(0.0f), bounce(0.0f);

@@ -18,6 +18,9 @@
 //               d = max(|Q - P|, SSDO_BOUNCE_MIN_DISTANCE r_max), L_q = light_q * albedo_q
 //   gi          = E_d / pi + bounceStrength E_b / pi   (added to the diffuse light buffer, E / pi)
 // L_amb(w) = max(0, SH9 radiance(w)) * ambientIntensity; E_amb its 9-coefficient irradiance.
+// Mode hbao replaces the sample-point tests with horizons along screen directions (Bavoil and
+// Sainz 2008; shaders/shared/ssdo.h states the estimate): V from the horizons, the ambient term
+// as in mode ao, bent normal n, no bounce.
 #pragma once
 
 #include <cstdint>
@@ -50,6 +53,10 @@ struct SsdoSettings {
     // GPU only (SSDO_FLAG_LPV_GATHER): unblocked samples also gather the LPV's radiance. The CPU
     // reference has no LPV; the frame test checks the gather against the LPV's own lookup.
     bool gatherLpv = false;
+    // SSDO_MODE_HBAO (hbao.*): screen directions, steps along each, horizon angle bias.
+    uint32_t hbaoDirections = 8;
+    uint32_t hbaoSteps = 6;
+    float hbaoAngleBiasDeg = 10.0f;
     gpu::SH9Color ambient{};  // SH9 radiance
     float ambientIntensity = 1.0f;
 };
