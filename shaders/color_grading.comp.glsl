@@ -32,12 +32,11 @@ void main() {
     uvec2 p = gl_GlobalInvocationID.xy;
     if (p.x >= params.width || p.y >= params.height) return;
     vec4 display = imageLoad(displayImage, ivec2(p));
-    vec3 graded = sampleLut(lutA, display.rgb, params.domainMinA.xyz, params.domainMaxA.xyz, params.lutSizeA);
-    if (params.lutSizeB != 0u) {
-        vec3 b = sampleLut(lutB, display.rgb, params.domainMinB.xyz, params.domainMaxB.xyz, params.lutSizeB);
-        graded = graded + (b - graded) * params.blend;
-    }
-    graded = clamp(graded, 0.0, 1.0);
-    graded = clamp(applyLevels(graded, params.inBlack, params.inWhite, params.gamma, params.outBlack, params.outWhite), 0.0, 1.0);
+    vec3 fromA = sampleLut(lutA, display.rgb, params.domainMinA.xyz, params.domainMaxA.xyz, params.lutSizeA);
+    vec3 fromB = params.lutSizeB != 0u
+                     ? sampleLut(lutB, display.rgb, params.domainMinB.xyz, params.domainMaxB.xyz, params.lutSizeB)
+                     : fromA;
+    vec3 graded = finishGrade(fromA, fromB, params.blend, params.inBlack, params.inWhite, params.gamma, params.outBlack,
+                              params.outWhite);
     imageStore(displayImage, ivec2(p), vec4(graded, display.a));
 }

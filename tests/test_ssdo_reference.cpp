@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <tuple>
+#include <vector>
 #include <numbers>
 #include <random>
 
@@ -74,6 +75,24 @@ double closedFormCornerVisibility(double a, double r) {
     if (lo >= 1.0) return 1.0;
     double blocked = 0.5 * ((1.0 - lo) + (a / r) * std::log(lo)) / (1.0 - s0);
     return 1.0 - blocked;
+}
+
+// The floor pixels of the image's middle column no farther than 0.7 m from the wall (the corner
+// tests' sample: the oracles reach past the 0.5 m radius), in row order, with their distance a.
+struct CornerFloorPixel {
+    int x, y;
+    double a;
+};
+std::vector<CornerFloorPixel> cornerFloorColumn(const lpv::SsdoBuffers& buffers, const gpu::ViewUniforms& view) {
+    std::vector<CornerFloorPixel> pixels;
+    const int x = int(buffers.width / 2);
+    for (int y = 0; y < int(buffers.height); ++y) {
+        const size_t i = buffers.index(x, y);
+        if (buffers.depth[i] >= 1.0f || buffers.normal[i].y < 0.5f) continue;  // floor pixels only
+        const double a = lpv::reconstructWorldPosition(view, buffers.width, buffers.height, x, y, buffers.depth[i]).x;
+        if (a <= 0.7) pixels.push_back({x, y, a});
+    }
+    return pixels;
 }
 
 }  // namespace
@@ -212,13 +231,7 @@ TEST(SsdoReference, InsideCornerMatchesAnalyticVisibilityAndBentDirection) {
 
     int checked = 0;
     double smallestA = 1e9;
-    const int x = int(w / 2);
-    for (int y = 0; y < int(h); ++y) {
-        size_t i = buffers.index(x, y);
-        if (buffers.depth[i] >= 1.0f || buffers.normal[i].y < 0.5f) continue;  // floor pixels only
-        glm::vec3 p = lpv::reconstructWorldPosition(view, w, h, x, y, buffers.depth[i]);
-        double a = p.x;
-        if (a > 0.7) continue;
+    for (const auto& [x, y, a] : cornerFloorColumn(buffers, view)) {
         smallestA = std::min(smallestA, a);
         double v = 0.0;
         glm::dvec3 bent(0.0);
@@ -428,13 +441,7 @@ TEST(HbaoReference, InsideCornerFollowsTheHorizonOracle) {
     settings.ambient = constantAmbient(glm::vec3(1.0f));
     int checked = 0;
     double previousGap = 1.0, previousV = 0.0, smallestA = 1.0;
-    const int x = int(w / 2);
-    for (int y = 0; y < int(h); ++y) {  // from the corner line outwards (a grows with y here)
-        const size_t i = buffers.index(x, y);
-        if (buffers.depth[i] >= 1.0f || buffers.normal[i].y < 0.5f) continue;  // floor pixels only
-        const glm::vec3 p = lpv::reconstructWorldPosition(view, w, h, x, y, buffers.depth[i]);
-        const double a = p.x;
-        if (a > 0.7) continue;
+    for (const auto& [x, y, a] : cornerFloorColumn(buffers, view)) {  // from the corner line outwards (a grows with y here)
         double v = 0.0;
         for (uint32_t pattern = 0; pattern < SSDO_PATTERN_COUNT; ++pattern)
             v += lpv::ssdoReferencePixel(buffers, view, settings, x, y, pattern).visibility;

@@ -233,6 +233,14 @@ LPV_INLINE vec3 applyLevels(vec3 display, float inBlack, float inWhite, float ga
                 levelsChannel(display.z, inBlack, inWhite, gamma, outBlack, outWhite));
 }
 
+// The pass's per-pixel formula after its lookups: table A's colour blended towards table B's
+// (without a table B, pass A's again), clamped, then levels, clamped.
+LPV_INLINE vec3 finishGrade(vec3 fromA, vec3 fromB, float blend, float inBlack, float inWhite, float gamma, float outBlack,
+                            float outWhite) {
+    vec3 graded = clamp(fromA + (fromB - fromA) * blend, 0.0f, 1.0f);
+    return clamp(applyLevels(graded, inBlack, inWhite, gamma, outBlack, outWhite), 0.0f, 1.0f);
+}
+
 // ---- operators --------------------------------------------------------------------------
 
 // Everything an operator needs besides the pixel: its id and parameters, and the frame's

@@ -8,6 +8,8 @@
 #include <system_error>
 #include <sstream>
 
+#include "core/number_text.h"
+
 namespace lpv {
 
 const std::vector<std::string>& knownAovs() {
@@ -145,11 +147,10 @@ bool parseSharedOption(const std::vector<std::string>& args, size_t& i, RenderOp
     else if (a == "--strict") options.strict = true;
     else if (a == "--timeout") {
         const std::string& text = flagValue(args, i);
-        char* end = nullptr;
-        const double seconds = std::strtod(text.c_str(), &end);
-        if (end == text.c_str() || *end != '\0' || !std::isfinite(seconds) || seconds <= 0.0 || seconds > 1e6)
+        const std::optional<double> seconds = parseFiniteNumber(text);
+        if (!seconds || *seconds <= 0.0 || *seconds > 1e6)
             throw InputError("--timeout expects seconds, a number in (0, 1e6], got '" + text + "'");
-        options.timeoutSeconds = seconds;
+        options.timeoutSeconds = *seconds;
     } else {
         return false;
     }

@@ -7,6 +7,7 @@
 
 #include "color/hdr_encoding.h"
 #include "core/input_error.h"
+#include "core/number_text.h"
 #include "io/image_io.h"
 
 namespace lpv {
@@ -25,11 +26,10 @@ int runEncodeHdr(const std::vector<std::string>& args) {
             encodingName = value();
         } else if (a == "--range") {
             const std::string& text = value();
-            char* end = nullptr;
-            const double parsed = std::strtod(text.c_str(), &end);
-            if (end != text.c_str() + text.size() || !(parsed >= 1.0 && parsed <= 65536.0))
+            const std::optional<double> parsed = parseFiniteNumber(text);
+            if (!parsed || !(*parsed >= 1.0 && *parsed <= 65536.0))
                 throw InputError("encode-hdr: --range must be a number from 1 to 65536, got '" + text + "'");
-            range = float(parsed);
+            range = float(*parsed);
         } else if (!a.empty() && a[0] == '-') {
             throw InputError("encode-hdr: unknown option '" + a + "' (usage: lpv encode-hdr IN.exr OUT.png --encoding E [--range R])");
         } else {
@@ -50,16 +50,14 @@ int runEncodeHdr(const std::vector<std::string>& args) {
         const std::array<uint8_t, 4> bytes = encodeHdr(encoding, rgb, range);
         for (int c = 0; c < 4; ++c) encoded.rgba[4 * i + size_t(c)] = bytes[size_t(c)];
         const glm::vec3 back = decodeHdr(encoding, bytes, range);
-        const double largest = encoding == HdrEncoding::LogLuv ? 0.2126729 * rgb.x + 0.7151522 * rgb.y + 0.0721750 * rgb.z
-                                                               : double(std::max({rgb.x, rgb.y, rgb.z}));
+        const double largest = encoding == HdrEncoding::LogLuv ? cieLuminance(rgb) : double(std::max({rgb.x, rgb.y, rgb.z}));
         if (largest > limits.largest) {
             ++above;
         } else if (largest < limits.smallest) {
             ++below;
         } else {
             if (encoding == HdrEncoding::LogLuv) {  // its bound is on luminance (chromaticity has its own)
-                const double y = 0.2126729 * back.x + 0.7151522 * back.y + 0.0721750 * back.z;  // CIE Y, as encoded
-                worstRelative = std::max(worstRelative, std::fabs(y - largest) / largest);
+                worstRelative = std::max(worstRelative, std::fabs(cieLuminance(back) - largest) / largest);
             } else {
                 for (int c = 0; c < 3; ++c) worstRelative = std::max(worstRelative, std::fabs(double(back[c]) - rgb[c]) / largest);
             }

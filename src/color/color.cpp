@@ -8,6 +8,7 @@
 
 #include "config/config.h"
 #include "core/input_error.h"
+#include "core/number_text.h"
 
 namespace lpv {
 
@@ -126,9 +127,9 @@ std::vector<float> loadFilmCurve(const std::string& path) {
         std::istringstream words(line);
         std::string word;
         while (words >> word) {
-            char* end = nullptr;
-            const double value = std::strtod(word.c_str(), &end);
-            if (end != word.c_str() + word.size() || !std::isfinite(value) || value < 0.0 || value > 1.0)
+            const std::optional<double> parsed = parseFiniteNumber(word);
+            const double value = parsed.value_or(-1.0);
+            if (!parsed || value < 0.0 || value > 1.0)
                 throw InputError("tonemap.film_curve: '" + path + "' line " + std::to_string(lineNumber) + ": '" + word +
                                  "' is not a display value in [0, 1]");
             if (table.size() == kMaxFilmCurveEntries)

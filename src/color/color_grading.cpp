@@ -6,6 +6,7 @@
 
 #include "config/config.h"
 #include "core/input_error.h"
+#include "core/number_text.h"
 #include "core/repository_path.h"
 
 namespace lpv {
@@ -35,10 +36,9 @@ GradingLut loadCubeLut(const std::string& path, const std::string& key) {
         for (double& value : v) {
             std::string word;
             if (!(words >> word)) fail("expected three numbers");
-            char* end = nullptr;
-            value = std::strtod(word.c_str(), &end);
-            if (end != word.c_str() + word.size() || !std::isfinite(value) || std::fabs(value) > 1e6)
-                fail("'" + word + "' is not a finite number");
+            const std::optional<double> parsed = parseFiniteNumber(word);
+            if (!parsed || std::fabs(*parsed) > 1e6) fail("'" + word + "' is not a finite number");
+            value = *parsed;
         }
         std::string extra;
         if (words >> extra) fail("more than three numbers");
@@ -120,11 +120,10 @@ gpu::vec3 sampleGradingLut(const GradingLut& lut, gpu::vec3 display) {
 }
 
 gpu::vec3 gradeColor(gpu::vec3 display, const GradingLuts& luts, const gpu::ColorGradingParams& params) {
-    gpu::vec3 graded = sampleGradingLut(luts.a, display);
-    if (luts.b.size != 0) graded = graded + (sampleGradingLut(luts.b, display) - graded) * params.blend;
-    graded = gpu::clamp(graded, 0.0f, 1.0f);
-    return gpu::clamp(gpu::applyLevels(graded, params.inBlack, params.inWhite, params.gamma, params.outBlack, params.outWhite),
-                      0.0f, 1.0f);
+    const gpu::vec3 fromA = sampleGradingLut(luts.a, display);
+    const gpu::vec3 fromB = luts.b.size != 0 ? sampleGradingLut(luts.b, display) : fromA;
+    return gpu::finishGrade(fromA, fromB, params.blend, params.inBlack, params.inWhite, params.gamma, params.outBlack,
+                            params.outWhite);
 }
 
 }  // namespace lpv

@@ -28,6 +28,8 @@ constexpr double kLogLuvChromaScale = 410.0;
 
 }  // namespace
 
+double cieLuminance(glm::dvec3 rgb) { return xyzFromRgb(rgb).y; }
+
 HdrEncoding parseHdrEncoding(std::string_view name, const std::string& key) {
     if (name == "rgbm") return HdrEncoding::Rgbm;
     if (name == "rgbd") return HdrEncoding::Rgbd;

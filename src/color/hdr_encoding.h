@@ -45,4 +45,7 @@ struct HdrEncodingLimits {
 };
 HdrEncodingLimits hdrEncodingLimits(HdrEncoding encoding, float range);
 
+// CIE Y of linear sRGB, the luminance logluv encodes (the Y row of its RGB -> XYZ matrix).
+double cieLuminance(glm::dvec3 rgb);
+
 }  // namespace lpv
