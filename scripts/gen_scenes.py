@@ -236,6 +236,27 @@ def box_node(builder, name, mesh, lo, hi):
     return builder.add_node({"name": name, "mesh": mesh, "translation": centre, "scale": size})
 
 
+def sphere_primitive(builder, radius=1.0, rings=48, segments=96):
+    """UV sphere around the origin with smooth (radial) normals, counter-clockwise from outside:
+    a primitive without a material, whose accessors several meshes can share."""
+    positions, normals, indices = [], [], []
+    for i in range(rings + 1):
+        theta = math.pi * i / rings
+        for j in range(segments + 1):
+            phi = 2.0 * math.pi * j / segments
+            n = (math.sin(theta) * math.sin(phi), math.cos(theta), math.sin(theta) * math.cos(phi))
+            n = tuple(round(c, 7) for c in n)
+            normals.append(n)
+            positions.append(scale(n, radius))
+    for i in range(rings):
+        for j in range(segments):
+            a, b = i * (segments + 1) + j, (i + 1) * (segments + 1) + j
+            indices.extend([a, b, a + 1, a + 1, b, b + 1])
+    attributes = {"POSITION": builder.add_floats(positions, "VEC3", with_bounds=True),
+                  "NORMAL": builder.add_floats(normals, "VEC3")}
+    return {"attributes": attributes, "indices": builder.add_indices(indices)}
+
+
 # ---------------------------------------------------------------- scenes
 
 def cornell_box(out_dir):
@@ -327,6 +348,38 @@ def courtyard(out_dir):
     b.write(os.path.join(out_dir, "courtyard.gltf"), "courtyard.bin")
 
 
+def reflective_spheres(out_dir):
+    """Four spheres under the environment alone (no ground): a mirror, two rough metals and a
+    white diffuse sphere, far enough apart that each mostly reflects the sky. The scene for the
+    environment's specular reflection against a path tracer lit by the same map
+    (tests/data/references_sky/reflective_spheres)."""
+    b = GltfBuilder("scripts/gen_scenes.py")
+    spheres = [("mirror", (0.95, 0.95, 0.95, 1.0), 1.0, 0.0),
+               ("gold_rough_0_3", (1.0, 0.78, 0.34, 1.0), 1.0, 0.3),
+               ("copper_rough_0_6", (0.95, 0.64, 0.54, 1.0), 1.0, 0.6),
+               ("white_diffuse", (0.8, 0.8, 0.8, 1.0), 0.0, 1.0)]
+    nodes = []
+    sphere = sphere_primitive(b)
+    for i, (name, color, metallic, roughness) in enumerate(spheres):
+        material = b.add_material(name, color, metallic=metallic, roughness=roughness)
+        mesh = b.add_mesh(name, [dict(sphere, material=material)])
+        nodes.append(b.add_node({"name": name, "mesh": mesh, "translation": [round(-4.125 + 2.75 * i, 6), 1.0, 0.0]}))
+    # A dim sun from the map's own sun direction (55 degrees up, 30 degrees from +Z towards +X):
+    # the path tracer wants a punctual light, and its direct light stays out of the indirect AOV.
+    elevation, azimuth = math.radians(55.0), math.radians(30.0)
+    towards_sun = (math.cos(elevation) * math.sin(azimuth), math.sin(elevation), math.cos(elevation) * math.cos(azimuth))
+    sun = b.add_light({"name": "sun", "type": "directional", "color": [1.0, 1.0, 1.0], "intensity": 0.5})
+    nodes.append(b.add_node({"name": "sun", "translation": [round(c * 40.0, 6) for c in towards_sun],
+                             "rotation": look_rotation(scale(towards_sun, -1.0)),
+                             "extensions": {"KHR_lights_punctual": {"light": sun}}}))
+    eye, target = (0.0, 1.5, 9.0), (0.0, 1.0, 0.0)
+    camera = b.add_camera("front", math.radians(50.0), 4.0 / 3.0, 0.1, 100.0)
+    nodes.append(b.add_node({"name": "camera", "camera": camera, "translation": list(eye),
+                             "rotation": look_rotation(sub(target, eye))}))
+    b.set_scene(nodes)
+    b.write(os.path.join(out_dir, "reflective_spheres.gltf"), "reflective_spheres.bin")
+
+
 def checker_pixel(x, y):
     return (200, 200, 200) if ((x // 8) + (y // 8)) % 2 == 0 else (60, 60, 60)
 
@@ -382,6 +435,7 @@ def main():
     cornell_box(out_dir)
     courtyard(out_dir)
     textured_mask(out_dir)
+    reflective_spheres(out_dir)
 
 
 if __name__ == "__main__":

@@ -21,7 +21,7 @@ fi
 scenes=("$@")
 if [[ ${#scenes[@]} -eq 0 ]]; then
     if [[ ${#lighting[@]} -gt 0 ]]; then
-        scenes=(courtyard street_canyon)
+        scenes=(courtyard street_canyon reflective_spheres)
     else
         scenes=(cornell_box courtyard leak_wall offscreen_occluder cascade_span far_light open_plane plane_wall street_canyon)
     fi

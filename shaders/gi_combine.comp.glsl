@@ -5,7 +5,8 @@
 //   G = [E_ambient(n) / pi] + [E_lpv / pi] * [V] + [SSAO/SSDO gi]
 // The occlusion V multiplies only the GI (the direct light stays in the diffuse light buffer);
 // the SSAO/SSDO gi image already holds its occluded ambient and its bounce. Background pixels
-// get zero.
+// get zero. Alpha carries V (1 without occlusion) to compose, which scales the environment's
+// specular reflection by it.
 #include "gpu_types.h"
 #include "sh.h"
 
@@ -40,5 +41,5 @@ void main() {
         light += (params.flags & GI_COMBINE_LPV_OCCLUDED) != 0u ? gi.a * lpv : lpv;
     }
     if ((params.flags & GI_COMBINE_SCREEN_SPACE) != 0u) light += gi.rgb;
-    imageStore(indirectLight, pixel, vec4(light, 0.0));
+    imageStore(indirectLight, pixel, vec4(light, gi.a));  // a: the visibility, for compose's specular
 }

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "io/image_io.h"
+#include "lpv/specular_environment.h"
 #include "render_test_util.h"
 
 namespace lpv::test {
@@ -49,10 +50,12 @@ double imageSum(const HostImage& image) {
 class ConstantSky : public ::testing::Test {
 protected:
     static constexpr float kRadiance = 0.5f, kAlbedo = 0.5f;
-    RenderedFrame render(const std::string& method) {
+    RenderedFrame render(const std::string& method, float metallic = 0.0f, float roughness = 1.0f) {
         std::filesystem::path dir = scratchDirectory("constant_sky_" + std::to_string(counter_++));
         TestQuad floor{.corners = {glm::vec3(-5, 0, 5), glm::vec3(5, 0, 5), glm::vec3(5, 0, -5), glm::vec3(-5, 0, -5)},
-                       .baseColor = glm::vec3(kAlbedo)};
+                       .baseColor = glm::vec3(kAlbedo),
+                       .metallic = metallic,
+                       .roughness = roughness};
         TestLight dark{.type = LightType::Directional, .direction = {0, -1, 0}, .intensity = 0.0f};
         TestCamera camera{.eye = {0.0f, 3.0f, 0.0f}, .forward = {0, -1, 0}, .up = {0, 0, -1}, .yfov = 1.2f};
         std::filesystem::path file = writeTestScene(dir, "floor", TestScene{.quads = {floor}, .lights = {dark}, .cameras = {camera}});
@@ -76,6 +79,31 @@ TEST_F(ConstantSky, AmbientGivesAlbedoTimesRadiance) {
     for (uint32_t y = 4; y < 120; y += 23)
         for (uint32_t x = 4; x < 160; x += 31)
             EXPECT_NEAR(meanRgb(frame.indirect, glm::vec2(x, y), 0).g, expected, 0.005f * expected) << x << ", " << y;
+}
+
+// A constant sky prefilters to itself at every roughness, so a metal floor's environment
+// reflection is exactly base colour * L * E(n.v, roughness), E the specular albedo table the
+// GPU reads (CPU lookup at each pixel's n.v from the frame's camera): a mirror gives base * L
+// everywhere. Half-float buffers and the table's 16-bit texels allow 0.5 %.
+TEST_F(ConstantSky, AMetalFloorReflectsTheSkyTimesItsSpecularAlbedo) {
+    const std::vector<float> table = specularAlbedoTable();
+    for (float roughness : {0.0f, 0.5f, 0.8f}) {
+        RenderedFrame frame = render("ambient", 1.0f, roughness);
+        EXPECT_EQ(frame.validationMessages, 0u);
+        for (uint32_t y = 6; y < 120; y += 19)
+            for (uint32_t x = 6; x < 160; x += 29) {
+                // The camera looks straight down (yfov 1.2): n.v is the cosine of the pixel ray's
+                // angle to the view axis.
+                float tanHalf = std::tan(0.6f);
+                glm::vec2 ndc((x + 0.5f) / 80.0f - 1.0f, (y + 0.5f) / 60.0f - 1.0f);
+                float cosView = 1.0f / std::sqrt(1.0f + glm::dot(ndc * tanHalf * glm::vec2(160.0f / 120.0f, 1.0f),
+                                                                 ndc * tanHalf * glm::vec2(160.0f / 120.0f, 1.0f)));
+                float expected = kAlbedo * kRadiance *
+                                 specularAlbedoLookup(table, kSpecularAlbedoTableSize, cosView, roughness);
+                EXPECT_NEAR(frame.indirect.pixels[(size_t(y) * 160 + x) * 3 + 1], expected, 0.005f * expected)
+                    << "roughness " << roughness << " at " << x << ", " << y;
+            }
+    }
 }
 
 TEST_F(ConstantSky, OcclusionMethodsLeaveAnOpenFloorUnoccluded) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -97,6 +98,7 @@ TEST(SpecularEnvironment, ALinearMapIsScaledByTheLobesMeanCosine) {
                 double e = std::abs(double(env.levels[k][size_t(y) * w + x].g) - (1.0 + c * r.y));
                 worst = std::max(worst, e);
             }
+        std::printf("roughness %.1f: lobe mean cosine %.4f, largest error %.5f\n", roughness, c, worst);
         EXPECT_LT(worst, 0.01) << "roughness " << roughness << ", lobe mean cosine " << c;
     }
 }

@@ -110,6 +110,7 @@ TEST_F(Reconfigure, EachChangeGivesTheFrameOfARendererMadeWithIt) {
                                  Change{"radiance_hints.sample_offset=0.5", false}, Change{"ambient.enabled=true", true},
                                  Change{"gi.method=ambient", true}, Change{"ambient.intensity=2.5", false},
                                  Change{"gi.method=ssdo", true}, Change{"ambient.intensity=0.5", false},
+                                 Change{"ambient.reflections=false", true},
                                  Change{"gi.method=none", true}, Change{"tonemap.operator=drago", false},
                                  Change{"tonemap.key_mode=reinhard", false}, Change{"post.bloom=true", true},
                                  Change{"post.bloom_intensity=0.9", false}, Change{"tonemap.operator=reinhard_devlin", false},

@@ -46,6 +46,8 @@ class Material:
     texcoord: int = 0
     alpha_mode: str = "OPAQUE"     # OPAQUE or MASK (BLEND is read as MASK, like the renderer)
     alpha_cutoff: float = 0.5
+    metallic: float = 1.0          # glTF's defaults (a fully rough metal reads as diffuse,
+    roughness: float = 1.0         # mitsuba_scene.is_specular_metal)
 
 
 @dataclass
@@ -218,6 +220,8 @@ class _Reader:
         pbr = desc.get("pbrMetallicRoughness", {})
         mat = Material(name=desc.get("name", f"material{index}"))
         mat.base_color = tuple(float(c) for c in pbr.get("baseColorFactor", [1.0, 1.0, 1.0, 1.0]))
+        mat.metallic = float(pbr.get("metallicFactor", 1.0))
+        mat.roughness = float(pbr.get("roughnessFactor", 1.0))
         mode = desc.get("alphaMode", "OPAQUE")
         if mode == "BLEND":
             self.warn(f"materials[{index}]: alphaMode BLEND read as MASK")

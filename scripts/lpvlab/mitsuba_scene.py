@@ -1,8 +1,11 @@
 """Builds a Mitsuba 3 scene dictionary from a parsed glTF scene.
 
 Matching rules (docs/REFERENCE.md): PLY meshes in world space, every BSDF 'twosided'
-'diffuse' (one-sided BSDFs render back faces black, and the rasteriser lights both
-sides), alpha-masked materials wrapped in 'mask' with a binary opacity texture,
+(one-sided BSDFs render back faces black, and the rasteriser lights both sides): 'diffuse'
+with the base colour, except fully metallic materials short of fully rough, which are
+'conductor' (roughness 0) or 'roughconductor' (GGX, alpha = roughness^2) reflecting the base
+colour with no Fresnel falloff (material 'none'), as the renderer's specular colour does;
+alpha-masked materials wrapped in 'mask' with a binary opacity texture,
 perspective sensor with fov_axis 'y' and look_at from the camera's world transform,
 'hdrfilm' float32 RGB with a box filter, KHR_lights_punctual in radiometric units.
 Requires mi.set_variant('scalar_rgb') to have been called.
@@ -103,8 +106,25 @@ def _bitmap(array, wrap, nearest):
             "filter_type": "nearest" if nearest else "bilinear", "wrap_mode": wrap}
 
 
+def is_specular_metal(material):
+    """Fully metallic and not fully rough: the renderer's specular-only reading of the material
+    (shaders/include/material.glsl). A fully rough metal, glTF's default material among them,
+    the renderer reads as a diffuse surface of the base colour, and so does the reference."""
+    return material.metallic >= 1.0 and material.roughness < 1.0
+
+
+def surface_dict(material, reflectance):
+    if not is_specular_metal(material):
+        return {"type": "diffuse", "reflectance": reflectance}
+    if material.roughness <= 0.0:
+        return {"type": "conductor", "material": "none", "specular_reflectance": reflectance}
+    return {"type": "roughconductor", "material": "none", "distribution": "ggx",
+            "alpha": float(material.roughness) ** 2, "specular_reflectance": reflectance}
+
+
 def bsdf_dict(material):
-    """twosided(diffuse) with the base colour (texture sRGB-decoded, times the factor), maybe in a mask."""
+    """twosided(diffuse or conductor) with the base colour (texture sRGB-decoded, times the
+    factor), maybe in a mask."""
     factor = np.asarray(material.base_color, dtype=np.float64)
     if material.texture is not None:
         texels = material.texture.rgba.astype(np.float64) / 255.0
@@ -114,7 +134,7 @@ def bsdf_dict(material):
     else:
         reflectance = _rgb(factor[:3])
         alpha = np.array(factor[3])
-    bsdf = {"type": "twosided", "material": {"type": "diffuse", "reflectance": reflectance}}
+    bsdf = {"type": "twosided", "material": surface_dict(material, reflectance)}
     if material.alpha_mode != "MASK":
         return bsdf
     opacity = (alpha >= material.alpha_cutoff).astype(np.float32)
@@ -129,6 +149,10 @@ def build_scene_dict(scene, camera, lights, width, height, mesh_dir, warnings):
     os.makedirs(mesh_dir, exist_ok=True)
     result = {"type": "scene", "sensor": sensor_dict(camera, width, height, warnings)}
     bsdfs = [bsdf_dict(m) for m in scene.materials]
+    for m in scene.materials:
+        if 0.0 < m.metallic < 1.0:
+            warnings.append(f"material {m.name}: metallic {m.metallic:g} rendered diffuse (only fully metallic "
+                            "materials become conductors)")
     used = sorted({mesh.material for mesh in scene.meshes if bsdfs[mesh.material] is not None})
     for m in used:  # declared once and referenced, so a texture is not loaded per shape
         result[f"bsdf{m:04d}"] = bsdfs[m]

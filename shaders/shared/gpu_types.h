@@ -324,6 +324,8 @@ struct SsdoTemporalUniforms {
 #define GI_COMBINE_LPV 2u            // + the LPV resolve's irradiance / pi
 #define GI_COMBINE_LPV_OCCLUDED 4u   //   ... times the screen-space visibility V (gi.a)
 #define GI_COMBINE_SCREEN_SPACE 8u   // + the SSAO/SSDO gi image's rgb (occluded ambient, bounce)
+// The buffer's alpha holds the visibility V (1 without SSAO/SSDO): compose scales the
+// environment's specular reflection by it (ambient occlusion as specular occlusion).
 
 struct GiCombineParams {
     vec4 ambientSh[9];  // SH9 radiance of the ambient light times ambient.intensity, rgb (sh.h order)
@@ -331,6 +333,16 @@ struct GiCombineParams {
     uint width;
     uint height;
     uint pad0;
+};
+
+// Material compose (compose.frag): the environment's specular reflection, split-sum image-based
+// lighting (lpv/specular_environment.h, docs/ENVIRONMENT_REFLECTIONS.md). A uniform buffer (std140).
+#define COMPOSE_ENVIRONMENT_SPECULAR 1u  // add specular colour * prefiltered(r) * albedo(n.v) * V
+struct ComposeParams {
+    uint flags;                    // COMPOSE_*
+    float environmentIntensity;    // ambient.intensity
+    float environmentMaxLod;       // the prefiltered chain's last mip (roughness 1)
+    float albedoTableSize;         // texels per side of the specular albedo table
 };
 
 #ifdef __cplusplus

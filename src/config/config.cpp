@@ -153,6 +153,7 @@ const std::vector<KeyDescriptor>& keyTable() {
         {.name = "ambient.environment_encoding", .member = &Config::ambientEnvironmentEncoding, .allowed = {"float", "rgbm", "rgbd", "rgbe", "logluv"}, .help = "how ambient.environment stores HDR: float (EXR) or an encoded 8-bit RGBA PNG", .scope = KeyScope::Resources},
         {.name = "ambient.environment_range", .member = &Config::ambientEnvironmentRange, .minValue = 1, .maxValue = 65536, .help = "largest value an rgbm or rgbd environment holds (as it was encoded)", .scope = KeyScope::Resources},
         {.name = "ambient.intensity", .member = &Config::ambientIntensity, .minValue = 0, .maxValue = 100, .help = "scale of the environment radiance", .scope = KeyScope::Frame},
+        {.name = "ambient.reflections", .member = &Config::ambientReflections, .help = "specular reflection of ambient.environment on glossy and metal surfaces (GGX-prefiltered, split sum)", .scope = KeyScope::Resources},
         {.name = "ssdo.samples", .member = &Config::ssdoSamples, .minValue = 2, .maxValue = 64, .help = "samples per pixel of SSAO/SSDO", .scope = KeyScope::Frame},
         {.name = "ssdo.radius", .member = &Config::ssdoRadius, .minValue = 0.01, .maxValue = 10, .help = "sampling radius r_max, world metres", .scope = KeyScope::Frame},
         {.name = "ssdo.resolution", .member = &Config::ssdoResolution, .allowed = {"full", "half", "quarter"}, .help = "SSAO/SSDO resolution: full, half or quarter", .scope = KeyScope::Resources},

@@ -139,6 +139,10 @@ struct Config {
     std::string ambientEnvironmentEncoding = "float";
     float ambientEnvironmentRange = 6.0f;
     float ambientIntensity = 1.0f;   // ambient.intensity [0, 100] multiplies the environment radiance
+    // ambient.reflections: the environment's specular reflection on glossy and metal surfaces
+    // (split-sum image-based lighting, docs/ENVIRONMENT_REFLECTIONS.md); off: the ambient is
+    // diffuse only and specular comes from the scene's lights alone.
+    bool ambientReflections = true;
 
     // ssdo.* (screen-space occlusion, docs/SSDO.md): used by the methods with ssao or ssdo.
     uint32_t ssdoSamples = 16;             // ssdo.samples         [2, 64] per pixel (even keeps the pair symmetry)

@@ -3,6 +3,7 @@
 #include "gpu_types.h"
 
 static_assert(sizeof(gpu::Vertex) == 48);
+static_assert(sizeof(gpu::ComposeParams) == 16);
 static_assert(sizeof(gpu::MaterialParams) == 48);
 static_assert(sizeof(gpu::ViewUniforms) == 3 * 64 + 2 * 16);
 static_assert(sizeof(gpu::LightParams) == 64 + 5 * 16);

@@ -321,6 +321,31 @@ void uploadTextureWithMips(VulkanContext& ctx, Image& image, const uint8_t* rgba
     destroyBuffer(ctx, staging);
 }
 
+void uploadImageMips(VulkanContext& ctx, Image& image, const std::vector<std::vector<uint8_t>>& mips) {
+    VkDeviceSize total = 0;
+    for (const std::vector<uint8_t>& mip : mips) total += mip.size();
+    Buffer staging = createBuffer(ctx, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    std::vector<VkBufferImageCopy> copies;
+    VkDeviceSize offset = 0;
+    for (uint32_t k = 0; k < mips.size(); ++k) {
+        std::memcpy(static_cast<uint8_t*>(staging.mapped) + offset, mips[k].data(), mips[k].size());
+        copies.push_back({.bufferOffset = offset,
+                          .imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, k, 0, 1},
+                          .imageExtent = {std::max(1u, image.extent.width >> k), std::max(1u, image.extent.height >> k), 1}});
+        offset += mips[k].size();
+    }
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        imageBarrier(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                     VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        vkCmdCopyBufferToImage(cmd, staging.buffer, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, uint32_t(copies.size()),
+                               copies.data());
+        imageBarrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                     VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    });
+    destroyBuffer(ctx, staging);
+}
+
 std::vector<uint8_t> readbackImage(VulkanContext& ctx, const Image& image, uint32_t bytesPerTexel) {
     VkDeviceSize size = VkDeviceSize(image.extent.width) * image.extent.height * bytesPerTexel;
     Buffer staging = createBuffer(ctx, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);

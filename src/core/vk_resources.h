@@ -92,6 +92,9 @@ void barrierAfterTransfer(VkCommandBuffer cmd);
 // Uploads RGBA8 pixels into mip 0 and fills the chain with linear blits; leaves the image in
 // SHADER_READ_ONLY_OPTIMAL.
 void uploadTextureWithMips(VulkanContext& ctx, Image& image, const uint8_t* rgba, uint32_t width, uint32_t height);
+// Copies one tightly packed byte array per mip (mip k is max(1, width >> k) x max(1, height >> k)
+// texels of the image's format) into a sampled image and leaves it SHADER_READ_ONLY_OPTIMAL.
+void uploadImageMips(VulkanContext& ctx, Image& image, const std::vector<std::vector<uint8_t>>& mips);
 
 // Copies a 2-D colour or depth image (layer 0, mip 0) into host memory; returns the raw texels.
 // The image must be in TRANSFER_SRC_OPTIMAL layout.

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <functional>
 #include <numbers>
+#include <thread>
 
 #include "lpv/sh_environment.h"
 
@@ -132,29 +134,50 @@ void basisAround(glm::dvec3 n, glm::dvec3& t, glm::dvec3& b) {
     b = {c, sign + n.y * n.y * a, -n.y};
 }
 
-// One texel of a rough level: the n.l-weighted GGX convolution around `r` with n = v = r.
-glm::vec3 convolve(const std::vector<Level>& pyramid, glm::dvec3 r, double alpha, uint32_t samples) {
+// One sample of a rough level's lobe in the frame of its texel's direction (n = v = r = +Z): the
+// same for every texel, so computed once per level.
+struct LobeSample {
+    glm::dvec3 light;  // the reflected direction, local
+    double weight;     // n.l
+    double lod;        // the pyramid level whose texels match the sample's solid angle
+};
+
+std::vector<LobeSample> lobeSamples(double alpha, uint32_t samples, const Level& base) {
+    // pdf(l) = D (n.h) / (4 v.h) = D / 4 with n = v; each sample stands for 1 / (N pdf) sr.
+    const double texelSolidAngle = 4.0 * kPi / (double(base.width) * base.height);
+    std::vector<LobeSample> lobe;
+    for (uint32_t i = 0; i < samples; ++i) {
+        glm::dvec3 h = ggxHalfVector(hammersley(i, samples), alpha);
+        double cosLight = 2.0 * h.z * h.z - 1.0;
+        if (cosLight <= 0.0) continue;
+        double sampleSolidAngle = 4.0 / (double(samples) * ggxDistribution(h.z, alpha));
+        lobe.push_back({2.0 * h.z * h - glm::dvec3(0.0, 0.0, 1.0), cosLight,
+                        std::max(0.0, 0.5 * std::log2(sampleSolidAngle / texelSolidAngle))});
+    }
+    return lobe;
+}
+
+// One texel of a rough level: the n.l-weighted GGX convolution around `r`.
+glm::vec3 convolve(const std::vector<Level>& pyramid, glm::dvec3 r, const std::vector<LobeSample>& lobe) {
     glm::dvec3 t, b;
     basisAround(r, t, b);
-    const Level& base = pyramid.front();
-    double texelSolidAngle = 4.0 * kPi / (double(base.width) * base.height);
     glm::dvec3 sum(0.0);
     double weight = 0.0;
-    for (uint32_t i = 0; i < samples; ++i) {
-        glm::dvec3 hLocal = ggxHalfVector(hammersley(i, samples), alpha);
-        glm::dvec3 h = t * hLocal.x + b * hLocal.y + r * hLocal.z;
-        double cosHalf = hLocal.z;
-        glm::dvec3 l = 2.0 * cosHalf * h - r;
-        double cosLight = 2.0 * cosHalf * cosHalf - 1.0;
-        if (cosLight <= 0.0) continue;
-        // pdf(l) = D (n.h) / (4 v.h) = D / 4 with n = v; the sample stands for 1 / (N pdf) sr.
-        double pdf = ggxDistribution(cosHalf, alpha) / 4.0;
-        double sampleSolidAngle = 1.0 / (double(samples) * pdf);
-        double lod = 0.5 * std::log2(sampleSolidAngle / texelSolidAngle);
-        sum += cosLight * glm::dvec3(samplePyramid(pyramid, latLongFromDirection(glm::vec3(l)), std::max(lod, 0.0)));
-        weight += cosLight;
+    for (const LobeSample& s : lobe) {
+        glm::dvec3 l = t * s.light.x + b * s.light.y + r * s.light.z;
+        sum += s.weight * glm::dvec3(samplePyramid(pyramid, latLongFromDirection(glm::vec3(l)), s.lod));
+        weight += s.weight;
     }
     return glm::vec3(sum / weight);
+}
+
+// Runs rows(first, end) over [0, count) split across the machine's cores.
+void forRows(uint32_t count, const std::function<void(uint32_t, uint32_t)>& rows) {
+    uint32_t threads = std::clamp(std::thread::hardware_concurrency(), 1u, std::max(1u, count));
+    std::vector<std::thread> workers;
+    for (uint32_t k = 0; k < threads; ++k)
+        workers.emplace_back(rows, count * k / threads, count * (k + 1) / threads);
+    for (std::thread& worker : workers) worker.join();
 }
 
 }  // namespace
@@ -167,16 +190,17 @@ PrefilteredEnvironment prefilterEnvironment(const FloatRgbImage& map, const Pref
     for (uint32_t k = 1; k < settings.levels; ++k) {
         uint32_t w = std::max(1u, base.width >> k), h = std::max(1u, base.height >> k);
         double roughness = double(k) / double(settings.levels - 1);
-        double alpha = roughness * roughness;
         // Each level has a quarter of the texels above it: twice the samples keep the filtered
         // reads on finer levels (less blur than the lobe) for half the time.
-        uint32_t samples = settings.samples << std::min(k - 1, 4u);
+        const std::vector<LobeSample> lobe = lobeSamples(roughness * roughness, settings.samples << std::min(k - 1, 4u), base);
         std::vector<glm::vec3> level(size_t(w) * h);
-        for (uint32_t y = 0; y < h; ++y)
-            for (uint32_t x = 0; x < w; ++x) {
-                glm::vec3 r = directionFromLatLong({(float(x) + 0.5f) / float(w), (float(y) + 0.5f) / float(h)});
-                level[size_t(y) * w + x] = convolve(pyramid, glm::dvec3(r), alpha, samples);
-            }
+        forRows(h, [&](uint32_t first, uint32_t end) {
+            for (uint32_t y = first; y < end; ++y)
+                for (uint32_t x = 0; x < w; ++x) {
+                    glm::vec3 r = directionFromLatLong({(float(x) + 0.5f) / float(w), (float(y) + 0.5f) / float(h)});
+                    level[size_t(y) * w + x] = convolve(pyramid, glm::dvec3(r), lobe);
+                }
+        });
         env.levels.push_back(std::move(level));
     }
     return env;

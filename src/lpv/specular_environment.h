@@ -33,7 +33,7 @@ struct PrefilterSettings {
     uint32_t levels = 6;             // roughness 0, 0.2, ..., 1
     uint32_t minBaseWidth = 64;      // a smaller map is resampled up to this (levels need texels)
     uint32_t maxBaseWidth = 512;     // a larger one is filtered down (a mirror at 1 texel per 0.7 degree)
-    uint32_t samples = 256;          // GGX samples per texel of a rough level
+    uint32_t samples = 128;          // GGX samples per texel at roughness 0.2, doubling per level
 };
 
 // Level 0: the map resampled to a power-of-two width in [minBaseWidth, maxBaseWidth] (a map

@@ -1,20 +1,33 @@
 #include "passes/compose_pass.h"
 
+#include <cstring>
+
 #include "core/resource_sync.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
 
 namespace lpv {
 
-void ComposePass::create(VulkanContext& ctx, VkDescriptorPool pool, const GpuScene& scene, const RenderTargets& t) {
+void ComposePass::create(VulkanContext& ctx, VkDescriptorPool pool, const GpuScene& scene, const RenderTargets& t,
+                         const EnvironmentLighting& environment) {
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    lightSetLayout = createSetLayout(ctx, {{0, sampled, VK_SHADER_STAGE_FRAGMENT_BIT},
-                                           {1, sampled, VK_SHADER_STAGE_FRAGMENT_BIT},
-                                           {2, sampled, VK_SHADER_STAGE_FRAGMENT_BIT}});
+    const VkShaderStageFlags fragment = VK_SHADER_STAGE_FRAGMENT_BIT;
+    lightSetLayout = createSetLayout(ctx, {{0, sampled, fragment},
+                                           {1, sampled, fragment},
+                                           {2, sampled, fragment},
+                                           {3, sampled, fragment},
+                                           {4, sampled, fragment},
+                                           {5, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fragment}});
     lightSet = allocateSet(ctx, pool, lightSetLayout);
     writeImageDescriptor(ctx, lightSet, 0, sampled, t.diffuseLight.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     writeImageDescriptor(ctx, lightSet, 1, sampled, t.specularLight.view, t.pointSampler, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     writeImageDescriptor(ctx, lightSet, 2, sampled, t.indirectLight.view, t.pointSampler, VK_IMAGE_LAYOUT_GENERAL);
+    writeImageDescriptor(ctx, lightSet, 3, sampled, environment.prefiltered.view, environment.prefilteredSampler,
+                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    writeImageDescriptor(ctx, lightSet, 4, sampled, environment.specularAlbedo.view, environment.tableSampler,
+                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    params = createBuffer(ctx, sizeof(gpu::ComposeParams), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true, "the compose uniforms");
+    writeBufferDescriptor(ctx, lightSet, 5, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, params.buffer);
     pipelines = createGeometryPipelines(ctx, scene,
                                         GraphicsPipelineDesc{.vertexShader = "geometry.vert",
                                                              .fragmentShader = "compose.frag",
@@ -24,6 +37,10 @@ void ComposePass::create(VulkanContext& ctx, VkDescriptorPool pool, const GpuSce
                                                              .depthWrite = false,
                                                              .depthCompare = VK_COMPARE_OP_EQUAL},
                                         lightSetLayout);
+}
+
+void ComposePass::update(const gpu::ComposeParams& composeParams) const {
+    std::memcpy(params.mapped, &composeParams, sizeof(composeParams));
 }
 
 void ComposePass::record(const PassRecorder& rec, const FrameData& frame) const {
@@ -57,6 +74,7 @@ void ComposePass::record(const PassRecorder& rec, const FrameData& frame) const 
 void ComposePass::destroy(VulkanContext& ctx) {
     destroyGeometryPipelines(ctx, pipelines);
     vkDestroyDescriptorSetLayout(ctx.device, lightSetLayout, nullptr);
+    destroyBuffer(ctx, params);
     *this = {};  // destroying twice (a failed rebuild's clean-up) is harmless
 }
 

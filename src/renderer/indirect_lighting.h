@@ -25,6 +25,7 @@
 #include "config/config.h"
 #include "renderer/frame_data.h"
 #include "renderer/host_image.h"
+#include "sh.h"
 
 namespace lpv {
 
@@ -44,6 +45,9 @@ struct GiSetup {
     const RenderTargets& targets;
     const Buffer& lights;                 // gpu::LightParams per light
     const std::vector<std::string>& aovs;  // the AOV names the caller will read back
+    // The environment's SH9 radiance (renderer/environment_lighting.h), zero unless gi.method
+    // uses the ambient light and ambient.enabled is on.
+    gpu::SH9Color ambientSh{};
     glm::vec3 eye{0.0f}, viewDirection{0.0f, 0.0f, -1.0f};  // the first frame's camera
 };
 

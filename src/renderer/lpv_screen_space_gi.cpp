@@ -7,7 +7,7 @@ std::unique_ptr<IndirectLighting> createLpvScreenSpaceGi(const GiSetup& setup) {
 }
 
 LpvScreenSpaceGi::LpvScreenSpaceGi(const GiSetup& s) {
-    screenSpace_ = std::make_unique<ScreenSpaceGi>(s.ctx, s.pool, s.config, s.targets, wantsSsdoTermImages(s.aovs));
+    screenSpace_ = std::make_unique<ScreenSpaceGi>(s.ctx, s.pool, s.config, s.targets, s.ambientSh, wantsSsdoTermImages(s.aovs));
     lpv_ = std::make_unique<LpvGi>(s.ctx, s.pool, s.scene, s.config, s.gpuScene, s.targets, s.gpuScene.views, s.lights,
                                    s.eye, s.viewDirection, screenSpace_->lpvLight(), screenSpace_->lpvBentCone());
     screenSpace_->bindLpv(*lpv_);

@@ -82,6 +82,7 @@ void Renderer::createSizedResources() {
     // First, before anything is made: a film curve file that does not load changes nothing.
     filmCurve_ = config_.filmCurve.empty() ? builtinFilmCurve() : loadFilmCurve(resolveRepositoryPath(config_.filmCurve));
     gradingLuts_ = loadGradingLuts(config_);
+    environment_.create(ctx_, config_);  // reads ambient.environment when the method uses it
     uint32_t shadowLayers = 0, pointLights = 0;
     countShadowMaps(scene_, shadowLayers, pointLights);
     // The passes' and the GI method's sets (a dozen at most); the scene's material sets live in
@@ -90,7 +91,7 @@ void Renderer::createSizedResources() {
     targets_ = createRenderTargets(ctx_, config_.width, config_.height, shadowLayers, config_.shadowResolution, pointLights,
                                    config_.pointShadowResolution);
     lightPrepass_.create(ctx_, framePool_, gpuScene_, targets_, lightsBuffer_);
-    composePass_.create(ctx_, framePool_, gpuScene_, targets_);
+    composePass_.create(ctx_, framePool_, gpuScene_, targets_, environment_);
     tonemapPass_.create(ctx_, framePool_, targets_, filmCurve_);
     bloomPass_.create(ctx_, targets_, tonemapPass_.stats, config_.bloom ? uint32_t(config_.bloomLevels) : 0u);
     colorGradingPass_.create(ctx_, targets_, gradingLuts_);
@@ -121,6 +122,7 @@ void Renderer::createSizedResources() {
                                     .targets = targets_,
                                     .lights = lightsBuffer_,
                                     .aovs = aovs_,
+                                    .ambientSh = environment_.radianceSh,
                                     .eye = cam.eye(),
                                     .viewDirection = cam.viewDirection()});
     }
@@ -134,6 +136,7 @@ void Renderer::destroySizedResources() {
     filmGrainPass_.destroy(ctx_);
     tonemapPass_.destroy(ctx_);
     composePass_.destroy(ctx_);
+    environment_.destroy(ctx_);
     lightPrepass_.destroy(ctx_);
     destroyRenderTargets(ctx_, targets_);
     vkDestroyDescriptorPool(ctx_.device, framePool_, nullptr);
@@ -209,6 +212,7 @@ void Renderer::prepareFrame() {
     frame_.shadowViews = std::move(lights.views);
     for (ShadowView& v : frame_.shadowViews) v.draws = cullDraws(scene_, views[v.viewIndex].clipFromWorld, config_.frustumCulling);
     for (RsmView& v : frame_.rsmViews) v.draws = cullDraws(scene_, views[v.viewIndex].clipFromWorld, config_.frustumCulling);
+    composePass_.update(environment_.composeParams(config_));  // ambient.intensity may change per frame
     frame_.lightScissors.clear();
     for (const Light& light : scene_.lights)
         frame_.lightScissors.push_back(lightScissor(light, scene_.bounds, views[0].clipFromWorld, config_.width, config_.height));
@@ -391,7 +395,7 @@ HostImage Renderer::readbackImageAs(const Image& target, uint32_t channels) {
 
 uint64_t Renderer::gpuMemoryBytes() const {
     return renderTargetBytes(targets_) + gpuScene_.vertices.size + gpuScene_.indices.size + gpuScene_.textureBytes +
-           (gi_ ? gi_->memoryBytes() : 0);
+           environment_.memoryBytes() + (gi_ ? gi_->memoryBytes() : 0);
 }
 
 const LpvGi* Renderer::lpv() const {

@@ -125,6 +125,7 @@ private:
     ShadowPass shadowPass_;
     GBufferPass gbufferPass_;
     LightPrepass lightPrepass_;
+    EnvironmentLighting environment_;  // the SH ambient and the specular reflection's images
     ComposePass composePass_;
     TonemapPass tonemapPass_;
     BloomPass bloomPass_;

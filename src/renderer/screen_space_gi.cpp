@@ -6,14 +6,12 @@
 #include "core/resource_sync.h"
 #include "core/input_error.h"
 #include "core/vk_context.h"
-#include "lpv/sh_environment.h"
-#include "core/repository_path.h"
 #include "renderer/lpv_gi.h"
 
 namespace lpv {
 
 std::unique_ptr<IndirectLighting> createScreenSpaceGi(const GiSetup& s) {
-    return std::make_unique<ScreenSpaceGi>(s.ctx, s.pool, s.config, s.targets, wantsSsdoTermImages(s.aovs));
+    return std::make_unique<ScreenSpaceGi>(s.ctx, s.pool, s.config, s.targets, s.ambientSh, wantsSsdoTermImages(s.aovs));
 }
 
 bool wantsSsdoTermImages(const std::vector<std::string>& aovs) {
@@ -23,16 +21,8 @@ bool wantsSsdoTermImages(const std::vector<std::string>& aovs) {
 }
 
 ScreenSpaceGi::ScreenSpaceGi(VulkanContext& ctx, VkDescriptorPool pool, const Config& config, const RenderTargets& t,
-                             bool termImages)
-    : ctx_(ctx), config_(config), targets_(t), method_(parseGiMethod(config.giMethod)) {
-    if (method_.ambient && config.ambientEnabled) {
-        try {
-            ambient_ = loadEnvironmentSh(resolveRepositoryPath(config.ambientEnvironment), config.ambientEnvironmentEncoding,
-                                         config.ambientEnvironmentRange);
-        } catch (const InputError& e) {
-            throw InputError("ambient.environment: " + e.text);
-        }
-    }
+                             const gpu::SH9Color& ambientSh, bool termImages)
+    : ctx_(ctx), config_(config), targets_(t), method_(parseGiMethod(config.giMethod)), ambient_(ambientSh) {
     gatherLpv_ = method_.lpv && method_.occlusion == GiOcclusion::Ssdo && !method_.bentCone;
     settings_ = SsdoSettings{.sampleCount = config.ssdoSamples,
                              .radius = config.ssdoRadius,

@@ -38,10 +38,9 @@ bool wantsSsdoTermImages(const std::vector<std::string>& aovs);
 class ScreenSpaceGi : public IndirectLighting {
 public:
     // termImages: keep the SSDO direct and bounce terms at full resolution (for their AOVs).
-    // Loads the environment when the method uses the ambient light and ambient.enabled is on
-    // (InputError naming ambient.environment and the file when it is missing or malformed).
+    // ambientSh: the environment's SH9 radiance (GiSetup::ambientSh; zero without one).
     ScreenSpaceGi(VulkanContext& ctx, VkDescriptorPool pool, const Config& config, const RenderTargets& targets,
-                  bool termImages);
+                  const gpu::SH9Color& ambientSh, bool termImages);
     ~ScreenSpaceGi() override;
     ScreenSpaceGi(const ScreenSpaceGi&) = delete;
     ScreenSpaceGi& operator=(const ScreenSpaceGi&) = delete;
