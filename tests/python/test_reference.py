@@ -217,3 +217,17 @@ def test_environment_on_a_plane_adds_its_hemisphere_irradiance(tmp_path):
     indirect = exr.read_rgb(out / "full.exr") - exr.read_rgb(out / "direct.exr")
     assert abs(float(indirect.mean()) / (ALBEDO * 1.0) - 1.0) < 0.02, indirect.mean()  # 64 spp: pixels are noisy
     np.testing.assert_allclose(indirect, ALBEDO * 1.0, rtol=0.3)
+
+
+def test_fully_metallic_materials_become_conductors_and_the_rest_stays_diffuse():
+    from lpvlab.gltf import Material
+    from lpvlab.mitsuba_scene import surface_dict
+
+    reflectance = {"type": "rgb", "value": [0.9, 0.8, 0.7]}
+    mirror = surface_dict(Material(metallic=1.0, roughness=0.0), reflectance)
+    assert mirror["type"] == "conductor" and mirror["material"] == "none" and mirror["specular_reflectance"] is reflectance
+    rough = surface_dict(Material(metallic=1.0, roughness=0.5), reflectance)
+    assert rough["type"] == "roughconductor" and rough["distribution"] == "ggx" and rough["alpha"] == pytest.approx(0.25)
+    # glTF's default material (metallic 1, roughness 1) and dielectrics stay diffuse, as before.
+    for material in (Material(), Material(metallic=0.0, roughness=0.2), Material(metallic=0.5, roughness=0.3)):
+        assert surface_dict(material, reflectance) == {"type": "diffuse", "reflectance": reflectance}
