@@ -119,6 +119,33 @@ def points(with_triangles):
     b.write(path(name + ".gltf"), name + ".bin")
 
 
+def points_and_lines():
+    """A model made only of points and lines, with no camera and no lights (as the
+    glTF-Asset-Generator's primitive-mode models are): a 9x9 grid of red POINTS in the z = 0
+    plane (x, y in [-1, 1]), a green LINE_LOOP square around it (indexed, 4 vertices), blue
+    LINES (two segments, the grid's diagonals) and a white LINE_STRIP zigzag at z = 0.5 with
+    normals (+Z, so it is lit); the first three have no normals (drawn unlit)."""
+    b = GltfBuilder(GENERATOR)
+    red = b.add_material("red", (1.0, 0.0, 0.0, 1.0), metallic=0.0)
+    green = b.add_material("green", (0.0, 1.0, 0.0, 1.0), metallic=0.0)
+    blue = b.add_material("blue", (0.0, 0.0, 1.0, 1.0), metallic=0.0)
+    white = b.add_material("white", (1.0, 1.0, 1.0, 1.0), metallic=0.0)
+    grid = [(-1.0 + 0.25 * i, -1.0 + 0.25 * j, 0.0) for j in range(9) for i in range(9)]
+    square = [(-1.2, -1.2, 0.0), (1.2, -1.2, 0.0), (1.2, 1.2, 0.0), (-1.2, 1.2, 0.0)]
+    diagonals = [(-1.0, -1.0, 0.0), (1.0, 1.0, 0.0), (-1.0, 1.0, 0.0), (1.0, -1.0, 0.0)]
+    zigzag = [(-1.0 + 0.5 * i, 0.2 * (i % 2), 0.5) for i in range(5)]
+    primitives = [
+        {"attributes": {"POSITION": b.add_floats(grid, "VEC3", with_bounds=True)}, "mode": 0, "material": red},
+        {"attributes": {"POSITION": b.add_floats(square, "VEC3", with_bounds=True)}, "mode": 2, "material": green,
+         "indices": b.add_indices([0, 1, 2, 3], UBYTE)},
+        {"attributes": {"POSITION": b.add_floats(diagonals, "VEC3", with_bounds=True)}, "mode": 1, "material": blue},
+        {"attributes": {"POSITION": b.add_floats(zigzag, "VEC3", with_bounds=True),
+                        "NORMAL": b.add_floats([(0.0, 0.0, 1.0)] * 5, "VEC3")}, "mode": 3, "material": white},
+    ]
+    b.set_scene([b.add_node({"mesh": b.add_mesh("points_and_lines", primitives)})])
+    b.write(path("points_and_lines.gltf"), "points_and_lines.bin")
+
+
 def no_normals():
     """Two triangles sharing the edge (0,0,0)-(1,0,0): one in the z = 0 plane (face normal +Z),
     one in the y = 0 plane (face normal +Y). Smooth normals would blend them at the shared edge."""
@@ -283,6 +310,7 @@ def main():
     strip_and_fan()
     points(with_triangles=True)
     points(with_triangles=False)
+    points_and_lines()
     no_normals()
     hierarchy()
     scene_selection()

@@ -54,6 +54,13 @@ vec3 environmentSpecular(MaterialParams material) {
 
 void main() {
     vec4 baseColor = baseColorOrDiscard(material, inUv);
+    if (draw.passIndex == DRAW_PASS_POINTS_AND_LINES && dot(inNormal, inNormal) == 0.0) {
+        // A point or line without normals: its base colour, unlit (the Khronos sample viewer's
+        // reading), counted as direct light.
+        outRadiance = vec4(baseColor.rgb, 1.0);
+        outIndirectRadiance = vec4(0.0, 0.0, 0.0, 1.0);
+        return;
+    }
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec3 diffuse = texelFetch(diffuseLight, pixel, 0).rgb;
     vec3 specular = texelFetch(specularLight, pixel, 0).rgb;

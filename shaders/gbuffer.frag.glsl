@@ -1,7 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #define FRAGMENT_SHADER
-// G-buffer: world normal + specular power, diffuse albedo. Depth comes from the depth attachment.
+// G-buffer: world normal + specular power, diffuse albedo (alpha 1 on surfaces, 0 on points and
+// lines, which the LPV's G-buffer occlusion skips). Depth comes from the depth attachment.
 #include "include/scene_bindings.glsl"
 #include "include/material.glsl"
 
@@ -16,7 +17,12 @@ layout(location = 1) out vec4 outAlbedo;
 
 void main() {
     vec4 baseColor = baseColorOrDiscard(material, inUv);
-    vec3 normal = shadingNormal(material, inNormal, inTangent, inUv, gl_FrontFacing);
+    bool pointOrLine = draw.passIndex == DRAW_PASS_POINTS_AND_LINES;
+    // An unlit point or line (no normal) faces the camera, so that the passes reading the
+    // G-buffer see a finite normal; compose ignores their light.
+    vec3 normal = pointOrLine && dot(inNormal, inNormal) == 0.0
+                      ? normalize(loadCameraPosition(draw.viewIndex) - inWorldPosition)
+                      : shadingNormal(material, inNormal, inTangent, inUv, gl_FrontFacing);
     outNormalSpecPower = vec4(normal, specularPower(material.roughness));
-    outAlbedo = vec4(diffuseAlbedo(material, baseColor.rgb), 1.0);
+    outAlbedo = vec4(diffuseAlbedo(material, baseColor.rgb), pointOrLine ? 0.0 : 1.0);
 }

@@ -22,5 +22,6 @@ void main() {
     outUv = vec2(vertex.u, vertex.v);
     outTangent = vec4(mat3(worldFromObject) * vertex.tangent.xyz, vertex.tangent.w);
     gl_Position = loadClipFromWorld(draw.viewIndex) * world;
+    gl_PointSize = 1.0;  // point-list draws (glTF POINTS): one pixel, as the Khronos sample viewer
     outMaterial = loadMaterial(draw.materialIndex);
 }

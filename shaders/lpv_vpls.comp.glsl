@@ -46,7 +46,8 @@ void extractGbufferBlock(ivec2 block, uint index) {
     ivec2 pixel = min(block * int(params.stride) + int(params.stride) / 2, size - 1);
     float depth = texelFetch(gbufferDepth, pixel, 0).r;
     ViewUniforms view = views[0];
-    if (depth >= 1.0) {
+    // Background, or a point or line (albedo alpha 0): no surface for the geometry volume.
+    if (depth >= 1.0 || texelFetch(gbufferAlbedo, pixel, 0).a < 0.5) {
         surfels[index] = LpvSurfel(vec3(0.0), 0.0, vec3(0.0), LPV_SURFEL_FROM_GBUFFER, vec3(0.0), 0.0);
         return;
     }

@@ -14,6 +14,7 @@
 #include "core/input_error.h"
 #include "render_test_util.h"
 #include "scene/gltf_loader.h"
+#include "scene/mesh_geometry.h"
 
 namespace {
 
@@ -135,13 +136,46 @@ TEST(GltfLoader, TriangleFanBecomesList) {
     for (uint32_t t = 0; t < 3; ++t) expectVec(faceNormal(scene, scene.draws[0], t), {0, 0, 1});
 }
 
-TEST(GltfLoader, PointsAreSkippedWithOneWarning) {
+TEST(GltfLoader, PointsBesideTrianglesAreDrawsOfTheirOwn) {
     const Scene scene = lpv::loadGltfScene(fixture("points_and_triangles.gltf"));
-    EXPECT_EQ(scene.draws.size(), 1u);
-    EXPECT_EQ(scene.stats.triangleCount, 1u);
-    EXPECT_EQ(countWarningsContaining(scene, "point"), 1u);  // two point primitives, one warning
-    EXPECT_EQ(scene.warnings.size(), 1u);
-    expectVec(scene.bounds.max, {1, 1, 0});  // the points at (5, 5, 5) are not geometry
+    ASSERT_EQ(scene.draws.size(), 3u);
+    EXPECT_EQ(scene.stats.triangleCount, 1u);  // points are not triangles
+    EXPECT_TRUE(scene.warnings.empty());
+    EXPECT_EQ(scene.draws[0].topology, lpv::Topology::Points);
+    EXPECT_EQ(drawIndices(scene, scene.draws[0]), (std::vector<uint32_t>{0, 1, 2}));
+    EXPECT_EQ(scene.draws[2].topology, lpv::Topology::Triangles);
+    expectVec(scene.bounds.max, {6, 6, 5});  // the points frame the default camera too
+}
+
+// tests/data/gltf/points_and_lines.gltf (scripts/gen_test_data.py): POINTS, an indexed
+// LINE_LOOP, LINES and a LINE_STRIP with normals, no triangles, no camera, no lights.
+TEST(GltfLoader, EveryPointAndLineModeBecomesAPointOrLineList) {
+    const Scene scene = lpv::loadGltfScene(fixture("points_and_lines.gltf"));
+    ASSERT_EQ(scene.draws.size(), 4u);
+    EXPECT_EQ(scene.stats.triangleCount, 0u);
+    EXPECT_EQ(scene.draws[0].topology, lpv::Topology::Points);
+    EXPECT_EQ(scene.draws[0].indexCount, 81u);
+    EXPECT_EQ(scene.draws[1].topology, lpv::Topology::Lines);
+    EXPECT_EQ(drawIndices(scene, scene.draws[1]), (std::vector<uint32_t>{0, 1, 1, 2, 2, 3, 3, 0}));  // the loop closes
+    EXPECT_EQ(drawIndices(scene, scene.draws[2]), (std::vector<uint32_t>{0, 1, 2, 3}));
+    EXPECT_EQ(drawIndices(scene, scene.draws[3]), (std::vector<uint32_t>{0, 1, 1, 2, 2, 3, 3, 4}));  // strip pairs
+    // Without NORMAL the normal stays zero (the shaders draw such points and lines unlit); the
+    // strip keeps its +Z.
+    expectVec(scene.vertices[size_t(scene.draws[0].vertexOffset)].normal, {0, 0, 0});
+    expectVec(scene.vertices[size_t(scene.draws[3].vertexOffset)].normal, {0, 0, 1});
+}
+
+TEST(MeshGeometry, LineModesFollowTheSpec) {
+    std::vector<uint32_t> out;
+    lpv::appendLineList(lpv::LineMode::List, {4, 5, 6, 7, 8}, out);  // the unpaired 8 is dropped
+    EXPECT_EQ(out, (std::vector<uint32_t>{4, 5, 6, 7}));
+    out.clear();
+    lpv::appendLineList(lpv::LineMode::Loop, {4, 5, 6}, out);
+    EXPECT_EQ(out, (std::vector<uint32_t>{4, 5, 5, 6, 6, 4}));
+    out.clear();
+    lpv::appendLineList(lpv::LineMode::Strip, {4}, out);  // one vertex makes no line
+    lpv::appendLineList(lpv::LineMode::Loop, {4}, out);
+    EXPECT_TRUE(out.empty());
 }
 
 TEST(GltfLoader, MissingNormalsAreFlat) {
@@ -366,7 +400,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadFile{"unknown_extension.gltf", "EXT_made_up_extension"},
                       BadFile{"index_out_of_range.gltf", "index 7 is out of range"},
                       BadFile{"missing_bin.gltf", "does_not_exist.bin"}, BadFile{"version3.gltf", "version 3.0"},
-                      BadFile{"minversion_21.gltf", "minVersion 2.1"}, BadFile{"minversion_22.gltf", "minVersion 2.2"}, BadFile{"points_only.gltf", "no triangles"},
+                      BadFile{"minversion_21.gltf", "minVersion 2.1"}, BadFile{"minversion_22.gltf", "minVersion 2.2"},
                       BadFile{"oob_accessor.gltf", "past the end"}, BadFile{"nan_position.gltf", "NaN"},
                       BadFile{"sparse.gltf", "sparse"}, BadFile{"does_not_exist.gltf", "not found"}));
 

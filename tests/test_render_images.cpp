@@ -361,5 +361,60 @@ TEST(AnalyticRadiance, SpotLightFollowsInverseSquareAndCosine) {
     EXPECT_EQ(meanRgb(frame.direct, projectWorldPoint(frame, outside).pixel, 0).g, 0.0f);
 }
 
+// ---- points_and_lines (scripts/gen_test_data.py): red POINTS on a grid in z = 0, a green
+// LINE_LOOP, blue LINES along the grid's diagonals, all without normals; a white LINE_STRIP with
+// normal +Z at z = 0.5. No camera and no lights: the CLI's fitted camera and default sun
+// (elevation 55 deg, azimuth 30 deg, 5 lux).
+
+// The brightest pixel of channel c in the 3x3 window around the pixel holding `point` (a
+// one-pixel line covers a pixel whose centre is within half a pixel of it, not always the
+// pixel the point falls in).
+glm::vec3 brightestNear(const HostImage& image, glm::vec2 point, int c) {
+    glm::vec3 best(0.0f);
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            glm::vec3 v = meanRgb(image, point + glm::vec2(dx, dy), 0);
+            if (v[c] > best[c]) best = v;
+        }
+    return best;
+}
+
+TEST(PointsAndLines, DrawnOnePixelWideUnlitOrLitAndKeptOutOfTheLpv) {
+    RenderedFrame frame = renderSceneForTest(std::string(LPV_TEST_DATA_DIR) + "/gltf/points_and_lines.gltf", kWidth, kHeight,
+                                             goldenSettings({"gi.method=lpv"}));
+    EXPECT_EQ(frame.validationMessages, 0u);
+    // Unlit points show their base colour exactly, one pixel each (away from the diagonals and
+    // the strip in front of the middle rows).
+    int checked = 0;
+    for (int j = 0; j < 9; ++j)
+        for (int i = 0; i < 9; ++i) {
+            if (i == j || i + j == 8 || j == 4 || j == 5) continue;
+            ProjectedPoint p = projectWorldPoint(frame, glm::vec3(-1.0f + 0.25f * i, -1.0f + 0.25f * j, 0.0f));
+            ASSERT_TRUE(p.onScreen);
+            glm::vec3 hdr = brightestNear(frame.hdr, p.pixel, 0);  // a point on a pixel edge may land either side
+            EXPECT_NEAR(hdr.r, 1.0f, 2e-3f) << i << ", " << j;
+            EXPECT_NEAR(hdr.g + hdr.b, 0.0f, 1e-6f) << i << ", " << j;
+            ++checked;
+        }
+    EXPECT_EQ(checked, 49);
+    // The unlit loop and diagonals show theirs.
+    EXPECT_NEAR(brightestNear(frame.hdr, projectWorldPoint(frame, {0.0f, -1.2f, 0.0f}).pixel, 1).g, 1.0f, 2e-3f);
+    EXPECT_NEAR(brightestNear(frame.hdr, projectWorldPoint(frame, {-0.6f, -0.6f, 0.0f}).pixel, 2).b, 1.0f, 2e-3f);
+    // The strip has normals, so it is lit: Lambertian albedo 1 under the sun, E / pi with
+    // E = 5 lux * cos(55 deg) cos(30 deg) (n = +Z); nothing shadows it (points and lines are
+    // not in the shadow maps).
+    const float expected = 5.0f * std::cos(glm::radians(55.0f)) * std::cos(glm::radians(30.0f)) / kPi;
+    glm::vec3 strip = brightestNear(frame.hdr, projectWorldPoint(frame, {-0.75f, 0.1f, 0.5f}).pixel, 0);
+    EXPECT_NEAR(strip.r, expected, 0.01f * expected);
+    EXPECT_NEAR(strip.b, expected, 0.01f * expected);
+    // Kept out of the RSMs and the geometry volume: the LPV has no light to carry.
+    float indirect = 0.0f;
+    for (float v : frame.indirect.pixels) indirect = std::max(indirect, v);
+    EXPECT_EQ(indirect, 0.0f);
+    float lit = 0.0f;
+    for (float v : frame.hdr.pixels) lit += v;
+    EXPECT_GT(lit, 0.0f);
+}
+
 }  // namespace
 }  // namespace lpv::test

@@ -97,8 +97,11 @@ struct DrawPushConstants {
     uint transformIndex;
     uint materialIndex;
     uint viewIndex;  // into the views buffer: 0 = camera, then shadow views, then RSM views
-    uint passIndex;  // per-pass meaning: the RSM layer in the RSM pass, else 0
+    uint passIndex;  // per-pass meaning: the RSM layer in the RSM pass, else 0 (or the value below)
 };
+// passIndex of point and line draws (G-buffer and compose): drawn one pixel wide, unlit when
+// their normal is zero (no NORMAL in the file), marked as no surface in the G-buffer.
+#define DRAW_PASS_POINTS_AND_LINES 0xFFFFFFFFu
 
 // Push constants for the per-light pre-pass.
 struct LightPushConstants {

@@ -52,7 +52,7 @@ VkPipeline createGraphicsPipeline(VulkanContext& ctx, const GraphicsPipelineDesc
     }
     VkPipelineVertexInputStateCreateInfo vertexInput{.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     VkPipelineInputAssemblyStateCreateInfo assembly{.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
-                                                    .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
+                                                    .topology = desc.topology};
     VkPipelineViewportStateCreateInfo viewport{.sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO,
                                                .viewportCount = 1,
                                                .scissorCount = 1};

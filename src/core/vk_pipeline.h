@@ -26,6 +26,7 @@ struct GraphicsPipelineDesc {
     bool depthWrite = false;
     VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
     VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+    VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
     bool additiveBlend = false;  // ONE + ONE on every colour attachment
     bool depthBias = false;      // dynamic depth bias (shadow maps)
     bool depthClamp = false;

@@ -36,7 +36,7 @@ void ComposePass::create(VulkanContext& ctx, VkDescriptorPool pool, const GpuSce
                                                              .depthTest = true,
                                                              .depthWrite = false,
                                                              .depthCompare = VK_COMPARE_OP_EQUAL},
-                                        lightSetLayout);
+                                        lightSetLayout, true, /*pointsAndLines=*/true);
 }
 
 void ComposePass::update(const gpu::ComposeParams& composeParams) const {

@@ -14,7 +14,8 @@ void GBufferPass::create(VulkanContext& ctx, const GpuScene& scene) {
                                                              .depthFormat = kDepthFormat,
                                                              .depthTest = true,
                                                              .depthWrite = true,
-                                                             .depthCompare = VK_COMPARE_OP_LESS});
+                                                             .depthCompare = VK_COMPARE_OP_LESS},
+                                        VK_NULL_HANDLE, true, /*pointsAndLines=*/true);
 }
 
 void GBufferPass::record(const PassRecorder& rec, const FrameData& frame) const {

@@ -5,13 +5,21 @@
 namespace lpv {
 
 GeometryPipelines createGeometryPipelines(VulkanContext& ctx, const GpuScene& scene, GraphicsPipelineDesc desc,
-                                          VkDescriptorSetLayout extraSet, bool cullBackFaces) {
+                                          VkDescriptorSetLayout extraSet, bool cullBackFaces, bool pointsAndLines) {
     std::vector<VkDescriptorSetLayout> sets = {scene.sceneSetLayout, scene.materialSetLayout};
     if (extraSet) sets.push_back(extraSet);
     GeometryPipelines p;
     p.layout = createPipelineLayout(ctx, sets, sizeof(gpu::DrawPushConstants),
                                     VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
     desc.layout = p.layout;
+    if (pointsAndLines) {
+        GraphicsPipelineDesc variant = desc;
+        variant.cullMode = VK_CULL_MODE_NONE;
+        variant.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+        p.lines = createGraphicsPipeline(ctx, variant);
+        variant.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+        p.points = createGraphicsPipeline(ctx, variant);
+    }
     desc.cullMode = cullBackFaces ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_NONE;
     p.singleSided = createGraphicsPipeline(ctx, desc);
     if (!cullBackFaces) {
@@ -26,6 +34,8 @@ GeometryPipelines createGeometryPipelines(VulkanContext& ctx, const GpuScene& sc
 void destroyGeometryPipelines(VulkanContext& ctx, GeometryPipelines& p) {
     if (p.doubleSided != p.singleSided) vkDestroyPipeline(ctx.device, p.doubleSided, nullptr);
     if (p.unmasked) vkDestroyPipeline(ctx.device, p.unmasked, nullptr);
+    if (p.lines) vkDestroyPipeline(ctx.device, p.lines, nullptr);
+    if (p.points) vkDestroyPipeline(ctx.device, p.points, nullptr);
     vkDestroyPipeline(ctx.device, p.singleSided, nullptr);
     vkDestroyPipelineLayout(ctx.device, p.layout, nullptr);
     p = {};
@@ -58,6 +68,9 @@ void drawGeometry(VkCommandBuffer cmd, const FrameData& frame, const GeometryPip
         const Draw& d = frame.scene->draws[drawIndex];
         VkPipeline pipeline = g.materialDoubleSided[d.materialIndex] ? pipelines.doubleSided : pipelines.singleSided;
         if (pipelines.unmasked && !g.materialMasked[d.materialIndex]) pipeline = pipelines.unmasked;
+        if (d.topology == Topology::Lines) pipeline = pipelines.lines;
+        if (d.topology == Topology::Points) pipeline = pipelines.points;
+        if (pipeline == VK_NULL_HANDLE) continue;  // shadow maps and RSMs: points and lines are not surfaces
         if (pipeline != bound) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
             bound = pipeline;
@@ -67,7 +80,8 @@ void drawGeometry(VkCommandBuffer cmd, const FrameData& frame, const GeometryPip
                                     &g.materialSets[d.materialIndex], 0, nullptr);
             boundMaterial = d.materialIndex;
         }
-        gpu::DrawPushConstants push{d.transformIndex, d.materialIndex, viewIndex, passIndex};
+        gpu::DrawPushConstants push{d.transformIndex, d.materialIndex, viewIndex,
+                                    d.topology == Topology::Triangles ? passIndex : DRAW_PASS_POINTS_AND_LINES};
         vkCmdPushConstants(cmd, pipelines.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push),
                            &push);
         vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);

@@ -84,6 +84,7 @@ struct PrimitiveRange {
     int32_t vertexOffset = 0;
     uint32_t vertexCount = 0;
     uint32_t materialIndex = 0;
+    Topology topology = Topology::Triangles;
 };
 
 // Splits "2.1" into {2, 1}; returns false when the text is not <major>.<minor>.
@@ -133,13 +134,14 @@ public:
         readFileAndCheckHeader();
         parseModel();
         placeNodes();
-        if (scene_.draws.empty()) fail("no triangles to draw (the scene has only points, lines or empty meshes)");
+        if (scene_.draws.empty()) fail("nothing to draw (the scene's meshes are empty)");
         std::vector<std::string> textureWarnings;
         decodeGltfTextures(model_, textureRequests_, scene_.textures, textureWarnings);
         for (const std::string& text : textureWarnings) warn(text);
 
         LoadStats& stats = scene_.stats;
-        for (const Draw& draw : scene_.draws) stats.triangleCount += draw.indexCount / 3;
+        for (const Draw& draw : scene_.draws)
+            if (draw.topology == Topology::Triangles) stats.triangleCount += draw.indexCount / 3;
         stats.drawCount = uint32_t(scene_.draws.size());
         stats.textureCount = uint32_t(scene_.textures.size());
         stats.materialCount = uint32_t(scene_.materials.size());
@@ -381,6 +383,7 @@ private:
             draw.vertexOffset = range.vertexOffset;
             draw.transformIndex = transformIndex;
             draw.materialIndex = range.materialIndex;
+            draw.topology = range.topology;
             scene_.draws.push_back(draw);
 
             // Exact world-space bounds from the vertices (cheap next to parsing them).
@@ -501,17 +504,20 @@ private:
 
     bool convertPrimitive(const tinygltf::Primitive& primitive, const std::string& what, PrimitiveRange& range) {
         const int mode = primitive.mode < 0 ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
-        TriangleMode triangleMode;
+        TriangleMode triangleMode = TriangleMode::List;
+        LineMode lineMode = LineMode::List;
+        range.topology = Topology::Triangles;
         switch (mode) {
             case TINYGLTF_MODE_TRIANGLES: triangleMode = TriangleMode::List; break;
             case TINYGLTF_MODE_TRIANGLE_STRIP: triangleMode = TriangleMode::Strip; break;
             case TINYGLTF_MODE_TRIANGLE_FAN: triangleMode = TriangleMode::Fan; break;
-            case TINYGLTF_MODE_POINTS:
-            case TINYGLTF_MODE_LINE:
-            case TINYGLTF_MODE_LINE_LOOP:
-            case TINYGLTF_MODE_LINE_STRIP: warn("point and line primitives are skipped"); return false;
+            case TINYGLTF_MODE_POINTS: range.topology = Topology::Points; break;
+            case TINYGLTF_MODE_LINE: range.topology = Topology::Lines; lineMode = LineMode::List; break;
+            case TINYGLTF_MODE_LINE_STRIP: range.topology = Topology::Lines; lineMode = LineMode::Strip; break;
+            case TINYGLTF_MODE_LINE_LOOP: range.topology = Topology::Lines; lineMode = LineMode::Loop; break;
             default: warn("primitives of unknown mode " + std::to_string(mode) + " are skipped"); return false;
         }
+        const bool triangles = range.topology == Topology::Triangles;
         auto attribute = [&](const char* name) {
             const auto it = primitive.attributes.find(name);
             return it == primitive.attributes.end() ? -1 : it->second;
@@ -577,13 +583,20 @@ private:
             indices_.resize(vertexCount);
             for (size_t i = 0; i < vertexCount; ++i) indices_[i] = uint32_t(i);
         }
+        // triangles_ holds the primitive's list in its topology (triangles, lines or points).
         triangles_.clear();
-        appendTriangleList(triangleMode, indices_, triangles_);
+        if (range.topology == Topology::Points)
+            triangles_ = indices_;
+        else if (range.topology == Topology::Lines)
+            appendLineList(lineMode, indices_, triangles_);
+        else
+            appendTriangleList(triangleMode, indices_, triangles_);
         if (triangles_.empty()) return false;
 
         range.materialIndex = sceneMaterial(primitive.material);
-        if (!hasNormals) unweldWithFlatNormals(vertices_, triangles_);
-        if (!hasTangents && hasUvs && scene_.materials[range.materialIndex].normalTexture >= 0)
+        // Points and lines without normals keep a zero normal: the shaders draw them unlit.
+        if (!hasNormals && triangles) unweldWithFlatNormals(vertices_, triangles_);
+        if (triangles && !hasTangents && hasUvs && scene_.materials[range.materialIndex].normalTexture >= 0)
             computeTangents(vertices_, triangles_);
 
         if (scene_.vertices.size() + vertices_.size() > size_t(INT32_MAX) ||

@@ -37,6 +37,16 @@ void appendTriangleList(TriangleMode mode, const std::vector<uint32_t>& indices,
     }
 }
 
+void appendLineList(LineMode mode, const std::vector<uint32_t>& indices, std::vector<uint32_t>& out) {
+    const size_t n = indices.size();
+    if (mode == LineMode::List) {
+        out.insert(out.end(), indices.begin(), indices.begin() + ptrdiff_t(n - n % 2));
+        return;
+    }
+    for (size_t i = 0; i + 1 < n; ++i) out.insert(out.end(), {indices[i], indices[i + 1]});
+    if (mode == LineMode::Loop && n >= 2) out.insert(out.end(), {indices[n - 1], indices[0]});
+}
+
 void unweldWithFlatNormals(std::vector<gpu::Vertex>& vertices, std::vector<uint32_t>& indices) {
     std::vector<gpu::Vertex> flat;
     flat.reserve(indices.size());

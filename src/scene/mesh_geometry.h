@@ -19,6 +19,14 @@ enum class TriangleMode { List, Strip, Fan };
 // A trailing incomplete triangle of a list is dropped.
 void appendTriangleList(TriangleMode mode, const std::vector<uint32_t>& indices, std::vector<uint32_t>& out);
 
+// glTF primitive modes that produce lines.
+enum class LineMode { List, Strip, Loop };
+
+// Converts `indices` (in the given mode) to a line list, appended to `out`: a strip joins each
+// vertex to the next, a loop also the last to the first (when it has at least 2 vertices). A
+// trailing unpaired vertex of a list is dropped.
+void appendLineList(LineMode mode, const std::vector<uint32_t>& indices, std::vector<uint32_t>& out);
+
 // Flat normals, as the glTF spec asks of clients when NORMAL is missing: every triangle gets
 // its own three vertices (copied from `vertices`), all with the face normal; `indices`
 // becomes 0, 1, 2, ... A degenerate triangle gets the normal (0, 0, 1).

@@ -62,13 +62,22 @@ struct Texture {
     std::vector<uint8_t> rgba;  // width * height * 4
 };
 
-// One draw: a triangle list range of Scene::indices, placed by one node transform.
+// How a draw's indices are read. Points and lines (glTF POINTS, LINES, LINE_LOOP and
+// LINE_STRIP, as point and line lists) are drawn one pixel wide into the G-buffer and compose
+// only: lit with their material where they have normals, their base colour unlit where they do
+// not, and kept out of the shadow maps, the RSMs and the LPV's geometry volume (they are not
+// surfaces).
+enum class Topology : uint32_t { Triangles, Lines, Points };
+
+// One draw: a triangle (or line, or point) list range of Scene::indices, placed by one node
+// transform.
 struct Draw {
     uint32_t firstIndex = 0;
     uint32_t indexCount = 0;
     int32_t vertexOffset = 0;  // added to each index (indices are local to the primitive)
     uint32_t transformIndex = 0;  // into Scene::worldFromObject
     uint32_t materialIndex = 0;   // into Scene::materials (a default material is appended when needed)
+    Topology topology = Topology::Triangles;
 };
 
 enum class LightType : uint32_t { Directional = 0, Spot = 1, Point = 2 };

@@ -34,6 +34,7 @@ bool hits(const Triangle& t, glm::vec3 origin, glm::vec3 direction) {
 float sceneEnclosure(const Scene& scene) {
     std::vector<Triangle> triangles;
     for (const Draw& draw : scene.draws) {
+        if (draw.topology != Topology::Triangles) continue;  // points and lines enclose nothing
         const glm::mat4& m = scene.worldFromObject[draw.transformIndex];
         for (uint32_t i = 0; i + 2 < draw.indexCount; i += 3) {
             std::array<glm::vec3, 3> v;
