@@ -29,7 +29,7 @@ import sys
 
 sys.dont_write_bytecode = True  # keep scripts/ free of __pycache__
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gen_scenes import GltfBuilder, box_node, look_rotation, quad_mesh, sub, unit_cube_mesh  # noqa: E402
+from gen_scenes import GltfBuilder, box_node, look_rotation, quad_mesh, sub, sun_node, unit_cube_mesh  # noqa: E402
 
 GENERATOR = "scripts/gen_failure_scenes.py"
 ASPECT = 4.0 / 3.0
@@ -42,16 +42,6 @@ def _spot(builder, name, position, target, intensity, inner_deg, outer_deg, colo
     up = (0.0, 0.0, -1.0) if abs(target[0] - position[0]) + abs(target[2] - position[2]) < 1e-9 else (0.0, 1.0, 0.0)
     return builder.add_node({"name": name, "translation": list(position),
                              "rotation": look_rotation(sub(target, position), up=up),
-                             "extensions": {"KHR_lights_punctual": {"light": light}}})
-
-
-def _sun(builder, elevation_deg, azimuth_deg, illuminance, color=(1.0, 0.95, 0.85)):
-    """Directional light; azimuth 0 = towards +Z, 90 = towards +X (the direction the sun is in)."""
-    el, az = math.radians(elevation_deg), math.radians(azimuth_deg)
-    towards_sun = (math.cos(el) * math.sin(az), math.sin(el), math.cos(el) * math.cos(az))
-    light = builder.add_light({"name": "sun", "type": "directional", "color": list(color), "intensity": illuminance})
-    return builder.add_node({"name": "sun", "translation": [round(c * 40.0, 6) for c in towards_sun],
-                             "rotation": look_rotation(tuple(-c for c in towards_sun)),
                              "extensions": {"KHR_lights_punctual": {"light": light}}})
 
 
@@ -117,7 +107,7 @@ def offscreen_occluder(out_dir):
              box_node(b, "offscreen_block", red_cube, (-2.3, 0.0, 0.5), (-1.5, 2.0, 1.5))]
     # Sun low in the east-south-east: it lights the back wall and the block's +X face, which looks
     # at the visible floor.
-    nodes.append(_sun(b, 30.0, 70.0, 3.0))
+    nodes.append(sun_node(b, 30.0, 70.0, 3.0))
     nodes.append(_camera(b, (0.0, 1.2, 3.0), (0.0, 0.6, -2.0), 45.0, 0.05, 30.0))
     b.set_scene(nodes)
     b.write(os.path.join(out_dir, "offscreen_occluder.gltf"), "offscreen_occluder.bin")
@@ -144,7 +134,7 @@ def cascade_span(out_dir):
         x = -1.8 if i % 2 == 0 else 1.8
         nodes.append(box_node(b, "block_%d" % i, grey_cube, (x - 0.6, 0.0, z - 0.6), (x + 0.6, 1.2, z + 0.6)))
     # Sun high in the east: the west (red) wall is lit, the blue wall only indirectly.
-    nodes.append(_sun(b, 60.0, 80.0, 3.0))
+    nodes.append(sun_node(b, 60.0, 80.0, 3.0))
     nodes.append(_camera(b, (0.0, 1.7, 3.0), (0.0, 1.0, -20.0), 50.0, 0.1, 100.0))
     b.set_scene(nodes)
     b.write(os.path.join(out_dir, "cascade_span.gltf"), "cascade_span.bin")
@@ -182,7 +172,7 @@ def open_plane(out_dir):
     b = GltfBuilder(GENERATOR)
     grey = b.add_material("ground", (0.6, 0.6, 0.6, 1.0))
     nodes = [_ground(b, grey)]
-    nodes.append(_sun(b, 50.0, 135.0, 3.0))
+    nodes.append(sun_node(b, 50.0, 135.0, 3.0))
     nodes.append(_camera(b, (0.0, 2.5, 3.0), (0.0, 0.0, 0.0), 50.0, 0.05, 60.0))
     b.set_scene(nodes)
     b.write(os.path.join(out_dir, "open_plane.gltf"), "open_plane.bin")
@@ -200,7 +190,7 @@ def plane_wall(out_dir):
     nodes = [_ground(b, grey)]
     red_cube = unit_cube_mesh(b, "red_cube", red)
     nodes.append(box_node(b, "wall", red_cube, (-3.0, 0.0, -0.2), (3.0, 3.0, 0.0)))
-    nodes.append(_sun(b, 45.0, 20.0, 3.0))
+    nodes.append(sun_node(b, 45.0, 20.0, 3.0))
     nodes.append(_camera(b, (3.5, 3.2, 8.5), (0.0, 0.6, 0.5), 50.0, 0.05, 60.0))
     b.set_scene(nodes)
     b.write(os.path.join(out_dir, "plane_wall.gltf"), "plane_wall.bin")
@@ -224,7 +214,7 @@ def street_canyon(out_dir):
         z1 = 4.0 - 12.0 * i
         nodes.append(box_node(b, "west_%d" % i, grey_cube, (-12.0, 0.0, z1 - 12.0), (-4.0, west_height, z1)))
         nodes.append(box_node(b, "east_%d" % i, beige_cube, (4.0, 0.0, z1 - 12.0), (12.0, east_height, z1)))
-    nodes.append(_sun(b, 62.0, 250.0, 3.0))
+    nodes.append(sun_node(b, 62.0, 250.0, 3.0))
     nodes.append(_camera(b, (-1.0, 1.7, 2.0), (0.5, 3.0, -30.0), 55.0, 0.1, 100.0))
     b.set_scene(nodes)
     b.write(os.path.join(out_dir, "street_canyon.gltf"), "street_canyon.bin")

@@ -257,6 +257,16 @@ def sphere_primitive(builder, radius=1.0, rings=48, segments=96):
     return {"attributes": attributes, "indices": builder.add_indices(indices)}
 
 
+def sun_node(builder, elevation_deg, azimuth_deg, illuminance, color=(1.0, 0.95, 0.85)):
+    """Directional light node; azimuth 0 = towards +Z, 90 = towards +X (the direction the sun is in)."""
+    el, az = math.radians(elevation_deg), math.radians(azimuth_deg)
+    towards_sun = (math.cos(el) * math.sin(az), math.sin(el), math.cos(el) * math.cos(az))
+    light = builder.add_light({"name": "sun", "type": "directional", "color": list(color), "intensity": illuminance})
+    return builder.add_node({"name": "sun", "translation": [round(c * 40.0, 6) for c in towards_sun],
+                             "rotation": look_rotation(tuple(-c for c in towards_sun)),
+                             "extensions": {"KHR_lights_punctual": {"light": light}}})
+
+
 # ---------------------------------------------------------------- scenes
 
 def cornell_box(out_dir):
@@ -334,12 +344,7 @@ def courtyard(out_dir):
     # Sun 35 degrees above the horizon in the south-east (+X, +Z): the column shadows fall
     # across the courtyard towards the north-west, in view of the raised camera, and the red
     # wall's inner face is lit only indirectly (a bounce for the LPV to carry).
-    elevation, azimuth = math.radians(35.0), math.radians(45.0)
-    towards_sun = (math.cos(elevation) * math.sin(azimuth), math.sin(elevation), math.cos(elevation) * math.cos(azimuth))
-    sun = b.add_light({"name": "sun", "type": "directional", "color": [1.0, 0.95, 0.85], "intensity": 3.0})
-    nodes.append(b.add_node({"name": "sun", "translation": [round(c * 40.0, 6) for c in towards_sun],
-                             "rotation": look_rotation(scale(towards_sun, -1.0)),
-                             "extensions": {"KHR_lights_punctual": {"light": sun}}}))
+    nodes.append(sun_node(b, 35.0, 45.0, 3.0))
     eye, target = (-12.0, 7.0, 12.0), (3.0, 0.0, -3.0)  # raised, so that the ground shadows show
     camera = b.add_camera("overlook", math.radians(55.0), 16.0 / 9.0, 0.1, 100.0)
     nodes.append(b.add_node({"name": "camera", "camera": camera, "translation": list(eye),
@@ -366,12 +371,7 @@ def reflective_spheres(out_dir):
         nodes.append(b.add_node({"name": name, "mesh": mesh, "translation": [round(-4.125 + 2.75 * i, 6), 1.0, 0.0]}))
     # A dim sun from the map's own sun direction (55 degrees up, 30 degrees from +Z towards +X):
     # the path tracer wants a punctual light, and its direct light stays out of the indirect AOV.
-    elevation, azimuth = math.radians(55.0), math.radians(30.0)
-    towards_sun = (math.cos(elevation) * math.sin(azimuth), math.sin(elevation), math.cos(elevation) * math.cos(azimuth))
-    sun = b.add_light({"name": "sun", "type": "directional", "color": [1.0, 1.0, 1.0], "intensity": 0.5})
-    nodes.append(b.add_node({"name": "sun", "translation": [round(c * 40.0, 6) for c in towards_sun],
-                             "rotation": look_rotation(scale(towards_sun, -1.0)),
-                             "extensions": {"KHR_lights_punctual": {"light": sun}}}))
+    nodes.append(sun_node(b, 55.0, 30.0, 0.5, color=(1.0, 1.0, 1.0)))
     eye, target = (0.0, 1.5, 9.0), (0.0, 1.0, 0.0)
     camera = b.add_camera("front", math.radians(50.0), 4.0 / 3.0, 0.1, 100.0)
     nodes.append(b.add_node({"name": "camera", "camera": camera, "translation": list(eye),
