@@ -68,8 +68,9 @@ void EnvironmentLighting::create(VulkanContext& ctx, const Config& config) {
                     for (const glm::vec3& texel : level) rgba.insert(rgba.end(), {texel.r, texel.g, texel.b, 1.0f});
                     environmentMips.push_back(halfTexels(rgba.data(), rgba.size()));
                 }
+                // The same for every map: computed once per process, not per resize or rebuild.
+                static const std::vector<float> table = specularAlbedoTable(kSpecularAlbedoTableSize);
                 tableSize = kSpecularAlbedoTableSize;
-                std::vector<float> table = specularAlbedoTable(tableSize);
                 tableMips.push_back(halfTexels(table.data(), table.size()));
             }
         } catch (const InputError& e) {

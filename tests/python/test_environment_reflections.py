@@ -22,7 +22,6 @@ import subprocess
 import numpy as np
 import pytest
 from conftest import REPO_ROOT
-from scipy.ndimage import binary_erosion
 
 from lpvlab import exr
 from lpvlab.render_job import renderer_env
@@ -42,7 +41,19 @@ def render(lpv_binary, out, *settings):
     done = subprocess.run(command, capture_output=True, text=True, env=renderer_env(), timeout=120)
     assert done.returncode == 0, done.stderr
     depth = exr.read_rgb(out / "depth.exr")[..., 0]
-    return exr.read_rgb(out / "indirect.exr"), binary_erosion(depth < 0.99 * depth.max(), iterations=1)
+    return exr.read_rgb(out / "indirect.exr"), eroded(depth < 0.99 * depth.max())
+
+
+def eroded(mask):
+    """The mask less every pixel with a 4-neighbour outside it (or on the image border): no
+    silhouette pixel, where the path tracer's pixel filter mixes in the background."""
+    inner = mask.copy()
+    inner[1:, :] &= mask[:-1, :]
+    inner[:-1, :] &= mask[1:, :]
+    inner[:, 1:] &= mask[:, :-1]
+    inner[:, :-1] &= mask[:, 1:]
+    inner[0, :] = inner[-1, :] = inner[:, 0] = inner[:, -1] = False
+    return inner
 
 
 def sphere_masks(covered):
