@@ -3,9 +3,13 @@
 //   specular colour = mix(0.04, baseColor, metallic) * mix(1 - roughness, 1, metallic)
 //                     (the dielectric part fades out as it gets fully rough; metals keep it)
 //   specular power  = 2 / alpha^2 - 2 with alpha = roughness^2          (Blinn-Phong, normalised)
-// so metallic 0 with roughness 1 is purely Lambertian, matching a diffuse path-traced reference,
-// while a fully rough metal (the glTF default material) still reflects like a diffuse surface of
-// albedo F0 instead of going black.
+// so metallic 0 with roughness 1 is purely Lambertian, matching a diffuse path-traced reference.
+// At roughness 1 the power is 0 and the normalised lobe exactly 1/pi: the specular part of a
+// fully rough material is Lambertian, and it is counted as diffuse albedo (specular colour 0).
+// The direct light is the same either way; what changes is that every pass that reads the
+// albedo (the RSM's flux, the G-buffer, the indirect and ambient light) sees it. So a fully
+// rough metal, the glTF default material, is a diffuse surface of its base colour throughout,
+// as it is in the path-traced reference, instead of bouncing and receiving no indirect light.
 #ifndef MATERIAL_GLSL
 #define MATERIAL_GLSL
 
@@ -16,11 +20,20 @@ float specularPower(float roughness) {
     return min(2.0 / (alpha * alpha) - 2.0, MAX_SPECULAR_POWER);
 }
 
-vec3 diffuseAlbedo(MaterialParams material, vec3 baseColor) { return baseColor * (1.0 - material.metallic); }
+bool fullyRough(MaterialParams material) { return material.roughness >= 1.0; }
 
-vec3 specularColor(MaterialParams material, vec3 baseColor) {
+vec3 specularLobeColor(MaterialParams material, vec3 baseColor) {
     float weight = mix(1.0 - material.roughness, 1.0, material.metallic);
     return mix(vec3(0.04), baseColor, material.metallic) * weight;
+}
+
+vec3 diffuseAlbedo(MaterialParams material, vec3 baseColor) {
+    vec3 lambert = baseColor * (1.0 - material.metallic);
+    return fullyRough(material) ? lambert + specularLobeColor(material, baseColor) : lambert;
+}
+
+vec3 specularColor(MaterialParams material, vec3 baseColor) {
+    return fullyRough(material) ? vec3(0.0) : specularLobeColor(material, baseColor);
 }
 
 // Geometric normal, flipped towards the viewer on back faces, perturbed by the normal map.
