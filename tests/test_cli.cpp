@@ -226,7 +226,7 @@ TEST_F(Cli, OutOfRangeLpvKeysAreRejected) {
     EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_,
                                                         {"--set", "gi.method=radiance_hints", "--set",
                                                          "radiance_hints.rsm_resolution=256", "--set", "lpv.mode=manual",
-                                                         "--set", "lpv.cells=64", "--set", "lpv.cascades=6"})),
+                                                         "--set", "lpv.cells=64", "--set", "lpv.cascades=2"})),
                                       {"radiance_hints", "VPL-probe pairs", "radiance_hints.rsm_resolution"}));
     EXPECT_TRUE(failsWithOneErrorLine(runLpv(renderArgs(cornellBox(), dir_, {"--set", "lpv.propagation=sideways"})),
                                       {"lpv.propagation", "classic, directional"}));
@@ -636,15 +636,21 @@ TEST_F(Cli, StatsSayWhenTheGiAddsNothing) {
 }
 
 // The case: a large frame with the largest LPV and shadow settings under an 800 MB
-// address-space limit aborted in vkAllocateMemory; it is one error line naming the resource.
-// (Not under AddressSanitizer, which needs terabytes of address space for its shadow memory.)
+// address-space limit aborted in vkAllocateMemory. Its 3.8 GB now exceed lavapipe's 2 GiB heap,
+// so the memory plan refuses it before any allocation; two 64^3 cascades (1.4 GB, within the
+// heap, over the address-space limit) still reach the driver's out-of-memory answer, which is one
+// error line naming the resource. (Not under AddressSanitizer, which needs terabytes of address
+// space for its shadow memory.)
 TEST_F(Cli, OutOfMemoryUnderAnAddressSpaceLimitIsOneErrorLine) {
 #ifndef __SANITIZE_ADDRESS__
-    ProcessResult r = runLpv({"render", "--scene", cornellBox(), "--width", "1920", "--height", "1080", "--set", "lpv.cells=64",
-                              "--set", "lpv.cascades=6", "--set", "lpv.mode=manual", "--set", "lpv.rsm_resolution=2048",
-                              "--set", "shadow.resolution=8192", "--out", dir_.string()},
-                             {}, std::chrono::seconds(60), rlim_t(800) << 20);
-    EXPECT_TRUE(failsWithOneErrorLine(r, {"out of memory", "MiB"}));
+    auto run = [&](const char* cascades) {
+        return runLpv({"render", "--scene", cornellBox(), "--width", "1920", "--height", "1080", "--set", "lpv.cells=64",
+                       "--set", cascades, "--set", "lpv.mode=manual", "--set", "lpv.rsm_resolution=2048", "--set",
+                       "shadow.resolution=8192", "--out", dir_.string()},
+                      {}, std::chrono::seconds(60), rlim_t(800) << 20);
+    };
+    EXPECT_TRUE(failsWithOneErrorLine(run("lpv.cascades=6"), {"of device memory, more than the device's", "lpv.cascades"}));
+    EXPECT_TRUE(failsWithOneErrorLine(run("lpv.cascades=2"), {"out of memory", "MiB"}));
     EXPECT_FALSE(fs::exists(dir_ / "frame.png"));
 #else
     GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit";

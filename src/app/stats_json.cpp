@@ -147,6 +147,7 @@ nlohmann::json buildStatsJson(const RenderOptions& options, const VulkanContext&
                        : nlohmann::json(nullptr)}}},
         {"vpl_gather", nullptr},
         {"gpu_memory_bytes", renderer.gpuMemoryBytes()},
+        {"gpu_memory_planned_bytes", renderer.plannedMemoryBytes()},
         {"validation_messages", ctx.validationMessageCount()},
         {"run",
          {{"resident_mb_after_first_frame", run.residentMbFirst},

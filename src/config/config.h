@@ -200,13 +200,21 @@ struct GiSetup;
 // Makes a method's IndirectLighting (src/renderer/indirect_lighting.h).
 using GiFactory = std::unique_ptr<IndirectLighting> (*)(const GiSetup& setup);
 
-// One value of gi.method: its name, what it turns on, one line of help, and its factory (null for
-// none: the renderer then records no GI at all).
+struct MemoryPlan;
+struct Scene;
+// What a method's factory will allocate for this scene, config and AOV list, added to a plan
+// before anything is made (src/renderer/memory_plan.h).
+using GiMemoryPlanner = void (*)(const Scene& scene, const Config& config, const std::vector<std::string>& aovs,
+                                 MemoryPlan& plan);
+
+// One value of gi.method: its name, what it turns on, one line of help, its factory (null for
+// none: the renderer then records no GI at all) and its memory planner (null: nothing to plan).
 struct GiMethodInfo {
     std::string_view name;
     GiMethod parts;
     std::string_view summary;
     GiFactory create = nullptr;
+    GiMemoryPlanner planMemory = nullptr;
 };
 // The registry of GI methods, in chart order (src/renderer/gi_methods.cpp): the gi.method key's
 // allowed values, parseGiMethod, --help, the renderer's choice of module, the stats JSON and

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 
 #include "core/input_error.h"
@@ -16,12 +17,7 @@ namespace lpv {
 namespace {
 
 std::atomic<uint64_t> liveAllocations{0};
-
-std::string mebibytes(VkDeviceSize bytes) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / (1024.0 * 1024.0));
-    return text;
-}
+std::atomic<uint64_t> liveLocalBytes{0};
 
 bool outOfMemory(VkResult result) {
     return result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY;
@@ -34,19 +30,27 @@ VkDeviceMemory allocateFor(VulkanContext& ctx, const VkMemoryRequirements& req, 
     const uint32_t type = ctx.findMemoryType(req.memoryTypeBits, flags);
     const VkDeviceSize heap = ctx.memoryProperties.memoryHeaps[ctx.memoryProperties.memoryTypes[type].heapIndex].size;
     if (ctx.maxMemoryAllocationSize > 0 && req.size > ctx.maxMemoryAllocationSize)
-        throw InputError(name + ": " + mebibytes(req.size) + " in one allocation, over the device's limit of " +
-                         mebibytes(ctx.maxMemoryAllocationSize));
+        throw InputError(name + ": " + mebibytesText(req.size) + " in one allocation, over the device's limit of " +
+                         mebibytesText(ctx.maxMemoryAllocationSize));
     if (req.size > heap)
-        throw InputError(name + ": " + mebibytes(req.size) + ", more than the device's memory heap of " + mebibytes(heap));
+        throw InputError(name + ": " + mebibytesText(req.size) + ", more than the device's memory heap of " + mebibytesText(heap));
     VkMemoryAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, .allocationSize = req.size, .memoryTypeIndex = type};
     VkDeviceMemory memory = VK_NULL_HANDLE;
     VkResult result = vkAllocateMemory(ctx.device, &alloc, nullptr, &memory);
     if (outOfMemory(result))
-        throw InputError(name + ": out of memory allocating " + mebibytes(req.size) + " (" + vkResultName(result) + ")");
+        throw InputError(name + ": out of memory allocating " + mebibytesText(req.size) + " (" + vkResultName(result) + ")");
     VK_CHECK(result);
     ++liveAllocations;
     return memory;
 }
+
+// Handles of destroyed resources are reused by the driver; these ids are not.
+uint64_t nextResourceId() {
+    static std::atomic<uint64_t> next{1};
+    return next++;
+}
+
+}  // namespace
 
 void checkImageLimits(const VulkanContext& ctx, const ImageDesc& desc) {
     const VkPhysicalDeviceLimits& limits = ctx.properties.limits;
@@ -73,14 +77,6 @@ void checkImageLimits(const VulkanContext& ctx, const ImageDesc& desc) {
                          std::to_string(limits.maxImageArrayLayers));
 }
 
-// Handles of destroyed resources are reused by the driver; these ids are not.
-uint64_t nextResourceId() {
-    static std::atomic<uint64_t> next{1};
-    return next++;
-}
-
-}  // namespace
-
 Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible,
                     const std::string& name) {
     Buffer result;
@@ -91,7 +87,7 @@ Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags us
                             .usage = usage,
                             .sharingMode = VK_SHARING_MODE_EXCLUSIVE};
     VkResult created = vkCreateBuffer(ctx.device, &info, nullptr, &result.buffer);
-    if (outOfMemory(created)) throw InputError(name + ": out of memory creating " + mebibytes(size));
+    if (outOfMemory(created)) throw InputError(name + ": out of memory creating " + mebibytesText(size));
     VK_CHECK(created);
     VkMemoryRequirements req;
     vkGetBufferMemoryRequirements(ctx.device, result.buffer, &req);
@@ -105,11 +101,22 @@ Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags us
         throw;
     }
     VK_CHECK(vkBindBufferMemory(ctx.device, result.buffer, result.memory, 0));
+    result.memoryBytes = req.size;
+    result.deviceLocal = !hostVisible;
+    if (result.deviceLocal) liveLocalBytes += req.size;
     if (hostVisible) VK_CHECK(vkMapMemory(ctx.device, result.memory, 0, VK_WHOLE_SIZE, 0, &result.mapped));
     return result;
 }
 
 uint64_t liveDeviceAllocations() { return liveAllocations.load(); }
+
+uint64_t liveDeviceLocalBytes() { return liveLocalBytes.load(); }
+
+std::string mebibytesText(uint64_t bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / (1024.0 * 1024.0));
+    return text;
+}
 
 void createTexelView(VulkanContext& ctx, Buffer& buffer, VkFormat format, uint32_t texelBytes) {
     const VkDeviceSize texels = buffer.size / texelBytes;
@@ -137,6 +144,7 @@ void destroyBuffer(VulkanContext& ctx, Buffer& buffer) {
     if (buffer.memory) {
         vkFreeMemory(ctx.device, buffer.memory, nullptr);
         --liveAllocations;
+        if (buffer.deviceLocal) liveLocalBytes -= buffer.memoryBytes;
     }
     buffer = {};
 }
@@ -203,6 +211,8 @@ Image createImage(VulkanContext& ctx, const ImageDesc& desc) {
         throw;
     }
     VK_CHECK(vkBindImageMemory(ctx.device, result.image, result.memory, 0));
+    result.memoryBytes = req.size;
+    liveLocalBytes += req.size;
     result.view = createImageView(ctx, result, desc.viewType, 0, desc.layers, 0, desc.mipLevels);
     return result;
 }
@@ -213,6 +223,7 @@ void destroyImage(VulkanContext& ctx, Image& image) {
     if (image.memory) {
         vkFreeMemory(ctx.device, image.memory, nullptr);
         --liveAllocations;
+        liveLocalBytes -= image.memoryBytes;
     }
     image = {};
 }
@@ -275,6 +286,34 @@ void barrierAfterTransfer(VkCommandBuffer cmd) {
 
 uint32_t mipCountFor(uint32_t width, uint32_t height) {
     return 1 + uint32_t(std::floor(std::log2(double(std::max(width, height)))));
+}
+
+uint64_t formatTexelBytes(VkFormat format) {
+    switch (format) {
+        case VK_FORMAT_R8G8B8A8_UNORM:
+        case VK_FORMAT_R8G8B8A8_SRGB:
+        case VK_FORMAT_B8G8R8A8_UNORM:
+        case VK_FORMAT_B8G8R8A8_SRGB:
+        case VK_FORMAT_R32_SFLOAT:
+        case VK_FORMAT_D32_SFLOAT: return 4;
+        case VK_FORMAT_R16_SFLOAT: return 2;
+        case VK_FORMAT_R16G16B16A16_SFLOAT: return 8;
+        case VK_FORMAT_R32G32B32A32_SFLOAT:
+        case VK_FORMAT_R32G32B32A32_UINT: return 16;
+        default: throw std::logic_error("formatTexelBytes: format " + std::to_string(int(format)) + " is not in the table");
+    }
+}
+
+uint64_t imageDescBytes(const ImageDesc& desc) {
+    uint64_t total = 0;
+    uint64_t w = desc.extent.width, h = desc.extent.height, d = desc.extent.depth;
+    for (uint32_t mip = 0; mip < desc.mipLevels; ++mip) {
+        total += w * h * d;
+        w = std::max<uint64_t>(w / 2, 1);
+        h = std::max<uint64_t>(h / 2, 1);
+        d = std::max<uint64_t>(d / 2, 1);
+    }
+    return total * desc.layers * formatTexelBytes(desc.format);
 }
 
 namespace {

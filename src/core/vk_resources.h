@@ -21,6 +21,8 @@ struct Buffer {
     // as a uniform texel buffer; destroyed with the buffer.
     VkBufferView texelView = VK_NULL_HANDLE;
     uint64_t id = 0;         // unique per created buffer, never reused (ResourceSync's key)
+    VkDeviceSize memoryBytes = 0;  // the allocation's size (the driver's, at least `size`)
+    bool deviceLocal = false;
 };
 
 struct Image {
@@ -33,6 +35,7 @@ struct Image {
     uint32_t layers = 1;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
     uint64_t id = 0;  // unique per created image, never reused (ResourceSync's key)
+    VkDeviceSize memoryBytes = 0;  // the allocation's size, as the driver asked for it
 };
 
 struct ImageDesc {
@@ -52,6 +55,8 @@ struct ImageDesc {
 // array layers against its image limits, the memory they need against maxMemoryAllocationSize and
 // the size of the heap they would come from. A resource over a limit, or an allocation the driver
 // refuses for lack of memory, throws InputError naming the resource, what it needs and the limit.
+// Throws InputError when `desc` exceeds the device's image dimension or array-layer limits.
+void checkImageLimits(const VulkanContext& ctx, const ImageDesc& desc);
 Buffer createBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, bool hostVisible,
                     const std::string& name = "a buffer");
 
@@ -67,6 +72,12 @@ Buffer createVec4TexelBuffer(VulkanContext& ctx, VkDeviceSize size, VkBufferUsag
 // Device memory allocations made through createBuffer / createImage and not yet freed, process
 // wide: the long-run check (stats JSON "run") watches it stay flat.
 uint64_t liveDeviceAllocations();
+// Bytes of device-local memory those allocations hold (images and device-local buffers; not the
+// host-visible uniform and staging buffers): what the up-front memory plan (memory_plan.h)
+// estimates, and what its test compares it with.
+uint64_t liveDeviceLocalBytes();
+// "12.3 MiB": how error lines give memory sizes.
+std::string mebibytesText(uint64_t bytes);
 void destroyBuffer(VulkanContext& ctx, Buffer& buffer);
 // A device-local buffer filled from host memory through a staging copy.
 Buffer createDeviceBufferWithData(VulkanContext& ctx, const void* data, VkDeviceSize size, VkBufferUsageFlags usage);
@@ -103,6 +114,12 @@ std::vector<uint8_t> readbackImage(VulkanContext& ctx, const Image& image, uint3
 std::vector<uint8_t> readbackBuffer(VulkanContext& ctx, const Buffer& buffer);
 
 uint32_t mipCountFor(uint32_t width, uint32_t height);
+// Bytes per texel of a format the renderer creates images in (8-bit RGBA, R32F, D32F, RGBA16F,
+// RGBA32F; throws std::logic_error for any other, so that a new format is added here).
+uint64_t formatTexelBytes(VkFormat format);
+// Bytes an image of `desc` takes over all its layers and mip levels, before the driver's
+// alignment: what the memory plan (renderer/memory_plan.h) counts before the image exists.
+uint64_t imageDescBytes(const ImageDesc& desc);
 
 // A clamp-to-edge sampler without mips: nearest for texel reads, or bilinear with a
 // LESS_OR_EQUAL depth comparison (`compare`) for shadow-map PCF.

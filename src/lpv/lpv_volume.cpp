@@ -63,6 +63,24 @@ uint64_t LpvVolume::geometryBytes() const { return geometry.size + reflectance.s
 
 uint64_t LpvVolume::injectionBufferBytes() const { return lightInjection.size + geometryInjection.size; }
 
+std::string lpvVolumeName(int size, int bins) {
+    return "an LPV light volume (" + std::to_string(size) + "^3 cells, lpv.cells, x " + std::to_string(bins) +
+           " normal bins)";
+}
+
+LpvVolumeSizes lpvVolumeSizes(int size, int bins) {
+    const uint64_t cells = uint64_t(size) * size * size;
+    const uint64_t shCell = 3 * sizeof(glm::vec4);  // three channels of 2-band SH
+    const uint64_t accumulatedSlots = bins > 1 ? 1 + bins : 1;
+    return LpvVolumeSizes{.propagation = bins * cells * shCell,
+                          .accumulated = accumulatedSlots * cells * shCell,
+                          .lookupGrid = bins * cells * 2 * sizeof(glm::uvec4),
+                          .geometry = cells * sizeof(gpu::LpvBlocking),
+                          .reflectance = cells * sizeof(glm::vec4),
+                          .lightInjection = bins * cells * 3 * 4 * sizeof(int64_t),
+                          .geometryInjection = LPV_SURFEL_SOURCES * cells * LPV_GEOMETRY_SUM_VALUES * sizeof(int64_t)};
+}
+
 LpvVolume createLpvVolume(VulkanContext& ctx, int size, int bins) {
     if (size < 2) throw InputError("lpv grid size " + std::to_string(size) + ": must be at least 2");
     if (bins != 1 && bins != LPV_NORMAL_BINS)
@@ -71,19 +89,16 @@ LpvVolume createLpvVolume(VulkanContext& ctx, int size, int bins) {
     LpvVolume volume;
     volume.size = size;
     volume.bins = bins;
-    const VkDeviceSize cells = volume.cellCount();
-    const std::string what = "an LPV light volume (" + std::to_string(size) + "^3 cells, lpv.cells, x " +
-                             std::to_string(bins) + " normal bins)";
-    for (Buffer& b : volume.propagation) b = createTexelBuffer(ctx, bins * cells * 3 * sizeof(glm::vec4), what);
-    volume.accumulated = createTexelBuffer(ctx, volume.accumulatedSlots() * cells * 3 * sizeof(glm::vec4), what);
-    volume.lookupGrid = createBuffer(ctx, bins * cells * 2 * sizeof(glm::uvec4),
-                                     kUsage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, false, what);
+    const LpvVolumeSizes bytes = lpvVolumeSizes(size, bins);
+    const std::string what = lpvVolumeName(size, bins);
+    for (Buffer& b : volume.propagation) b = createTexelBuffer(ctx, bytes.propagation, what);
+    volume.accumulated = createTexelBuffer(ctx, bytes.accumulated, what);
+    volume.lookupGrid = createBuffer(ctx, bytes.lookupGrid, kUsage | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, false, what);
     createTexelView(ctx, volume.lookupGrid, VK_FORMAT_R32G32B32A32_UINT, sizeof(glm::uvec4));
-    volume.geometry = createTexelBuffer(ctx, cells * sizeof(gpu::LpvBlocking), "an LPV geometry volume");
-    volume.reflectance = createTexelBuffer(ctx, cells * sizeof(glm::vec4), "an LPV geometry volume");
-    volume.lightInjection = createBuffer(ctx, bins * cells * 3 * 4 * sizeof(int64_t), kUsage, false);
-    volume.geometryInjection =
-        createBuffer(ctx, LPV_SURFEL_SOURCES * cells * LPV_GEOMETRY_SUM_VALUES * sizeof(int64_t), kUsage, false);
+    volume.geometry = createTexelBuffer(ctx, bytes.geometry, "an LPV geometry volume");
+    volume.reflectance = createTexelBuffer(ctx, bytes.reflectance, "an LPV geometry volume");
+    volume.lightInjection = createBuffer(ctx, bytes.lightInjection, kUsage, false, what);
+    volume.geometryInjection = createBuffer(ctx, bytes.geometryInjection, kUsage, false, "an LPV geometry volume");
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
         for (const Buffer* b : {&volume.propagation[0], &volume.propagation[1], &volume.accumulated, &volume.lookupGrid,
                                 &volume.geometry, &volume.reflectance, &volume.lightInjection, &volume.geometryInjection})

@@ -21,8 +21,10 @@
 // passed when recording).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/vk_resources.h"
@@ -70,6 +72,21 @@ struct LpvVolume {
 
 // Index of the ping-pong buffer that holds the output of the last of `steps` steps.
 inline int lpvLatestPropagationIndex(int steps) { return steps % 2; }
+
+// Bytes of each buffer of a volume of size^3 cells and `bins` light volumes (the ping-pong pair
+// is two of `propagation`): what createLpvVolume allocates and the memory plan counts.
+struct LpvVolumeSizes {
+    uint64_t propagation, accumulated, lookupGrid, geometry, reflectance, lightInjection, geometryInjection;
+    uint64_t total() const {
+        return 2 * propagation + accumulated + lookupGrid + geometry + reflectance + lightInjection + geometryInjection;
+    }
+    uint64_t largest() const {
+        return std::max({propagation, accumulated, lookupGrid, geometry, reflectance, lightInjection, geometryInjection});
+    }
+};
+LpvVolumeSizes lpvVolumeSizes(int size, int bins);
+// The name error lines give a light volume of this size.
+std::string lpvVolumeName(int size, int bins);
 
 // Creates the buffers, cleared to zero. Throws InputError for a size below 2 or a bin count other
 // than 1 and LPV_NORMAL_BINS.

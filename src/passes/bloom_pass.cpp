@@ -9,21 +9,26 @@
 
 namespace lpv {
 
+std::vector<ImageDesc> bloomLevelDescs(uint32_t width, uint32_t height, uint32_t levelCount) {
+    const VkImageUsageFlags usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
+                                    VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    std::vector<ImageDesc> descs;
+    for (uint32_t i = 0; i < std::max(levelCount, 1u); ++i) {
+        width = levelCount == 0 ? 1 : std::max(1u, (width + 1) / 2);
+        height = levelCount == 0 ? 1 : std::max(1u, (height + 1) / 2);
+        descs.push_back(ImageDesc{.format = VK_FORMAT_R16G16B16A16_SFLOAT,
+                                  .extent = {width, height, 1},
+                                  .usage = usage,
+                                  .name = "bloom level " + std::to_string(i) + " (bloom.levels)"});
+    }
+    return descs;
+}
+
 void BloomPass::create(VulkanContext& ctx, const RenderTargets& t, const Buffer& stats, uint32_t levelCount) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-    const VkImageUsageFlags usage = VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                                    VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
-    uint32_t width = t.width, height = t.height;
-    for (uint32_t i = 0; i < std::max(levelCount, 1u); ++i) {
-        width = levelCount == 0 ? 1 : std::max(1u, (width + 1) / 2);
-        height = levelCount == 0 ? 1 : std::max(1u, (height + 1) / 2);
-        levels.push_back(createImage(ctx, ImageDesc{.format = VK_FORMAT_R16G16B16A16_SFLOAT,
-                                                    .extent = {width, height, 1},
-                                                    .usage = usage,
-                                                    .name = "bloom level " + std::to_string(i)}));
-    }
+    for (const ImageDesc& desc : bloomLevelDescs(t.width, t.height, levelCount)) levels.push_back(createImage(ctx, desc));
     linearSampler = createClampSampler(ctx, false, VK_FILTER_LINEAR);
     if (levelCount == 0) return;
 

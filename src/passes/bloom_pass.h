@@ -17,6 +17,10 @@ namespace lpv {
 class PassRecorder;
 class VulkanContext;
 
+// The levels BloomPass::create makes for a width x height frame: levelCount halvings, or one
+// 1x1 placeholder without bloom.
+std::vector<ImageDesc> bloomLevelDescs(uint32_t width, uint32_t height, uint32_t levelCount);
+
 struct BloomPass {
     // Level i: ceil(w / 2^(i+1)) x ceil(h / 2^(i+1)), RGBA16F. Without bloom one 1x1 level, so
     // that the tone map always has an image to bind.

@@ -6,6 +6,13 @@
 
 namespace lpv {
 
+ImageDesc fxaaSourceDesc(uint32_t width, uint32_t height) {
+    return ImageDesc{.format = kDisplayFormat,
+                     .extent = {width, height, 1},
+                     .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                     .name = "the anti-aliasing source (render.width x render.height)"};
+}
+
 void FxaaPass::create(VulkanContext& ctx, const RenderTargets& t) {
     const VkShaderStageFlags comp = VK_SHADER_STAGE_COMPUTE_BIT;
     const std::vector<BindingDesc> bindings = {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, comp},
@@ -13,10 +20,7 @@ void FxaaPass::create(VulkanContext& ctx, const RenderTargets& t) {
     program = createComputeProgram(ctx, "fxaa.comp", bindings, sizeof(gpu::FxaaParams));
     pool = createDescriptorPoolFor(ctx, bindings, 1);
     set = allocateSet(ctx, pool, program.setLayout);
-    source = createImage(ctx, ImageDesc{.format = kDisplayFormat,
-                                        .extent = {t.width, t.height, 1},
-                                        .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                                        .name = "the anti-aliasing source (render.width x render.height)"});
+    source = createImage(ctx, fxaaSourceDesc(t.width, t.height));
     writeImageDescriptor(ctx, set, 0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, source.view, t.pointSampler,
                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     writeImageDescriptor(ctx, set, 1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, t.display.view, VK_NULL_HANDLE, VK_IMAGE_LAYOUT_GENERAL);

@@ -14,6 +14,9 @@ namespace lpv {
 class PassRecorder;
 class VulkanContext;
 
+// The copy of the display image FXAA reads (made whether or not FXAA is on).
+ImageDesc fxaaSourceDesc(uint32_t width, uint32_t height);
+
 struct FxaaPass {
     ComputeProgram program;
     VkDescriptorPool pool = VK_NULL_HANDLE;

@@ -8,6 +8,7 @@
 #include "renderer/light_setup.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
+#include "renderer/memory_plan.h"
 #include "renderer/render_targets.h"
 
 namespace lpv {
@@ -18,44 +19,48 @@ constexpr VkFormat kColorFormats[4] = {kRsmPositionFormat, kRsmNormalFormat, kRs
 
 std::array<const Image*, 4> colorImages(const RsmTargets& t) { return {&t.positionArea, &t.normal, &t.flux, &t.albedo}; }
 
-uint64_t texelBytes(VkFormat format) {
-    switch (format) {
-        case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
-        case VK_FORMAT_R16G16B16A16_SFLOAT: return 8;
-        default: return 4;
-    }
-}
-
 }  // namespace
 
+std::array<ImageDesc, 5> rsmImageDescs(uint32_t resolution, uint32_t layers, const std::string& key) {
+    std::array<ImageDesc, 5> descs;
+    for (int i = 0; i < 5; ++i) {
+        const bool depth = i == 4;
+        descs[i] = ImageDesc{.format = depth ? kDepthFormat : kColorFormats[i],
+                             .extent = {resolution, resolution, 1},
+                             .usage = VkImageUsageFlags(depth ? VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT
+                                                              : VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT) |
+                                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                             .layers = std::max(layers, 1u),
+                             .viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY,
+                             .name = "the reflective shadow maps (" + std::to_string(std::max(layers, 1u)) +
+                                     " light layers of " + std::to_string(resolution) + "^2, " + key + ")"};
+    }
+    return descs;
+}
+
 uint64_t RsmTargets::bytes() const {
-    uint64_t texels = uint64_t(resolution) * resolution * layers;
     uint64_t total = 0;
-    for (const Image* image : {&positionArea, &normal, &flux, &albedo, &depth}) total += texels * texelBytes(image->format);
+    for (const Image* image : {&positionArea, &normal, &flux, &albedo, &depth}) total += image->memoryBytes;
     return total;
 }
 
-RsmTargets createRsmTargets(VulkanContext& ctx, uint32_t resolution, uint32_t layers) {
+RsmTargets createRsmTargets(VulkanContext& ctx, uint32_t resolution, uint32_t layers, const std::string& key) {
     RsmTargets t;
     t.resolution = resolution;
     t.layers = std::max(layers, 1u);
     Image* images[5] = {&t.positionArea, &t.normal, &t.flux, &t.albedo, &t.depth};
+    const std::array<ImageDesc, 5> descs = rsmImageDescs(resolution, layers, key);
     for (int i = 0; i < 5; ++i) {
-        bool depth = i == 4;
-        *images[i] = createImage(ctx, ImageDesc{.format = depth ? kDepthFormat : kColorFormats[i],
-                                                .extent = {resolution, resolution, 1},
-                                                .usage = VkImageUsageFlags(depth ? VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT
-                                                                                 : VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT) |
-                                                         VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                                .layers = t.layers,
-                                                .viewType = VK_IMAGE_VIEW_TYPE_2D_ARRAY,
-                                                .name = "the reflective shadow maps (" + std::to_string(t.layers) +
-                                                        " light layers of " + std::to_string(resolution) +
-                                                        "^2, lpv.rsm_resolution)"});
+        *images[i] = createImage(ctx, descs[i]);
         for (uint32_t layer = 0; layer < t.layers; ++layer)
             t.layerViews[i].push_back(createImageView(ctx, *images[i], VK_IMAGE_VIEW_TYPE_2D, layer, 1));
     }
     return t;
+}
+
+void planRsmMemory(uint32_t resolution, uint32_t layers, const std::string& key, MemoryPlan& plan) {
+    const std::array<ImageDesc, 5> descs = rsmImageDescs(resolution, layers, key);
+    plan.addImages(descs[0].name, {descs.begin(), descs.end()});
 }
 
 void destroyRsmTargets(VulkanContext& ctx, RsmTargets& t) {

@@ -4,6 +4,8 @@
 // buffer and the per-layer RsmLayerParams. Outputs: RsmTargets (colour and depth attachments).
 #pragma once
 
+#include <array>
+#include <string>
 #include <vector>
 
 #include "core/vk_resources.h"
@@ -14,6 +16,7 @@ namespace lpv {
 
 class PassRecorder;
 class VulkanContext;
+struct MemoryPlan;
 
 constexpr VkFormat kRsmPositionFormat = VK_FORMAT_R32G32B32A32_SFLOAT;  // world position, surfel area
 constexpr VkFormat kRsmNormalFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
@@ -29,7 +32,13 @@ struct RsmTargets {
     uint64_t bytes() const;
 };
 
-RsmTargets createRsmTargets(VulkanContext& ctx, uint32_t resolution, uint32_t layers);
+// The five arrays of `layers` (at least one) RSMs of resolution^2; `key` (the config key that
+// sets the resolution) goes into their names for error lines.
+std::array<ImageDesc, 5> rsmImageDescs(uint32_t resolution, uint32_t layers, const std::string& key);
+RsmTargets createRsmTargets(VulkanContext& ctx, uint32_t resolution, uint32_t layers,
+                            const std::string& key = "lpv.rsm_resolution");
+// Adds what createRsmTargets will allocate to `plan`.
+void planRsmMemory(uint32_t resolution, uint32_t layers, const std::string& key, MemoryPlan& plan);
 void destroyRsmTargets(VulkanContext& ctx, RsmTargets& targets);
 
 struct RsmPass {

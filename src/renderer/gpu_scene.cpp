@@ -5,6 +5,7 @@
 #include "core/vk_check.h"
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
+#include "renderer/memory_plan.h"
 
 namespace lpv {
 
@@ -36,14 +37,19 @@ VkSampler createTextureSampler(VulkanContext& ctx, WrapMode s, WrapMode t, bool 
     return sampler;
 }
 
+ImageDesc textureDesc(uint32_t width, uint32_t height, bool srgb, const std::string& name) {
+    return ImageDesc{.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM,
+                     .extent = {width, height, 1},
+                     .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                     .mipLevels = mipCountFor(width, height),
+                     .name = name};
+}
+
+std::string textureName(const Scene& scene, const Texture& texture) { return scene.sourcePath + ": texture " + texture.name; }
+
 Image createTexture(VulkanContext& ctx, const uint8_t* rgba, uint32_t width, uint32_t height, bool srgb,
                     const std::string& name) {
-    ImageDesc desc{.format = srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM,
-                   .extent = {width, height, 1},
-                   .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                   .mipLevels = mipCountFor(width, height),
-                   .name = name};
-    Image image = createImage(ctx, desc);
+    Image image = createImage(ctx, textureDesc(width, height, srgb, name));
     uploadTextureWithMips(ctx, image, rgba, width, height);
     return image;
 }
@@ -61,6 +67,16 @@ gpu::MaterialParams materialParams(const Material& m) {
 }
 
 }  // namespace
+
+void planSceneMemory(const Scene& scene, MemoryPlan& plan) {
+    plan.addBuffer(scene.sourcePath + ": " + std::to_string(scene.vertices.size()) + " vertices",
+                   scene.vertices.size() * sizeof(gpu::Vertex));
+    plan.addBuffer(scene.sourcePath + ": " + std::to_string(scene.indices.size()) + " indices",
+                   scene.indices.size() * sizeof(uint32_t));
+    std::vector<ImageDesc> textures;
+    for (const Texture& t : scene.textures) textures.push_back(textureDesc(t.width, t.height, t.srgb, textureName(scene, t)));
+    if (!textures.empty()) plan.addImages(std::to_string(textures.size()) + " textures of " + scene.sourcePath, textures);
+}
 
 GpuScene uploadScene(VulkanContext& ctx, const Scene& scene, VkDescriptorPool pool, uint32_t maxViews, float anisotropy) {
     GpuScene g;
@@ -90,9 +106,8 @@ GpuScene uploadScene(VulkanContext& ctx, const Scene& scene, VkDescriptorPool po
     createTexelView(ctx, g.views, vec4s, 16);
 
     for (const Texture& t : scene.textures) {
-        g.textures.push_back(createTexture(ctx, t.rgba.data(), t.width, t.height, t.srgb,
-                                           scene.sourcePath + ": texture " + t.name));
-        g.textureBytes += uint64_t(t.width) * t.height * 4 * 4 / 3;  // with the mip chain
+        g.textures.push_back(createTexture(ctx, t.rgba.data(), t.width, t.height, t.srgb, textureName(scene, t)));
+        g.textureBytes += g.textures.back().memoryBytes;
     }
     const uint8_t white[4] = {255, 255, 255, 255};
     const uint8_t flatNormal[4] = {128, 128, 255, 255};

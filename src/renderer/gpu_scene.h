@@ -12,6 +12,8 @@
 
 namespace lpv {
 
+struct MemoryPlan;
+
 class VulkanContext;
 
 struct GpuScene {
@@ -35,6 +37,8 @@ struct GpuScene {
     uint64_t textureBytes = 0;
 };
 
+// Adds the vertex and index buffers and the textures uploadScene will allocate to `plan`.
+void planSceneMemory(const Scene& scene, MemoryPlan& plan);
 GpuScene uploadScene(VulkanContext& ctx, const Scene& scene, VkDescriptorPool pool, uint32_t maxViews, float anisotropy);
 void destroyGpuScene(VulkanContext& ctx, GpuScene& gpuScene);
 

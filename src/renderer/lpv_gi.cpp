@@ -9,6 +9,7 @@
 #include "core/vk_context.h"
 #include "lpv_constants.h"
 #include "renderer/light_setup.h"
+#include "renderer/memory_plan.h"
 #include "scene/scene_enclosure.h"
 
 namespace lpv {
@@ -19,7 +20,43 @@ int propagationKernel(const Config& config) {
     return config.lpvPropagation == "directional" ? gpu::LPV_PROPAGATION_DIRECTIONAL : gpu::LPV_PROPAGATION_CLASSIC;
 }
 
+uint32_t rsmResolutionFor(const Config& config, bool radianceHints) {
+    return radianceHints ? config.radianceHintsRsmResolution : config.lpvRsmResolution;
+}
+
+// The G-buffer surfels the geometry volume takes besides the RSMs' (radiance hints need the
+// geometry volume only for their occlusion).
+uint32_t gbufferSurfelsFor(const Config& config, bool radianceHints, uint32_t width, uint32_t height) {
+    const bool geometry = !radianceHints || config.radianceHintsOcclusion;
+    return geometry && config.lpvGbufferOcclusion ? gbufferSurfelCount(width, height, config.lpvGbufferStride) : 0;
+}
+
 }  // namespace
+
+void planLpvGiMemory(const Scene& scene, const Config& config, const std::vector<std::string>&, MemoryPlan& plan) {
+    const bool radianceHints = parseGiMethod(config.giMethod).radianceHints;
+    const Camera& camera = scene.cameras.at(size_t(config.cameraIndex));
+    const size_t cascades = planLpvCascades(config, scene.bounds, camera.eye(), camera.viewDirection()).cascades.size();
+    const uint32_t layers = countRsmLayers(scene);
+    const uint32_t res = rsmResolutionFor(config, radianceHints);
+    planRsmMemory(res, layers, radianceHints ? "radiance_hints.rsm_resolution" : "lpv.rsm_resolution", plan);
+    const uint64_t vpls = uint64_t(layers) * res * res;
+    const uint64_t surfels = vpls + gbufferSurfelsFor(config, radianceHints, config.width, config.height);
+    plan.addBuffer("the VPLs (" + std::to_string(vpls) + ", the RSM texels)", std::max<uint64_t>(vpls, 1) * sizeof(gpu::LpvVpl));
+    plan.addBuffer("the LPV surfels (" + std::to_string(surfels) + ", RSM texels and G-buffer samples)",
+                   std::max<uint64_t>(surfels, 1) * sizeof(gpu::LpvSurfel));
+    const int bins = config.lpvSelfExclusion ? LPV_NORMAL_BINS : 1;
+    const LpvVolumeSizes volume = lpvVolumeSizes(int(config.lpvCells), bins);
+    plan.add("the LPV's " + std::to_string(cascades) + " cascade(s) (lpv.cascades), each " + lpvVolumeName(int(config.lpvCells), bins),
+             cascades * volume.total(), volume.largest());
+    const uint32_t factor = ssdoResolutionFactor(config.lpvResolveResolution);
+    if (factor > 1) {
+        const uint64_t low = uint64_t((config.width + factor - 1) / factor) * ((config.height + factor - 1) / factor);
+        plan.add("the LPV resolve at lpv.resolve_resolution",
+                 plannedSsdoTargetBytes(config.width, config.height, factor, false, true) + low * formatTexelBytes(kLightFormat),
+                 low * formatTexelBytes(kLightFormat));
+    }
+}
 
 std::unique_ptr<IndirectLighting> createLpvGi(const GiSetup& s) {
     return std::make_unique<LpvGi>(s.ctx, s.pool, s.scene, s.config, s.gpuScene, s.targets, s.gpuScene.views, s.lights,
@@ -49,13 +86,9 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
                              std::to_string(kMaxRadianceHintsPairs) +
                              "; lower radiance_hints.rsm_resolution, lpv.cells or lpv.cascades");
     }
-    rsm_ = createRsmTargets(ctx, res, rsmLayers_);
-    // Radiance hints need the geometry volume only for their occlusion.
-    const bool geometry = !info_.radianceHints || config.radianceHintsOcclusion;
-    uint32_t gbufferSurfels = geometry && config.lpvGbufferOcclusion
-                                  ? gbufferSurfelCount(targets.width, targets.height, config.lpvGbufferStride)
-                                  : 0;
-    info_.surfelCount = info_.vplCount + gbufferSurfels;
+    rsm_ = createRsmTargets(ctx, res, rsmLayers_,
+                            info_.radianceHints ? "radiance_hints.rsm_resolution" : "lpv.rsm_resolution");
+    info_.surfelCount = info_.vplCount + gbufferSurfelsFor(config, info_.radianceHints, targets.width, targets.height);
     const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
     vpls_ = createVec4TexelBuffer(ctx, std::max(info_.vplCount, 1u) * sizeof(gpu::LpvVpl), usage);
     surfels_ = createVec4TexelBuffer(ctx, std::max(info_.surfelCount, 1u) * sizeof(gpu::LpvSurfel), usage);
@@ -164,9 +197,7 @@ void LpvGi::recordLightViews(const PassRecorder& rec, const FrameData& frame) {
     rsmPass_.record(rec, frame, rsm_);
 }
 
-uint32_t LpvGi::rsmResolution() const {
-    return info_.radianceHints ? config_.radianceHintsRsmResolution : config_.lpvRsmResolution;
-}
+uint32_t LpvGi::rsmResolution() const { return rsmResolutionFor(config_, info_.radianceHints); }
 
 void LpvGi::recordGeometry(const PassRecorder& rec, const FrameData& frame) {
     auto scope = rec.scope("lpv_geometry");

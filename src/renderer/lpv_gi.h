@@ -134,5 +134,7 @@ private:
 
 // gi.method = lpv or radiance_hints alone: the resolve writes RenderTargets::indirectLight.
 std::unique_ptr<IndirectLighting> createLpvGi(const GiSetup& setup);
+// Adds what LpvGi allocates to `plan` (GiMethodInfo::planMemory).
+void planLpvGiMemory(const Scene& scene, const Config& config, const std::vector<std::string>& aovs, MemoryPlan& plan);
 
 }  // namespace lpv

@@ -6,6 +6,12 @@ std::unique_ptr<IndirectLighting> createLpvScreenSpaceGi(const GiSetup& setup) {
     return std::make_unique<LpvScreenSpaceGi>(setup);
 }
 
+void planLpvScreenSpaceGiMemory(const Scene& scene, const Config& config, const std::vector<std::string>& aovs,
+                                MemoryPlan& plan) {
+    planScreenSpaceGiMemory(scene, config, aovs, plan);
+    planLpvGiMemory(scene, config, aovs, plan);
+}
+
 LpvScreenSpaceGi::LpvScreenSpaceGi(const GiSetup& s) {
     screenSpace_ = std::make_unique<ScreenSpaceGi>(s.ctx, s.pool, s.config, s.targets, s.ambientSh, wantsSsdoTermImages(s.aovs));
     lpv_ = std::make_unique<LpvGi>(s.ctx, s.pool, s.scene, s.config, s.gpuScene, s.targets, s.gpuScene.views, s.lights,

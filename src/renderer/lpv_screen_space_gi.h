@@ -44,5 +44,8 @@ private:
 };
 
 std::unique_ptr<IndirectLighting> createLpvScreenSpaceGi(const GiSetup& setup);
+// Adds what LpvScreenSpaceGi allocates to `plan` (GiMethodInfo::planMemory).
+void planLpvScreenSpaceGiMemory(const Scene& scene, const Config& config, const std::vector<std::string>& aovs,
+                                MemoryPlan& plan);
 
 }  // namespace lpv

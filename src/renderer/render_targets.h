@@ -10,6 +10,7 @@
 namespace lpv {
 
 class VulkanContext;
+struct MemoryPlan;
 
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16B16A16_SFLOAT;  // world normal xyz, specular power w
@@ -44,6 +45,10 @@ struct RenderTargets {
 RenderTargets createRenderTargets(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t shadowLayers,
                                   uint32_t shadowResolution, uint32_t pointLights, uint32_t pointResolution);
 void destroyRenderTargets(VulkanContext& ctx, RenderTargets& targets);
+
+// Adds what createRenderTargets with the same arguments will allocate to `plan`.
+void planRenderTargetMemory(uint32_t width, uint32_t height, uint32_t shadowLayers, uint32_t shadowResolution,
+                            uint32_t pointLights, uint32_t pointResolution, MemoryPlan& plan);
 
 // Bytes of GPU memory held by the targets (for the stats JSON).
 uint64_t renderTargetBytes(const RenderTargets& targets);

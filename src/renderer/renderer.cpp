@@ -12,6 +12,7 @@
 #include "core/vk_context.h"
 #include "core/vk_pipeline.h"
 #include "renderer/lpv_screen_space_gi.h"
+#include "renderer/memory_plan.h"
 #include "scene/camera.h"
 
 namespace lpv {
@@ -37,6 +38,10 @@ std::vector<uint32_t> cullDraws(const Scene& scene, const glm::mat4& clipFromWor
 
 Renderer::Renderer(VulkanContext& ctx, const Scene& scene, const Config& config, const std::vector<std::string>& aovs)
     : ctx_(ctx), scene_(scene), config_(config), aovs_(aovs) {
+    // Before anything is made: a scene or config too large for the device is one error line.
+    const MemoryPlan plan = planRendererMemory(scene, config, aovs);
+    checkMemoryPlan(ctx, plan);
+    plannedMemoryBytes_ = plan.total();
     uint32_t shadowLayers = 0, pointLights = 0;
     countShadowMaps(scene, shadowLayers, pointLights);
     // Room for the GI views whichever method runs, so that reconfigure() can switch methods.
@@ -159,8 +164,12 @@ void Renderer::reconfigure(const Config& next) {
         config_ = next;
         return;
     }
+    // Checked while the current resources still stand: a refusal changes nothing.
+    const MemoryPlan plan = planRendererMemory(scene_, next, aovs_);
+    checkMemoryPlan(ctx_, plan);
     vkDeviceWaitIdle(ctx_.device);
     destroySizedResources();
+    plannedMemoryBytes_ = plan.total();
     const Config previous = config_;
     config_ = next;
     sync_ = ResourceSync{};  // every resource it tracked is gone

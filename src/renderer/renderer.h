@@ -95,6 +95,8 @@ public:
     // The anti-aliasing pass's parameters (post.fxaa_*): with them, lpv::fxaaImage is its CPU reference.
     gpu::FxaaParams fxaaParams() const;
     uint64_t gpuMemoryBytes() const;
+    // What the up-front memory plan (renderer/memory_plan.h) counted for the current config.
+    uint64_t plannedMemoryBytes() const { return plannedMemoryBytes_; }
     const FrameData& frameData() const { return frame_; }
     // The GI method (null for gi.method = none).
     const IndirectLighting* gi() const { return gi_.get(); }
@@ -142,6 +144,7 @@ private:
     gpu::ColorGradingParams gradingParams_{};
     gpu::TonemapParams tonemapParams_{};
     std::chrono::steady_clock::time_point previousFrameStart_{};
+    uint64_t plannedMemoryBytes_ = 0;
     bool adaptationStarted_ = false;  // false until the first frame after createSizedResources()
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;

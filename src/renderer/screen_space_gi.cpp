@@ -7,11 +7,31 @@
 #include "core/input_error.h"
 #include "core/vk_context.h"
 #include "renderer/lpv_gi.h"
+#include "renderer/memory_plan.h"
 
 namespace lpv {
 
 std::unique_ptr<IndirectLighting> createScreenSpaceGi(const GiSetup& s) {
     return std::make_unique<ScreenSpaceGi>(s.ctx, s.pool, s.config, s.targets, s.ambientSh, wantsSsdoTermImages(s.aovs));
+}
+
+void planScreenSpaceGiMemory(const Scene&, const Config& config, const std::vector<std::string>& aovs, MemoryPlan& plan) {
+    const GiMethod method = parseGiMethod(config.giMethod);
+    const uint64_t pixels = uint64_t(config.width) * config.height;
+    const uint64_t light = pixels * formatTexelBytes(kLightFormat);
+    if (method.occlusion != GiOcclusion::None) {
+        const uint32_t factor = ssdoResolutionFactor(config.ssdoResolution);
+        plan.add("the SSDO images (render size / ssdo.resolution)",
+                 plannedSsdoTargetBytes(config.width, config.height, factor, config.ssdoBlur),
+                 pixels * formatTexelBytes(kSsdoFormat));
+        if (config.ssdoTemporal) {
+            const uint64_t images = wantsSsdoTermImages(aovs) ? 4 : 2;
+            const uint64_t one = pixels * formatTexelBytes(kSsdoFormat);
+            plan.add("the SSDO temporal history (ssdo.temporal)", 2 * (images * one + pixels * formatTexelBytes(kSsdoDepthFormat)),
+                     one);
+        }
+    }
+    if (method.lpv) plan.add("the LPV light image (render size)", light, light);
 }
 
 bool wantsSsdoTermImages(const std::vector<std::string>& aovs) {

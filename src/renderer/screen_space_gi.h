@@ -96,5 +96,8 @@ private:
 
 // gi.method = ambient, ssao or ssdo.
 std::unique_ptr<IndirectLighting> createScreenSpaceGi(const GiSetup& setup);
+// Adds what ScreenSpaceGi allocates to `plan` (GiMethodInfo::planMemory).
+void planScreenSpaceGiMemory(const Scene& scene, const Config& config, const std::vector<std::string>& aovs,
+                             MemoryPlan& plan);
 
 }  // namespace lpv

@@ -6,8 +6,18 @@
 #include "core/input_error.h"
 #include "core/vk_context.h"
 #include "renderer/light_setup.h"
+#include "renderer/memory_plan.h"
 
 namespace lpv {
+
+void planVplGatherGiMemory(const Scene& scene, const Config& config, const std::vector<std::string>&, MemoryPlan& plan) {
+    const uint32_t layers = countRsmLayers(scene);
+    const uint32_t res = config.vplGatherRsmResolution;
+    planRsmMemory(res, layers, "vpl_gather.rsm_resolution", plan);
+    const uint64_t vpls = std::max<uint64_t>(uint64_t(layers) * res * res, 1);
+    plan.addBuffer("the VPLs and their surfels (" + std::to_string(vpls) + ", the RSM texels)",
+                   vpls * (sizeof(gpu::LpvVpl) + sizeof(gpu::LpvSurfel)));
+}
 
 std::unique_ptr<IndirectLighting> createVplGatherGi(const GiSetup& s) {
     return std::make_unique<VplGatherGi>(s.ctx, s.pool, s.scene, s.config, s.gpuScene, s.targets, s.gpuScene.views, s.lights);
@@ -28,7 +38,7 @@ VplGatherGi::VplGatherGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene&
                          std::to_string(targets.height) + " pixels = " + std::to_string(pairs) +
                          " VPL-pixel pairs per frame, more than " + std::to_string(kMaxVplGatherPairs) +
                          "; lower vpl_gather.rsm_resolution or the render size");
-    rsm_ = createRsmTargets(ctx, res, rsmLayers_);
+    rsm_ = createRsmTargets(ctx, res, rsmLayers_, "vpl_gather.rsm_resolution");
     const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
     vpls_ = createVec4TexelBuffer(ctx, std::max(vplCount_, 1u) * sizeof(gpu::LpvVpl), usage);
     surfels_ = createVec4TexelBuffer(ctx, std::max(vplCount_, 1u) * sizeof(gpu::LpvSurfel), usage);

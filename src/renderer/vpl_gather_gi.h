@@ -56,5 +56,7 @@ private:
 };
 
 std::unique_ptr<IndirectLighting> createVplGatherGi(const GiSetup& setup);
+// Adds what VplGatherGi allocates to `plan` (GiMethodInfo::planMemory).
+void planVplGatherGiMemory(const Scene& scene, const Config& config, const std::vector<std::string>& aovs, MemoryPlan& plan);
 
 }  // namespace lpv

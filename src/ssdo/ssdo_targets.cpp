@@ -16,16 +16,6 @@ Image image2D(VulkanContext& ctx, VkFormat format, uint32_t width, uint32_t heig
     return createImage(ctx, {.format = format, .extent = {width, height, 1}, .usage = kUsage});
 }
 
-uint64_t bytesOf(const Image& image) {
-    if (!image.image) return 0;
-    uint64_t texel = image.format == kSsdoDepthFormat ? 4 : 8;
-    return uint64_t(image.extent.width) * image.extent.height * texel;
-}
-
-}  // namespace
-
-namespace {
-
 // The sizes, and with factor > 1 the downsampled G-buffer.
 SsdoTargets gbufferAt(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t factor) {
     SsdoTargets t;
@@ -77,9 +67,18 @@ void destroySsdoTargets(VulkanContext& ctx, SsdoTargets& t) {
 }
 
 uint64_t ssdoTargetBytes(const SsdoTargets& t) {
-    uint64_t bytes = bytesOf(t.depth) + bytesOf(t.normal) + bytesOf(t.light) + bytesOf(t.albedo);
+    uint64_t bytes = t.depth.memoryBytes + t.normal.memoryBytes + t.light.memoryBytes + t.albedo.memoryBytes;
     for (uint32_t i = 0; i < kSsdoOutputCount; ++i)
-        bytes += bytesOf(t.raw[i]) + bytesOf(t.scratch[i]) + bytesOf(t.blurred[i]) + bytesOf(t.full[i]);
+        bytes += t.raw[i].memoryBytes + t.scratch[i].memoryBytes + t.blurred[i].memoryBytes + t.full[i].memoryBytes;
+    return bytes;
+}
+
+uint64_t plannedSsdoTargetBytes(uint32_t width, uint32_t height, uint32_t factor, bool blur, bool gbufferOnly) {
+    const uint64_t low = uint64_t((width + factor - 1) / factor) * ((height + factor - 1) / factor);
+    const uint64_t full = uint64_t(width) * height;
+    const uint64_t texel = formatTexelBytes(kSsdoFormat);
+    uint64_t bytes = factor > 1 ? low * (formatTexelBytes(kSsdoDepthFormat) + 3 * texel) : 0;  // the G-buffer
+    if (!gbufferOnly) bytes += kSsdoOutputCount * ((blur ? 3 : 1) * low * texel + (factor > 1 ? full * texel : 0));
     return bytes;
 }
 

@@ -49,6 +49,8 @@ SsdoTargets createSsdoTargets(VulkanContext& ctx, uint32_t width, uint32_t heigh
 SsdoTargets createDownsampledGbuffer(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t factor);
 void destroySsdoTargets(VulkanContext& ctx, SsdoTargets& targets);
 uint64_t ssdoTargetBytes(const SsdoTargets& targets);
+// What createSsdoTargets (or with gbufferOnly, createDownsampledGbuffer) will allocate.
+uint64_t plannedSsdoTargetBytes(uint32_t width, uint32_t height, uint32_t factor, bool blur, bool gbufferOnly = false);
 
 // Fills the sampler array `sourceBinding` and the storage-image array `destinationBinding`
 // (`slots` elements each) of a filter set; slots past sources.size() repeat the first pair (they
