@@ -452,6 +452,40 @@ TEST(GltfLoader, NumbersInfiniteAsFloatAreRefused) {
     EXPECT_NE(scene.warnings.back().find("clamped"), std::string::npos);
 }
 
+// A published model's material inputs that the renderer does not draw are each named in one
+// warning (the Khronos asset-generator models use all of them), never dropped without a word;
+// what it does draw loads as before.
+TEST(GltfLoader, IgnoredMaterialInputsAreNamed) {
+    namespace fs = std::filesystem;
+    const fs::path dir = lpv::test::scratchDirectory("ignored_material_inputs");
+    fs::copy_file(fixture("triangle.bin"), dir / "triangle.bin");
+    fs::copy_file(fixture("tex_2x2.png"), dir / "tex_2x2.png");
+    nlohmann::json gltf = nlohmann::json::parse(std::ifstream(fixture("triangle.gltf")));
+    gltf["images"] = {{{"uri", "tex_2x2.png"}}};
+    gltf["textures"] = {{{"source", 0}}};
+    nlohmann::json& material = gltf["materials"][0];
+    material["pbrMetallicRoughness"]["metallicFactor"] = 0.25;
+    material["pbrMetallicRoughness"]["metallicRoughnessTexture"] = {{"index", 0}};
+    material["occlusionTexture"] = {{"index", 0}};
+    material["emissiveFactor"] = {1.0, 0.5, 0.0};
+    material["extensions"]["KHR_materials_clearcoat"] = nlohmann::json::object();
+    material["pbrMetallicRoughness"]["baseColorTexture"] = {
+        {"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", {2.0, 2.0}}}}}}};
+    gltf["extensionsUsed"] = {"KHR_materials_clearcoat"};
+    std::ofstream(dir / "inputs.gltf") << gltf.dump();
+    const Scene scene = lpv::loadGltfScene((dir / "inputs.gltf").string());
+    EXPECT_EQ(countWarningsContaining(scene, "metallicRoughnessTexture is ignored; its factors (metallic 0.25, roughness"), 1u);
+    EXPECT_EQ(countWarningsContaining(scene, "occlusionTexture is ignored"), 1u);
+    EXPECT_EQ(countWarningsContaining(scene, "emission (emissiveFactor, emissiveTexture) is not rendered"), 1u);
+    EXPECT_EQ(countWarningsContaining(scene, "extension KHR_materials_clearcoat is ignored"), 1u);
+    EXPECT_EQ(countWarningsContaining(scene, "texture extension KHR_texture_transform is ignored"), 1u);
+    EXPECT_EQ(scene.materials.at(0).metallic, 0.25f);
+
+    // The plain triangle names nothing of the kind.
+    const Scene plain = lpv::loadGltfScene(fixture("triangle.gltf"));
+    for (const char* text : {"is ignored", "not rendered"}) EXPECT_EQ(countWarningsContaining(plain, text), 0u) << text;
+}
+
 // ---- the generated scenes in scenes/
 
 const lpv::Material& materialNamed(const Scene& scene, const std::string& name) {

@@ -1,6 +1,7 @@
 #include "scene/gltf_loader.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <chrono>
 #include <charconv>
 #include <climits>
@@ -664,10 +665,27 @@ private:
             out.normalScale = float(m.normalTexture.scale);
             if (m.normalTexture.texCoord != 0) warn("only TEXCOORD_0 is used; other texCoord sets are ignored");
         }
+        warnIgnoredMaterialInputs(m, what, out);
         const uint32_t index = uint32_t(scene_.materials.size());
         scene_.materials.push_back(out);
         materialMap_[gltfIndex] = index;
         return index;
+    }
+
+    // What a material names that this renderer does not draw: said once per material, so that
+    // a published model never renders differently from its file without a word.
+    void warnIgnoredMaterialInputs(const tinygltf::Material& m, const std::string& what, const Material& used) {
+        char factors[64];
+        std::snprintf(factors, sizeof factors, "metallic %g, roughness %g", used.metallic, used.roughness);
+        if (m.pbrMetallicRoughness.metallicRoughnessTexture.index >= 0)
+            warn(what + " metallicRoughnessTexture is ignored; its factors (" + factors + ") are used");
+        if (m.occlusionTexture.index >= 0) warn(what + " occlusionTexture is ignored");
+        const std::vector<double>& emissive = m.emissiveFactor;
+        const bool emits = std::any_of(emissive.begin(), emissive.end(), [](double v) { return v != 0.0; });
+        if (emits || m.emissiveTexture.index >= 0) warn(what + " emission (emissiveFactor, emissiveTexture) is not rendered");
+        for (const auto& [name, value] : m.extensions) warn(what + " extension " + name + " is ignored");
+        for (const auto* texture : {&m.pbrMetallicRoughness.baseColorTexture.extensions, &m.normalTexture.extensions})
+            for (const auto& [name, value] : *texture) warn(what + " texture extension " + name + " is ignored");
     }
 
     int textureSlot(int gltfTexture, bool srgb, const std::string& what) {
