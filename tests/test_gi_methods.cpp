@@ -17,11 +17,12 @@ namespace {
 
 class GiMethods : public GpuSuite {};
 
-TEST(GiRegistry, EveryMethodButNoneHasAFactoryAndNamesAreUnique) {
+TEST(GiRegistry, EveryMethodButNoneHasAFactoryAndAMemoryPlannerAndNamesAreUnique) {
     std::set<std::string> names;
     for (const GiMethodInfo& method : giMethods()) {
         EXPECT_TRUE(names.insert(std::string(method.name)).second) << method.name;
         EXPECT_EQ(method.create == nullptr, method.name == "none") << method.name;
+        EXPECT_EQ(method.planMemory == nullptr, method.name == "none") << method.name;  // memory_plan.h
         EXPECT_FALSE(method.summary.empty()) << method.name;
         EXPECT_EQ(&findGiMethod(std::string(method.name)), &method);
     }

@@ -1,5 +1,5 @@
 // The up-front memory plan (renderer/memory_plan.h): it counts what a Renderer then really
-// allocates, and a scene or config the device cannot hold is refused with one error line before
+// allocates (every GI method at its defaults, and settings that size each planned item), and a scene or config the device cannot hold is refused with one error line before
 // the first allocation.
 #include <cstdio>
 #include <string>
@@ -49,7 +49,10 @@ TEST_F(MemoryPlanTest, ThePlanCountsWhatTheRendererAllocates) {
         std::string scene;
         std::vector<std::string> overrides;
     };
-    const std::vector<Case> cases = {
+    std::vector<Case> cases;
+    for (const GiMethodInfo& method : giMethods())  // every method at its defaults
+        cases.push_back({cornell, {"render.width=96", "render.height=72", "gi.method=" + std::string(method.name)}});
+    const std::vector<Case> settings = {
         {cornell, {"render.width=320", "render.height=240"}},
         {cornell, {"render.width=160", "render.height=120", "gi.method=lpv", "lpv.mode=manual", "lpv.cascades=3",
                    "lpv.cells=32", "lpv.rsm_resolution=128", "post.bloom=true", "post.fxaa=true"}},
@@ -62,6 +65,7 @@ TEST_F(MemoryPlanTest, ThePlanCountsWhatTheRendererAllocates) {
         {textured, {"render.width=128", "render.height=96", "gi.method=lpv"}},
         {points, {"render.width=128", "render.height=96", "gi.method=lpv", "shadow.point_resolution=512"}},
     };
+    cases.insert(cases.end(), settings.begin(), settings.end());
     for (const Case& c : cases) {
         Config config;
         Scene scene = loadWithDefaults(c.scene, config, c.overrides);
@@ -72,7 +76,7 @@ TEST_F(MemoryPlanTest, ThePlanCountsWhatTheRendererAllocates) {
         std::string label = c.scene.substr(c.scene.find_last_of('/') + 1);
         for (const std::string& o : c.overrides) label += " " + o;
         const double ratio = double(planned) / double(allocated);
-        std::printf("[ plan     ] %-150s planned %10llu allocated %10llu ratio %.4f\n", label.c_str(),
+        std::printf("[ plan     ] %-100s planned %10llu allocated %10llu ratio %.4f\n", label.c_str(),
                     (unsigned long long)planned, (unsigned long long)allocated, ratio);
         // What the plan leaves out (small uniform-size buffers, the 1x1 placeholders, the
         // driver's alignment) is under 1 % (0.03 % on these cases); it never counts more than is made.
