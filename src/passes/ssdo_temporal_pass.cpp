@@ -19,6 +19,15 @@ constexpr VkImageUsageFlags kUsage =
     VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
 }  // namespace
 
+uint64_t SsdoTemporalPass::memoryBytes() const {
+    uint64_t bytes = 0;
+    for (uint32_t p = 0; p < 2; ++p) {
+        bytes += depth[p].memoryBytes;
+        for (const Image& image : accumulated[p]) bytes += image.memoryBytes;
+    }
+    return bytes;
+}
+
 void SsdoTemporalPass::create(VulkanContext& ctx, uint32_t width, uint32_t height, uint32_t images) {
     assert(images >= 1 && images <= kMaxImages);
     imageCount = images;

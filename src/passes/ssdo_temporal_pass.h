@@ -42,6 +42,8 @@ struct SsdoTemporalPass {
     void record(const PassRecorder& rec, const gpu::ViewUniforms& view, const gpu::ViewUniforms& previousView, float blend,
                 float planeTolerance = 0.02f);
     const Image& result(uint32_t image) const { return accumulated[1 - current][image]; }
+    // Bytes of device memory its history images hold.
+    uint64_t memoryBytes() const;
     void reset() { historyValid = false; }
     void destroy(VulkanContext& ctx);
 };

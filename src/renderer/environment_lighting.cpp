@@ -105,10 +105,7 @@ gpu::ComposeParams EnvironmentLighting::composeParams(const Config& config) cons
 }
 
 uint64_t EnvironmentLighting::memoryBytes() const {
-    uint64_t bytes = 0;
-    for (uint32_t k = 0; k < prefiltered.mipLevels; ++k)
-        bytes += uint64_t(std::max(1u, prefiltered.extent.width >> k)) * std::max(1u, prefiltered.extent.height >> k) * 8;
-    return bytes + uint64_t(specularAlbedo.extent.width) * specularAlbedo.extent.height * 2;
+    return prefiltered.memoryBytes + specularAlbedo.memoryBytes;
 }
 
 }  // namespace lpv

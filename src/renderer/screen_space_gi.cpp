@@ -205,12 +205,8 @@ bool ScreenSpaceGi::readAov(const std::string& name, const ImageReader& read, Ho
 
 uint64_t ScreenSpaceGi::memoryBytes() const {
     uint64_t bytes = hasOcclusion() ? ssdoTargetBytes(chain_.targets) : 0;
-    const uint64_t fullImage = uint64_t(lpvLight_.extent.width) * lpvLight_.extent.height * 8;
-    if (lpvLight_.image) bytes += fullImage;
-    if (temporal_) {
-        const uint64_t pixels = uint64_t(chain_.targets.width) * chain_.targets.height;
-        bytes += 2 * (pixels * 8 * temporalOutputs_.size() + pixels * 4);
-    }
+    bytes += lpvLight_.memoryBytes;
+    if (temporal_) bytes += temporal_->memoryBytes();
     return bytes;
 }
 
