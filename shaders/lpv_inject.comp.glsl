@@ -93,9 +93,9 @@ void main() {
     int index = int(gl_GlobalInvocationID.x);
     int cellCount = params.gridSize * params.gridSize * params.gridSize;
     if (params.mode == LPV_INJECT_VPLS) {
-        if (index < int(params.itemCount)) injectVpl(vpls[index]);
+        if (index < int(params.itemCount)) injectVpl(vpls[params.firstItem + uint(index)]);
     } else if (params.mode == LPV_INJECT_SURFELS) {
-        if (index < int(params.itemCount)) injectSurfel(surfels[index]);
+        if (index < int(params.itemCount)) injectSurfel(surfels[params.firstItem + uint(index)]);
     } else if (params.mode == LPV_RESOLVE_LIGHT) {
         if (index >= cellCount) return;
         int bins = int(params.bins);

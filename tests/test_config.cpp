@@ -53,7 +53,7 @@ std::string overrideError(const std::string& keyEqualsValue) {
 
 TEST(Config, KeysAreUniqueDottedAndInDeclarationOrder) {
     std::vector<std::string> keys = lpv::configKeys();
-    EXPECT_EQ(keys.size(), 111u);
+    EXPECT_EQ(keys.size(), 114u);
     EXPECT_EQ(keys.front(), "render.width");
     EXPECT_EQ(keys.back(), "lpv.debug_slice");
     std::set<std::string> unique(keys.begin(), keys.end());

@@ -11,6 +11,7 @@
 #include "config/config.h"
 #include "core/vk_context.h"
 #include "lpv/lpv_volume.h"
+#include "lpv_blocking.h"
 #include "render_test_util.h"
 #include "renderer/light_setup.h"
 #include "renderer/renderer.h"
@@ -320,6 +321,46 @@ TEST_F(LpvFrame, LowResolutionResolveKeepsTheIndirectLight) {
         EXPECT_LT(nrmse, maxError) << resolution;
         EXPECT_GT(nrmse, 0.0) << resolution << ": the same image as the full resolve (was the key applied?)";
     }
+}
+
+// ---- the geometry volume's coverage
+
+// The Cornell box's spot points down from just under the ceiling: its RSM never sees the ceiling,
+// so without the scene surfels the geometry volume has no ceiling, and light from the lit floor
+// leaves through it instead of bouncing back (docs/LPV_CALIBRATION.md, "Scene surfels"). With
+// them (the default) every ceiling cell blocks the light crossing it. Measured: the mean vertical
+// blocking over the ceiling's cells, 1.0 with scene surfels and 0.0 without.
+TEST_F(LpvFrame, SceneSurfelsPutTheUnlitCeilingIntoTheGeometryVolume) {
+    auto ceilingBlocking = [&](bool sceneOcclusion) {
+        Config config = configWith({std::string("lpv.scene_occlusion=") + (sceneOcclusion ? "true" : "false")});
+        Scene scene = loadScene("cornell_box.gltf", config);
+        Renderer renderer(*ctx_, scene, config);
+        renderer.renderFrame(true);
+        EXPECT_EQ(renderer.lpv()->info().sceneSurfelCount > 0, sceneOcclusion);
+        const LpvVolume& volume = renderer.lpv()->volumes().front();
+        const GridPlacement& p = renderer.lpv()->info().plan.cascades.front().placement;
+        const std::vector<uint8_t> bytes = readbackBuffer(*ctx_, volume.geometry);
+        std::vector<gpu::LpvBlocking> cells(size_t(p.size) * p.size * p.size);
+        std::memcpy(cells.data(), bytes.data(), cells.size() * sizeof(gpu::LpvBlocking));
+        // Geometry cell g is centred at light-cell coordinate g + 1 (lpv_types.h).
+        const int y = int(std::floor((0.5488f - p.origin.y) / p.cellSize - 0.5f));
+        double sum = 0.0;
+        int count = 0;
+        for (float x = -0.22f; x <= 0.22f; x += p.cellSize) {
+            for (float z = -0.5f; z <= -0.06f; z += p.cellSize) {
+                int gx = int(std::floor((x - p.origin.x) / p.cellSize - 0.5f));
+                int gz = int(std::floor((z - p.origin.z) / p.cellSize - 0.5f));
+                const gpu::LpvBlocking& b = cells[size_t(gx + p.size * (y + p.size * gz))];
+                sum += std::clamp(gpu::lpvBlockingAt(b, glm::vec3(0.0f, 1.0f, 0.0f)), 0.0f, 1.0f);
+                ++count;
+            }
+        }
+        return sum / count;
+    };
+    const double with = ceilingBlocking(true), without = ceilingBlocking(false);
+    std::printf("Cornell box ceiling, mean vertical blocking: %.3f with scene surfels, %.3f without\n", with, without);
+    EXPECT_GT(with, 0.9);
+    EXPECT_LT(without, 0.1);
 }
 
 }  // namespace lpv::test

@@ -198,10 +198,10 @@ TEST_F(LpvGpu, VolumeByteCountsAndRoundTrip) {
     Volume v = makeVolume(8);
     // Three SH grids of 8^3 cells x 3 channels x vec4: 3 * 512 * 48 bytes, and the half-precision
     // lookup grid, two uvec4 per cell: 512 * 32; geometry (two vec4) and reflectance 512 * (32 + 16);
-    // 64-bit sums: light 512 * 12 values, surfels 2 sources * 512 * 10.
+    // 64-bit sums: light 512 * 12 values, surfels 3 sources (RSM, G-buffer, scene) * 512 * 10.
     EXPECT_EQ(v.volume.shBytes(), 3u * 512u * 48u + 512u * 32u);
     EXPECT_EQ(v.volume.geometryBytes(), 512u * (32u + 16u));
-    EXPECT_EQ(v.volume.injectionBufferBytes(), 512u * 12u * 8u + 2u * 512u * 10u * 8u);
+    EXPECT_EQ(v.volume.injectionBufferBytes(), 512u * 12u * 8u + 3u * 512u * 10u * 8u);
     lpv::GridPlacement p = placement(8);
     // Created cleared.
     EXPECT_EQ(maxAbs(lpv::readbackShGrid(*ctx_, v.volume.accumulated, p)), 0.0f);

@@ -1,4 +1,5 @@
-// Mapping of glTF pbrMetallicRoughness onto the light pre-pass model (docs/CONVENTIONS.md):
+// Mapping of glTF pbrMetallicRoughness onto the light pre-pass model (docs/CONVENTIONS.md); the
+// albedo and specular colour rules are in shared/material_mapping.h (the CPU uses them too):
 //   diffuse albedo  = baseColor * (1 - metallic)                      (Lambert, albedo/pi)
 //   specular colour = mix(0.04, baseColor, metallic) * mix(1 - roughness, 1, metallic)
 //                     (the dielectric part fades out as it gets fully rough; metals keep it)
@@ -13,27 +14,13 @@
 #ifndef MATERIAL_GLSL
 #define MATERIAL_GLSL
 
+#include "material_mapping.h"  // fullyRough, specularLobeColor, diffuseAlbedo, specularColor
+
 const float MAX_SPECULAR_POWER = 8192.0;
 
 float specularPower(float roughness) {
     float alpha = max(roughness * roughness, 1e-3);
     return min(2.0 / (alpha * alpha) - 2.0, MAX_SPECULAR_POWER);
-}
-
-bool fullyRough(MaterialParams material) { return material.roughness >= 1.0; }
-
-vec3 specularLobeColor(MaterialParams material, vec3 baseColor) {
-    float weight = mix(1.0 - material.roughness, 1.0, material.metallic);
-    return mix(vec3(0.04), baseColor, material.metallic) * weight;
-}
-
-vec3 diffuseAlbedo(MaterialParams material, vec3 baseColor) {
-    vec3 lambert = baseColor * (1.0 - material.metallic);
-    return fullyRough(material) ? lambert + specularLobeColor(material, baseColor) : lambert;
-}
-
-vec3 specularColor(MaterialParams material, vec3 baseColor) {
-    return fullyRough(material) ? vec3(0.0) : specularLobeColor(material, baseColor);
 }
 
 // Geometric normal, flipped towards the viewer on back faces, perturbed by the normal map.

@@ -30,17 +30,20 @@ struct LpvSurfel {
     vec3 position;  // world
     float area;     // world area
     vec3 normal;    // unit (the oriented blocking's axis; unused by isotropic blocking)
-    uint source;    // LPV_SURFEL_FROM_RSM or LPV_SURFEL_FROM_GBUFFER: each has its own sum
+    uint source;    // LPV_SURFEL_FROM_RSM, _GBUFFER or _SCENE: each has its own sum
     vec3 albedo;    // diffuse albedo, for re-emitting blocked light
     float pad0;
 };
 
-// Surfels from the RSMs and from the camera's G-buffer see the same surfaces twice where both
-// views overlap; summing them would double the blocking. Each source is summed on its own and the
-// geometry volume keeps, per cell, the source that blocks more (docs/LPV.md).
+// Surfels from the RSMs, from the camera's G-buffer and from the scene's triangles (sampled once,
+// renderer/lpv_scene_surfels.h) see the same surfaces more than once where they overlap; summing
+// them would multiply the blocking. Each source is summed on its own and the geometry volume
+// keeps, per cell, the source that blocks more (docs/LPV.md). The scene's sums come last, so that
+// a frame can clear the other two and keep them while the cascade stays put.
 #define LPV_SURFEL_FROM_RSM 0u
 #define LPV_SURFEL_FROM_GBUFFER 1u
-#define LPV_SURFEL_SOURCES 2
+#define LPV_SURFEL_FROM_SCENE 2u
+#define LPV_SURFEL_SOURCES 3
 // Per source and cell: blocking tensor (diagonal 3, off-diagonal 3; lpv_blocking.h), albedo * area
 // (3), area, all over the cell area.
 #define LPV_GEOMETRY_SUM_VALUES 10
@@ -59,13 +62,13 @@ struct LpvInjectParams {
     vec3 origin;      // world position of the light grid's min corner
     float cellSize;   // world edge length of one cell
     int gridSize;     // N: cells per axis
-    uint itemCount;   // VPLs or surfels in the input buffer
+    uint itemCount;   // VPLs or surfels in the input buffer, from firstItem on
     float normalOffsetCells;  // VPLs move this many cells along their normal (0.5)
     uint mode;        // LPV_INJECT_* / LPV_RESOLVE_*
     float lightFixedScale;    // fixed-point steps per W/sr of the light sums (lpvLightFixedScale)
     uint bins;        // light volumes: 1, or LPV_NORMAL_BINS with self-exclusion (lpv_constants.h)
     uint orientedBlocking;  // surfels block by orientation (1) or isotropically (0), lpv_blocking.h
-    uint pad2;
+    uint firstItem;   // index of the first VPL or surfel this dispatch injects
 };
 
 struct LpvPropagateParams {

@@ -171,6 +171,9 @@ struct Config {
     bool lpvOcclusion = true;            // lpv.occlusion       geometry volume blocks propagation
     bool lpvGbufferOcclusion = false;    // lpv.gbuffer_occlusion camera G-buffer surfels join the geometry volume (view-dependent)
     uint32_t lpvGbufferStride = 4;       // lpv.gbuffer_stride  [1, 16] one surfel per stride x stride pixels
+    bool lpvSceneOcclusion = true;       // lpv.scene_occlusion the scene's triangles, sampled once, fill the geometry volume (renderer/lpv_scene_surfels.h)
+    float lpvSceneSurfelSpacing = 0.5f;  // lpv.scene_surfel_spacing [0.1, 4] scene surfel spacing, in cells of the finest cascade
+    uint32_t lpvSceneSurfelsMax = 262144;  // lpv.scene_surfels_max [1024, 4194304] budget: a larger scene gets a wider spacing
     std::string lpvMultipleBounces = "auto";  // lpv.multiple_bounces blocked light is re-emitted with the blocker's albedo; auto: in enclosed scenes (lpv_cascades.h)
     bool lpvSelfExclusion = true;        // lpv.self_exclusion  6 light volumes by VPL normal; a receiver skips its own normal's (4.5x propagation)
     bool lpvOrientedBlocking = true;     // lpv.oriented_blocking a wall blocks light crossing it, not light along it (band-2 geometry volume)

@@ -39,7 +39,8 @@ GridPlacement snappedPlacement(const glm::vec3& centre, float cellSize, int cell
     return GridPlacement{.origin = snappedCentre - glm::vec3(cellSize * float(cells / 2)), .cellSize = cellSize, .size = cells};
 }
 
-LpvPlan planLpvCascades(const Config& config, const Aabb& bounds, const glm::vec3& eye, const glm::vec3& viewDirection) {
+LpvPlan planLpvCascades(const Config& config, const Aabb& bounds, const glm::vec3& eye, const glm::vec3& viewDirection,
+                        bool multipleBounces) {
     if (!bounds.valid()) throw InputError("the scene has no geometry to place the LPV around");
     const int cells = int(config.lpvCells);
     LpvPlan plan;
@@ -70,8 +71,9 @@ LpvPlan planLpvCascades(const Config& config, const Aabb& bounds, const glm::vec
     }
     plan.cascades.push_back(
         {GridPlacement{.origin = bounds.center() - 0.5f * cover, .cellSize = cover / float(cells), .size = cells}, 0});
+    const int factor = multipleBounces ? kBounceIterationFactor : 1;
     for (LpvCascade& c : plan.cascades)
-        c.iterations = std::clamp(int(std::ceil(sceneExtentInCells(bounds, c.placement) - 1e-3f)), 1, 128);
+        c.iterations = std::clamp(factor * int(std::ceil(sceneExtentInCells(bounds, c.placement) - 1e-3f)), 1, 128);
     return plan;
 }
 

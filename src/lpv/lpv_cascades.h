@@ -18,7 +18,9 @@
 //   along the view, snapped: count = 1 + floor(log2(cover / E_0)), at most 6, so the finest
 //   cascade's extent lies in [E_0, 2 E_0).
 // - Iterations of cascade i: the largest edge of (bounds inside cascade i), in cells of cascade i,
-//   rounded up: light can cross the part of the scene that cascade holds, and no more.
+//   rounded up: light can cross the part of the scene that cascade holds, and no more. With
+//   multiple bounces kBounceIterationFactor times that (at most 128): light reflected by a wall
+//   must cross the scene again (docs/LPV_CALIBRATION.md, "Scene surfels").
 // - Multiple bounces (lpv.multiple_bounces = auto, in either mode): on when the scene's enclosure
 //   (scene_enclosure.h) is at least kAutoBouncesEnclosure. In a closed room light keeps bouncing
 //   (the path tracer's later bounces carry as much light as the first in the Cornell box); in an
@@ -40,6 +42,7 @@ namespace lpv {
 constexpr int kMaxLpvCascades = 6;
 constexpr float kAutoViewOffset = 0.25f;  // auto mode: camera cascades pushed ahead, in extents
 constexpr float kAutoBouncesEnclosure = 0.65f;  // lpv.multiple_bounces = auto: on from this enclosure
+constexpr int kBounceIterationFactor = 2;  // auto mode: iterations with multiple bounces, per scene extent
 
 struct LpvCascade {
     GridPlacement placement;
@@ -51,9 +54,10 @@ struct LpvPlan {
     bool sceneCentred = false;         // auto: the outermost cascade is fixed on the scene and holds all of it
 };
 
-// eye, viewDirection (unit): the camera. Throws InputError for an empty scene bounds.
+// eye, viewDirection (unit): the camera; multipleBounces: lpvMultipleBounces resolved (auto mode's
+// iterations). Throws InputError for an empty scene bounds.
 LpvPlan planLpvCascades(const Config& config, const Aabb& sceneBounds, const glm::vec3& eye,
-                        const glm::vec3& viewDirection);
+                        const glm::vec3& viewDirection, bool multipleBounces = false);
 
 // lpv.multiple_bounces resolved: "true", "false", or for "auto" enclosure >= kAutoBouncesEnclosure.
 bool lpvMultipleBounces(const Config& config, float enclosure);

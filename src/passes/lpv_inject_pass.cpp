@@ -96,9 +96,9 @@ LpvInjectPass::Bindings LpvInjectPass::bind(VulkanContext& ctx, const LpvVolume&
 
 namespace {
 
-void clear(const PassRecorder& rec, const Buffer& sum) {
+void clear(const PassRecorder& rec, const Buffer& sum, VkDeviceSize size = VK_WHOLE_SIZE) {
     rec.use({}, {{&sum, uses::kFill}});
-    vkCmdFillBuffer(rec.cmd(), sum.buffer, 0, VK_WHOLE_SIZE, 0);
+    vkCmdFillBuffer(rec.cmd(), sum.buffer, 0, size, 0);
 }
 
 // Every mode's dispatch declares every binding: the shader may touch any of them (the mode picks
@@ -139,13 +139,21 @@ void LpvInjectPass::recordVpls(const PassRecorder& rec, const LpvVolume& volume,
 }
 
 void LpvInjectPass::recordSurfels(const PassRecorder& rec, const LpvVolume& volume, const Bindings& bindings,
-                                  const GridPlacement& placement, uint32_t surfelCount, bool oriented) const {
+                                  const GridPlacement& placement, uint32_t surfelCount, bool oriented,
+                                  const SceneSurfels* scene) const {
     assert(placement.size == volume.size);
     gpu::LpvInjectParams params = paramsFor(placement, volume, LPV_INJECT_SURFELS);
     params.itemCount = surfelCount;
     params.orientedBlocking = oriented ? 1u : 0u;
-    clear(rec, volume.geometryInjection);
+    const bool keepScene = scene && !scene->reinject;
+    // The scene's sums are the last of the sources (lpv_types.h): keeping them clears the rest.
+    const VkDeviceSize sceneSums = VkDeviceSize(volume.cellCount()) * LPV_GEOMETRY_SUM_VALUES * sizeof(int64_t);
+    clear(rec, volume.geometryInjection, keepScene ? volume.geometryInjection.size - sceneSums : VK_WHOLE_SIZE);
     if (surfelCount > 0) dispatch(rec, *this, bindings, volume, params, LPV_INJECT_SURFELS, surfelCount);
+    if (scene && scene->reinject && scene->count > 0) {
+        params.itemCount = scene->count;
+        dispatch(rec, *this, *scene->bindings, volume, params, LPV_INJECT_SURFELS, scene->count);
+    }
     dispatch(rec, *this, bindings, volume, params, LPV_RESOLVE_GEOMETRY, volume.cellCount());
 }
 

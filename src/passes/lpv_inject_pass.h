@@ -44,10 +44,19 @@ struct LpvInjectPass {
     // the VPLs' total flux in any channel (W), which sets the fixed-point scale.
     void recordVpls(const PassRecorder& rec, const LpvVolume& volume, const Bindings& bindings, const GridPlacement& placement,
                     uint32_t vplCount, double fluxBound, float normalOffsetCells = 0.5f) const;
-    // Replaces the geometry with the surfels' clamped blocking, the reflectance with its albedo.
+    // The scene's surfels (renderer/lpv_scene_surfels.h), bound on their own: their sums stay in
+    // the volume between frames, and are made again only when `reinject` (the cascade moved).
+    struct SceneSurfels {
+        const Bindings* bindings = nullptr;
+        uint32_t count = 0;
+        bool reinject = true;
+    };
+    // Replaces the geometry with the surfels' clamped blocking, the reflectance with its albedo:
+    // `surfelCount` surfels of `bindings` (RSM and G-buffer sources), and the scene's when given.
     // oriented: lpv.oriented_blocking (gpu::lpvSurfelBlocking).
     void recordSurfels(const PassRecorder& rec, const LpvVolume& volume, const Bindings& bindings,
-                       const GridPlacement& placement, uint32_t surfelCount, bool oriented) const;
+                       const GridPlacement& placement, uint32_t surfelCount, bool oriented,
+                       const SceneSurfels* scene = nullptr) const;
     void destroy(VulkanContext& ctx);
 };
 

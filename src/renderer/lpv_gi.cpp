@@ -9,6 +9,7 @@
 #include "core/vk_context.h"
 #include "lpv_constants.h"
 #include "renderer/light_setup.h"
+#include "renderer/lpv_scene_surfels.h"
 #include "renderer/memory_plan.h"
 #include "scene/scene_enclosure.h"
 
@@ -31,12 +32,27 @@ uint32_t gbufferSurfelsFor(const Config& config, bool radianceHints, uint32_t wi
     return geometry && config.lpvGbufferOcclusion ? gbufferSurfelCount(width, height, config.lpvGbufferStride) : 0;
 }
 
+// Whether the geometry volume takes the scene's surfels, and their wanted spacing (world): a
+// fraction of the finest cascade's cell.
+bool sceneSurfelsFor(const Config& config, bool radianceHints) {
+    return (!radianceHints || config.radianceHintsOcclusion) && config.lpvSceneOcclusion;
+}
+
+float sceneSurfelSpacing(const Config& config, const LpvPlan& plan) {
+    return config.lpvSceneSurfelSpacing * plan.cascades.front().placement.cellSize;
+}
+
+bool samePlacement(const GridPlacement& a, const GridPlacement& b) {
+    return a.origin == b.origin && a.cellSize == b.cellSize && a.size == b.size;
+}
+
 }  // namespace
 
 void planLpvGiMemory(const Scene& scene, const Config& config, const std::vector<std::string>&, MemoryPlan& plan) {
     const bool radianceHints = parseGiMethod(config.giMethod).radianceHints;
     const Camera& camera = scene.cameras.at(size_t(config.cameraIndex));
-    const size_t cascades = planLpvCascades(config, scene.bounds, camera.eye(), camera.viewDirection()).cascades.size();
+    const LpvPlan cascadePlan = planLpvCascades(config, scene.bounds, camera.eye(), camera.viewDirection());
+    const size_t cascades = cascadePlan.cascades.size();
     const uint32_t layers = countRsmLayers(scene);
     const uint32_t res = rsmResolutionFor(config, radianceHints);
     planRsmMemory(res, layers, radianceHints ? "radiance_hints.rsm_resolution" : "lpv.rsm_resolution", plan);
@@ -45,6 +61,11 @@ void planLpvGiMemory(const Scene& scene, const Config& config, const std::vector
     plan.addBuffer("the VPLs (" + std::to_string(vpls) + ", the RSM texels)", std::max<uint64_t>(vpls, 1) * sizeof(gpu::LpvVpl));
     plan.addBuffer("the LPV surfels (" + std::to_string(surfels) + ", RSM texels and G-buffer samples)",
                    std::max<uint64_t>(surfels, 1) * sizeof(gpu::LpvSurfel));
+    if (sceneSurfelsFor(config, radianceHints)) {
+        const uint64_t sceneSurfels = sceneSurfelCountBound(scene, sceneSurfelSpacing(config, cascadePlan), config.lpvSceneSurfelsMax);
+        plan.addBuffer("the LPV scene surfels (" + std::to_string(sceneSurfels) + ", lpv.scene_surfels_max)",
+                       std::max<uint64_t>(sceneSurfels, 1) * sizeof(gpu::LpvSurfel));
+    }
     const int bins = config.lpvSelfExclusion ? LPV_NORMAL_BINS : 1;
     const LpvVolumeSizes volume = lpvVolumeSizes(int(config.lpvCells), bins);
     plan.add("the LPV's " + std::to_string(cascades) + " cascade(s) (lpv.cascades), each " + lpvVolumeName(int(config.lpvCells), bins),
@@ -69,9 +90,9 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
     : ctx_(ctx), scene_(scene), config_(config) {
     info_.radianceHints = parseGiMethod(config.giMethod).radianceHints;
     // The cascade count is fixed here; prepare() re-places the cascades every frame.
-    info_.plan = planLpvCascades(config, scene.bounds, eye, viewDirection);
     if (config.lpvMultipleBounces == "auto" && !info_.radianceHints) info_.enclosure = sceneEnclosure(scene);
     info_.multipleBounces = !info_.radianceHints && lpvMultipleBounces(config, info_.enclosure);
+    info_.plan = planLpvCascades(config, scene.bounds, eye, viewDirection, info_.multipleBounces);
     rsmLayers_ = countRsmLayers(scene);
     const uint32_t res = rsmResolution();
     info_.vplCount = rsmLayers_ * res * res;
@@ -92,10 +113,21 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
     const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
     vpls_ = createVec4TexelBuffer(ctx, std::max(info_.vplCount, 1u) * sizeof(gpu::LpvVpl), usage);
     surfels_ = createVec4TexelBuffer(ctx, std::max(info_.surfelCount, 1u) * sizeof(gpu::LpvSurfel), usage);
+    if (sceneSurfelsFor(config, info_.radianceHints)) {
+        // Allocated for the count before masked texels are dropped, as the memory plan counts it.
+        const float spacing = sceneSurfelSpacing(config, info_.plan);
+        const uint64_t bound = sceneSurfelCountBound(scene, spacing, config.lpvSceneSurfelsMax);
+        SceneSurfels sampled = sampleSceneSurfels(scene, spacing, config.lpvSceneSurfelsMax);
+        info_.sceneSurfelCount = uint32_t(sampled.surfels.size());
+        info_.sceneSurfelSpacing = sampled.spacing;
+        sampled.surfels.resize(size_t(std::max<uint64_t>(bound, 1)), gpu::LpvSurfel{});
+        sceneSurfels_ = createDeviceBufferWithData(ctx, sampled.surfels.data(), sampled.surfels.size() * sizeof(gpu::LpvSurfel),
+                                                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    }
 
     rsmPass_.create(ctx, pool, gpuScene, lights, rsmLayers_);
     extractPass_.create(ctx, pool, rsm_, targets, views, vpls_, surfels_);
-    injectPass_.create(ctx, cascades);
+    injectPass_.create(ctx, 2 * cascades);  // the frame's surfels and the scene's, per cascade
     if (info_.radianceHints)
         radianceHintsPass_.create(ctx, cascades);
     else
@@ -106,6 +138,7 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
         volumes_.push_back(createLpvVolume(ctx, int(config.lpvCells), bins));
         lookupGridBindings_.push_back(lookupGridPass_.bind(ctx, volumes_.back()));
         injectBindings_.push_back(injectPass_.bind(ctx, volumes_.back(), &vpls_, &surfels_));
+        if (info_.sceneSurfelCount > 0) sceneInjectBindings_.push_back(injectPass_.bind(ctx, volumes_.back(), nullptr, &sceneSurfels_));
         if (info_.radianceHints)
             radianceHintsBindings_.push_back(radianceHintsPass_.bind(ctx, volumes_.back(), vpls_, surfels_));
         else
@@ -141,7 +174,8 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
         if (light.type == LightType::Spot) fluxBound_ += double(brightest) * 4.0 * 3.14159265358979;
     }
 
-    info_.memoryBytes = rsm_.bytes() + vpls_.size + surfels_.size;
+    sceneInjectedAt_.assign(volumes_.size(), GridPlacement{.origin = glm::vec3(0.0f), .cellSize = 0.0f, .size = 0});
+    info_.memoryBytes = rsm_.bytes() + vpls_.size + surfels_.size + sceneSurfels_.size;
     for (const LpvVolume& v : volumes_) info_.memoryBytes += v.totalBytes();
 }
 
@@ -163,11 +197,12 @@ LpvGi::~LpvGi() {
     rsmPass_.destroy(ctx_);
     destroyBuffer(ctx_, vpls_);
     destroyBuffer(ctx_, surfels_);
+    if (sceneSurfels_.buffer != VK_NULL_HANDLE) destroyBuffer(ctx_, sceneSurfels_);
     destroyRsmTargets(ctx_, rsm_);
 }
 
 void LpvGi::prepare(const GiFrame& camera, std::vector<gpu::ViewUniforms>& views, FrameData& frame) {
-    LpvPlan plan = planLpvCascades(config_, scene_.bounds, camera.eye, camera.viewDirection);
+    LpvPlan plan = planLpvCascades(config_, scene_.bounds, camera.eye, camera.viewDirection, info_.multipleBounces);
     // Auto mode may want another cascade count as the camera moves; the volumes were sized at
     // start-up, so the count stays (docs/LPV.md).
     plan.cascades.resize(volumes_.size(), plan.cascades.back());
@@ -204,9 +239,17 @@ void LpvGi::recordGeometry(const PassRecorder& rec, const FrameData& frame) {
     uint32_t surfels = info_.vplCount;
     if (config_.lpvGbufferOcclusion)
         surfels += extractPass_.recordGbuffer(rec, *frame.targets, config_.lpvGbufferStride, pixelAngle_, info_.vplCount);
-    for (size_t i = 0; i < volumes_.size(); ++i)
-        injectPass_.recordSurfels(rec, volumes_[i], injectBindings_[i], info_.plan.cascades[i].placement, surfels,
-                                  config_.lpvOrientedBlocking);
+    for (size_t i = 0; i < volumes_.size(); ++i) {
+        const GridPlacement& placement = info_.plan.cascades[i].placement;
+        LpvInjectPass::SceneSurfels scene;
+        if (info_.sceneSurfelCount > 0) {
+            scene = {.bindings = &sceneInjectBindings_[i], .count = info_.sceneSurfelCount,
+                     .reinject = !samePlacement(sceneInjectedAt_[i], placement)};
+            sceneInjectedAt_[i] = placement;
+        }
+        injectPass_.recordSurfels(rec, volumes_[i], injectBindings_[i], placement, surfels, config_.lpvOrientedBlocking,
+                                  info_.sceneSurfelCount > 0 ? &scene : nullptr);
+    }
 }
 
 void LpvGi::recordRadianceHints(const PassRecorder& rec, const FrameData& frame) {
@@ -311,6 +354,8 @@ void LpvGi::addStats(nlohmann::json& stats) const {
                              {"oriented_blocking", config.lpvOrientedBlocking},
                              {"vpls", info.vplCount},
                              {"surfels", info.surfelCount},
+                             {"scene_surfels", info.sceneSurfelCount},
+                             {"scene_surfel_spacing", info.sceneSurfelSpacing},
                              {"memory_bytes", info.memoryBytes}};
     if (rh) {
         result["rsm_resolution"] = config.radianceHintsRsmResolution;

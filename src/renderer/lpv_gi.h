@@ -3,8 +3,8 @@
 // buffers, one LpvVolume per cascade and the passes that fill and read them. Its stages
 // (renderer/indirect_lighting.h) and their timer scopes:
 //   recordLightViews: rsm
-//   recordVolumes: lpv_inject (VPLs into every cascade), lpv_geometry (RSM and G-buffer surfels
-//     into every geometry volume), lpv_propagate_c<i> (per cascade), lpv_lookup_grid (the
+//   recordVolumes: lpv_inject (VPLs into every cascade), lpv_geometry (RSM, G-buffer and scene
+//     surfels into every geometry volume), lpv_propagate_c<i> (per cascade), lpv_lookup_grid (the
 //     half-precision grids the lookups read, with lpv.self_exclusion one per normal bin,
 //     LpvLookupGridPass)
 //   recordIndirect: lpv_resolve (with lpv.resolve_resolution half or quarter between
@@ -46,6 +46,8 @@ struct LpvFrameInfo {
     LpvPlan plan;
     uint32_t vplCount = 0;     // RSM texels (VPLs, many of zero flux where the RSM saw nothing)
     uint32_t surfelCount = 0;  // RSM texels + G-buffer surfels
+    uint32_t sceneSurfelCount = 0;  // the scene's triangles sampled (lpv.scene_occlusion), 0 without
+    float sceneSurfelSpacing = 0.0f;  // their world spacing, after lpv.scene_surfels_max
     uint64_t memoryBytes = 0;  // volumes, RSMs, VPL and surfel buffers
     float enclosure = 0.0f;    // sceneEnclosure (computed only when lpv.multiple_bounces is auto)
     bool multipleBounces = false;  // lpv.multiple_bounces, resolved (lpvMultipleBounces)
@@ -104,6 +106,11 @@ private:
     RsmTargets rsm_;
     uint32_t rsmLayers_ = 0;
     Buffer vpls_, surfels_;
+    // lpv.scene_occlusion: the scene surfels, their bindings per cascade and the placement each
+    // cascade's scene sums were made for (re-injected when it changes).
+    Buffer sceneSurfels_;
+    std::vector<LpvInjectPass::Bindings> sceneInjectBindings_;
+    std::vector<GridPlacement> sceneInjectedAt_;
     RsmPass rsmPass_;
     LpvExtractPass extractPass_;
     std::vector<LpvVolume> volumes_;
