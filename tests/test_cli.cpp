@@ -635,6 +635,23 @@ TEST_F(Cli, StatsSayWhenTheGiAddsNothing) {
     EXPECT_TRUE(box["note"].is_null());
 }
 
+// A closed hall 3 m wide and 24 m long (far_light) has a mean free path of 1.4 cells at the
+// default 16 cells: the stats JSON says its rooms are narrower than the cells resolve; the
+// Cornell box (5.1 cells) gets no such note.
+TEST_F(Cli, StatsSayWhenTheRoomsAreNarrowerThanTwoCells) {
+    auto lpvStats = [&](const std::string& scene, const std::string& name) {
+        const fs::path stats = dir_ / (name + ".json");
+        ProcessResult r = runLpv(renderArgs(std::string(LPV_SCENES_DIR) + "/" + scene, dir_ / name, {"--stats", stats.string()}));
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return nlohmann::json::parse(std::ifstream(stats))["lpv"];
+    };
+    const nlohmann::json hall = lpvStats("far_light.gltf", "hall"), box = lpvStats("cornell_box.gltf", "box");
+    EXPECT_LT(hall["mean_free_path_cells"].get<double>(), 2.0);
+    EXPECT_NE(hall["resolution_note"].get<std::string>().find("lpv.cells"), std::string::npos);
+    EXPECT_GT(box["mean_free_path_cells"].get<double>(), 4.0);
+    EXPECT_TRUE(box["resolution_note"].is_null());
+}
+
 // The case: a large frame with the largest LPV and shadow settings under an 800 MB
 // address-space limit aborted in vkAllocateMemory. Its 3.8 GB now exceed lavapipe's 2 GiB heap,
 // so the memory plan refuses it before any allocation; two 64^3 cascades (1.4 GB, within the

@@ -216,6 +216,23 @@ TEST(LpvCascades, EnclosureOfClosedOpenAndFlatScenes) {
     EXPECT_EQ(lpv::sceneEnclosure(lpv::Scene{}), 0.0f);
 }
 
+// The probe rays' mean free path is the scene's feature scale: about 0.6 of a closed cube's side
+// from inside, and set by the width, not the length, of a long hall.
+TEST(LpvCascades, MeanFreePathFollowsTheRoomsWidth) {
+    const lpv::SceneRays cube = lpv::sceneRays(cubeFaces({0, 1, 2, 3, 4, 5}));
+    lpv::Scene hall = cubeFaces({0, 1, 2, 3, 4, 5});
+    for (gpu::Vertex& v : hall.vertices) v.position.z *= 8.0f;  // 2 x 2 x 16
+    hall.bounds = lpv::Aabb{};
+    for (const gpu::Vertex& v : hall.vertices) hall.bounds.extend(v.position);
+    const lpv::SceneRays longHall = lpv::sceneRays(hall);
+    std::printf("mean free path: closed cube of side 2 %.3f, hall 2 x 2 x 16 %.3f\n", cube.meanFreePath, longHall.meanFreePath);
+    EXPECT_GT(cube.meanFreePath, 1.0f);
+    EXPECT_LT(cube.meanFreePath, 1.4f);
+    EXPECT_EQ(longHall.enclosure, 1.0f);
+    EXPECT_LT(longHall.meanFreePath, 2.0f * cube.meanFreePath);  // 8x the length, not 8x the path
+    EXPECT_EQ(lpv::sceneRays(lpv::Scene{}).meanFreePath, 0.0f);
+}
+
 TEST(LpvCascades, AutoBouncesFollowTheEnclosure) {
     lpv::Config config;
     EXPECT_EQ(config.lpvMultipleBounces, "auto");

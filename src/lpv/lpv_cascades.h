@@ -43,6 +43,9 @@ constexpr int kMaxLpvCascades = 6;
 constexpr float kAutoViewOffset = 0.25f;  // auto mode: camera cascades pushed ahead, in extents
 constexpr float kAutoBouncesEnclosure = 0.65f;  // lpv.multiple_bounces = auto: on from this enclosure
 constexpr int kBounceIterationFactor = 2;  // auto mode: iterations with multiple bounces, per scene extent
+// An enclosed scene whose mean free path (scene_enclosure.h) is under this many cells of the
+// finest cascade gets a note in the stats JSON: its rooms are too narrow for the cells.
+constexpr float kNarrowFreePathCells = 2.0f;
 
 struct LpvCascade {
     GridPlacement placement;

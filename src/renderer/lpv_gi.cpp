@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core/resource_sync.h"
@@ -40,6 +41,12 @@ bool sceneSurfelsFor(const Config& config, bool radianceHints) {
 
 float sceneSurfelSpacing(const Config& config, const LpvPlan& plan) {
     return config.lpvSceneSurfelSpacing * plan.cascades.front().placement.cellSize;
+}
+
+std::string twoDecimals(float value) {
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.2f", double(value));
+    return text;
 }
 
 bool samePlacement(const GridPlacement& a, const GridPlacement& b) {
@@ -90,7 +97,11 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
     : ctx_(ctx), scene_(scene), config_(config) {
     info_.radianceHints = parseGiMethod(config.giMethod).radianceHints;
     // The cascade count is fixed here; prepare() re-places the cascades every frame.
-    if (config.lpvMultipleBounces == "auto" && !info_.radianceHints) info_.enclosure = sceneEnclosure(scene);
+    if (config.lpvMultipleBounces == "auto" && !info_.radianceHints) {
+        const SceneRays rays = sceneRays(scene);
+        info_.enclosure = rays.enclosure;
+        info_.meanFreePath = rays.meanFreePath;
+    }
     info_.multipleBounces = !info_.radianceHints && lpvMultipleBounces(config, info_.enclosure);
     info_.plan = planLpvCascades(config, scene.bounds, eye, viewDirection, info_.multipleBounces);
     rsmLayers_ = countRsmLayers(scene);
@@ -367,6 +378,19 @@ void LpvGi::addStats(nlohmann::json& stats) const {
         result["multiple_bounces"] = info.multipleBounces;
         result["multiple_bounces_setting"] = config.lpvMultipleBounces;
         result["enclosure"] = config.lpvMultipleBounces == "auto" ? nlohmann::json(info.enclosure) : nlohmann::json(nullptr);
+        result["mean_free_path"] = config.lpvMultipleBounces == "auto" ? nlohmann::json(info.meanFreePath) : nlohmann::json(nullptr);
+        // In an enclosed scene whose rooms are under two cells wide the light cannot be resolved
+        // across them (far_light: 1.4 cells; 32 cells bring its indirect energy from 0.55 to 0.96
+        // of the path tracer's, docs/LPV_CALIBRATION.md). Said, not acted on: the cost is 16x.
+        const float finest = info.plan.cascades.front().placement.cellSize;
+        const float freePathCells = finest > 0.0f ? info.meanFreePath / finest : 0.0f;
+        result["mean_free_path_cells"] = config.lpvMultipleBounces == "auto" ? nlohmann::json(freePathCells) : nlohmann::json(nullptr);
+        result["resolution_note"] = info.multipleBounces && config.lpvMultipleBounces == "auto" && freePathCells > 0.0f &&
+                                            freePathCells < kNarrowFreePathCells
+                                        ? nlohmann::json("the scene's mean free path is " + twoDecimals(freePathCells) +
+                                                         " cells of the finest cascade: its rooms are under two cells wide, "
+                                                         "and a larger lpv.cells resolves their light (docs/LPV_CALIBRATION.md)")
+                                        : nlohmann::json(nullptr);
         result["storage"] = "float32 buffers, half-precision lookup grid";
     }
     stats["lpv"] = result;

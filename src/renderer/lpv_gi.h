@@ -49,7 +49,8 @@ struct LpvFrameInfo {
     uint32_t sceneSurfelCount = 0;  // the scene's triangles sampled (lpv.scene_occlusion), 0 without
     float sceneSurfelSpacing = 0.0f;  // their world spacing, after lpv.scene_surfels_max
     uint64_t memoryBytes = 0;  // volumes, RSMs, VPL and surfel buffers
-    float enclosure = 0.0f;    // sceneEnclosure (computed only when lpv.multiple_bounces is auto)
+    float enclosure = 0.0f;    // sceneRays (computed only when lpv.multiple_bounces is auto)
+    float meanFreePath = 0.0f;  // ditto: the probe rays' mean distance to the nearest hit (world)
     bool multipleBounces = false;  // lpv.multiple_bounces, resolved (lpvMultipleBounces)
     bool radianceHints = false;    // the grid is gathered (radiance hints), not propagated
 };

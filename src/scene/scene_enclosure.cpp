@@ -14,24 +14,25 @@ struct Triangle {
     glm::vec3 v0, edge1, edge2;
 };
 
-// Möller-Trumbore, both sides, hits strictly ahead of the origin.
-bool hits(const Triangle& t, glm::vec3 origin, glm::vec3 direction) {
+// Möller-Trumbore, both sides: the distance to a hit strictly ahead of the origin, or -1.
+float hitDistance(const Triangle& t, glm::vec3 origin, glm::vec3 direction) {
     glm::vec3 p = glm::cross(direction, t.edge2);
     float det = glm::dot(t.edge1, p);
-    if (std::abs(det) < 1e-12f) return false;
+    if (std::abs(det) < 1e-12f) return -1.0f;
     float inv = 1.0f / det;
     glm::vec3 s = origin - t.v0;
     float u = glm::dot(s, p) * inv;
-    if (u < 0.0f || u > 1.0f) return false;
+    if (u < 0.0f || u > 1.0f) return -1.0f;
     glm::vec3 q = glm::cross(s, t.edge1);
     float v = glm::dot(direction, q) * inv;
-    if (v < 0.0f || u + v > 1.0f) return false;
-    return glm::dot(t.edge2, q) * inv > 1e-6f;
+    if (v < 0.0f || u + v > 1.0f) return -1.0f;
+    float distance = glm::dot(t.edge2, q) * inv;
+    return distance > 1e-6f ? distance : -1.0f;
 }
 
 }  // namespace
 
-float sceneEnclosure(const Scene& scene) {
+SceneRays sceneRays(const Scene& scene) {
     std::vector<Triangle> triangles;
     for (const Draw& draw : scene.draws) {
         if (draw.topology != Topology::Triangles) continue;  // points and lines enclose nothing
@@ -45,7 +46,7 @@ float sceneEnclosure(const Scene& scene) {
             triangles.push_back({v[0], v[1] - v[0], v[2] - v[0]});
         }
     }
-    if (triangles.empty() || !scene.bounds.valid()) return 0.0f;
+    if (triangles.empty() || !scene.bounds.valid()) return {};
 
     const double budget = kEnclosureMaxTests / (double(triangles.size()) * kEnclosurePoints);
     const int rays = std::clamp(int(budget), 16, kEnclosureRaysPerPoint);
@@ -56,6 +57,7 @@ float sceneEnclosure(const Scene& scene) {
         centre + glm::vec3(0, quarter.y, 0), centre - glm::vec3(0, quarter.y, 0),
         centre + glm::vec3(0, 0, quarter.z), centre - glm::vec3(0, 0, quarter.z)};
     int hitCount = 0;
+    double distanceSum = 0.0;
     for (glm::vec3 origin : points) {
         for (int r = 0; r < rays; ++r) {
             // Fibonacci sphere: z uniform in (-1, 1), golden-angle longitude.
@@ -63,15 +65,23 @@ float sceneEnclosure(const Scene& scene) {
             float radius = std::sqrt(std::max(0.0f, 1.0f - z * z));
             float phi = float(std::numbers::pi) * (3.0f - std::sqrt(5.0f)) * float(r);
             glm::vec3 direction(radius * std::cos(phi), radius * std::sin(phi), z);
+            float nearest = -1.0f;
             for (const Triangle& t : triangles) {
-                if (hits(t, origin, direction)) {
-                    ++hitCount;
-                    break;
-                }
+                float d = hitDistance(t, origin, direction);
+                if (d > 0.0f && (nearest < 0.0f || d < nearest)) nearest = d;
+            }
+            if (nearest > 0.0f) {
+                ++hitCount;
+                distanceSum += nearest;
             }
         }
     }
-    return float(hitCount) / float(rays * kEnclosurePoints);
+    SceneRays result;
+    result.enclosure = float(hitCount) / float(rays * kEnclosurePoints);
+    result.meanFreePath = hitCount > 0 ? float(distanceSum / hitCount) : 0.0f;
+    return result;
 }
+
+float sceneEnclosure(const Scene& scene) { return sceneRays(scene).enclosure; }
 
 }  // namespace lpv

@@ -16,8 +16,14 @@ inline constexpr int kEnclosurePoints = 7;
 // rays per point, down to 16.
 inline constexpr double kEnclosureMaxTests = 6e7;
 
-// Fraction in [0, 1] of the rays that hit a triangle (either side). 0 for a scene without
-// triangles.
-float sceneEnclosure(const Scene& scene);
+struct SceneRays {
+    float enclosure = 0.0f;     // fraction in [0, 1] of the rays that hit a triangle (either side)
+    float meanFreePath = 0.0f;  // mean distance to the nearest hit, over the rays that hit (0: none)
+};
+
+// The probe rays' enclosure and mean free path (the scene's feature scale: about 0.6 of the side
+// of a cube from inside, the width of a long hall). Zeros for a scene without triangles.
+SceneRays sceneRays(const Scene& scene);
+float sceneEnclosure(const Scene& scene);  // sceneRays(scene).enclosure
 
 }  // namespace lpv
