@@ -151,6 +151,14 @@ std::vector<std::string> renderArgs(const std::string& scene, const fs::path& ou
     return args;
 }
 
+// The stats JSON of a default render of a repository scene (file name), written under dir/name.
+nlohmann::json renderStats(const std::string& scene, const fs::path& dir, const std::string& name) {
+    const fs::path stats = dir / (name + ".json");
+    ProcessResult r = runLpv(renderArgs(std::string(LPV_SCENES_DIR) + "/" + scene, dir / name, {"--stats", stats.string()}));
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return nlohmann::json::parse(std::ifstream(stats));
+}
+
 fs::path writeTextFile(const fs::path& path, const std::string& text) {
     std::ofstream(path) << text;
     return path;
@@ -622,13 +630,8 @@ TEST_F(Cli, AnimatedRunKeepsMemoryAndAllocationsFlat) {
 // Where the GI adds nothing (a lit plane alone: the path tracer gives no indirect light, and the
 // LPV with self-exclusion none), the stats JSON says that gi.method=none gives the same image.
 TEST_F(Cli, StatsSayWhenTheGiAddsNothing) {
-    auto giStats = [&](const std::string& scene, const std::string& name) {
-        const fs::path stats = dir_ / (name + ".json");
-        ProcessResult r = runLpv(renderArgs(std::string(LPV_SCENES_DIR) + "/" + scene, dir_ / name, {"--stats", stats.string()}));
-        EXPECT_EQ(r.exitCode, 0) << r.err;
-        return nlohmann::json::parse(std::ifstream(stats))["gi"];
-    };
-    const nlohmann::json plane = giStats("open_plane.gltf", "plane"), box = giStats("cornell_box.gltf", "box");
+    const nlohmann::json plane = renderStats("open_plane.gltf", dir_, "plane")["gi"];
+    const nlohmann::json box = renderStats("cornell_box.gltf", dir_, "box")["gi"];
     EXPECT_LT(plane["indirect_of_direct"].get<double>(), 0.005);
     EXPECT_NE(plane["note"].get<std::string>().find("gi.method=none gives the same image"), std::string::npos);
     EXPECT_GT(box["indirect_of_direct"].get<double>(), 0.3);
@@ -639,13 +642,8 @@ TEST_F(Cli, StatsSayWhenTheGiAddsNothing) {
 // default 16 cells: the stats JSON says its rooms are narrower than the cells resolve; the
 // Cornell box (5.1 cells) gets no such note.
 TEST_F(Cli, StatsSayWhenTheRoomsAreNarrowerThanTwoCells) {
-    auto lpvStats = [&](const std::string& scene, const std::string& name) {
-        const fs::path stats = dir_ / (name + ".json");
-        ProcessResult r = runLpv(renderArgs(std::string(LPV_SCENES_DIR) + "/" + scene, dir_ / name, {"--stats", stats.string()}));
-        EXPECT_EQ(r.exitCode, 0) << r.err;
-        return nlohmann::json::parse(std::ifstream(stats))["lpv"];
-    };
-    const nlohmann::json hall = lpvStats("far_light.gltf", "hall"), box = lpvStats("cornell_box.gltf", "box");
+    const nlohmann::json hall = renderStats("far_light.gltf", dir_, "hall")["lpv"];
+    const nlohmann::json box = renderStats("cornell_box.gltf", dir_, "box")["lpv"];
     EXPECT_LT(hall["mean_free_path_cells"].get<double>(), 2.0);
     EXPECT_NE(hall["resolution_note"].get<std::string>().find("lpv.cells"), std::string::npos);
     EXPECT_GT(box["mean_free_path_cells"].get<double>(), 4.0);

@@ -1,4 +1,4 @@
-// Bindings shared by every geometry pass (shadow, G-buffer, compose).
+// Bindings shared by every geometry pass (shadow, RSM, G-buffer).
 // set 0: scene-wide buffers; set 1: one material's textures.
 #ifndef SCENE_BINDINGS_GLSL
 #define SCENE_BINDINGS_GLSL

@@ -92,16 +92,23 @@ struct ObjectTransform {
     mat4 normalFromObject;  // inverse-transpose of worldFromObject (upper 3x3 used)
 };
 
-// Push constants for geometry passes (shadow, G-buffer, compose).
+// Push constants for geometry passes (shadow, RSM, G-buffer).
 struct DrawPushConstants {
     uint transformIndex;
     uint materialIndex;
     uint viewIndex;  // into the views buffer: 0 = camera, then shadow views, then RSM views
     uint passIndex;  // per-pass meaning: the RSM layer in the RSM pass, else 0 (or the value below)
 };
-// passIndex of point and line draws (G-buffer and compose): drawn one pixel wide, unlit when
+// passIndex of point and line draws (G-buffer): drawn one pixel wide, unlit when
 // their normal is zero (no NORMAL in the file), marked as no surface in the G-buffer.
 #define DRAW_PASS_POINTS_AND_LINES 0xFFFFFFFFu
+
+// The G-buffer albedo's alpha (gbuffer.frag): what the pixel is. Passes that want surfaces (the
+// LPV's G-buffer surfels) take alpha >= 0.5; compose draws GBUFFER_UNLIT pixels, whose rgb is the
+// base colour, unlit.
+#define GBUFFER_SURFACE 1.0f           // a triangle
+#define GBUFFER_POINT_OR_LINE 0.0f     // a point or line with normals: lit like a surface
+#define GBUFFER_UNLIT 0.4f             // a point or line without normals: its base colour, unlit
 
 // Push constants for the per-light pre-pass.
 struct LightPushConstants {

@@ -43,12 +43,20 @@ VkPipeline createGraphicsPipeline(VulkanContext& ctx, const GraphicsPipelineDesc
                       .module = vert,
                       .pName = "main"});
     VkShaderModule frag = VK_NULL_HANDLE;
+    std::vector<VkSpecializationMapEntry> entries;
+    for (uint32_t i = 0; i < desc.fragmentSpecialization.size(); ++i)
+        entries.push_back({.constantID = i, .offset = uint32_t(i * sizeof(uint32_t)), .size = sizeof(uint32_t)});
+    const VkSpecializationInfo specialization{.mapEntryCount = uint32_t(entries.size()),
+                                              .pMapEntries = entries.data(),
+                                              .dataSize = desc.fragmentSpecialization.size() * sizeof(uint32_t),
+                                              .pData = desc.fragmentSpecialization.data()};
     if (!desc.fragmentShader.empty()) {
         frag = loadShaderModule(ctx, desc.fragmentShader);
         stages.push_back({.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
                           .stage = VK_SHADER_STAGE_FRAGMENT_BIT,
                           .module = frag,
-                          .pName = "main"});
+                          .pName = "main",
+                          .pSpecializationInfo = entries.empty() ? nullptr : &specialization});
     }
     VkPipelineVertexInputStateCreateInfo vertexInput{.sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     VkPipelineInputAssemblyStateCreateInfo assembly{.sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,

@@ -31,6 +31,8 @@ struct GraphicsPipelineDesc {
     bool depthBias = false;      // dynamic depth bias (shadow maps)
     bool depthClamp = false;
     uint32_t viewMask = 0;
+    // Values of the fragment shader's uint specialization constants 0, 1, ... (none: its defaults).
+    std::vector<uint32_t> fragmentSpecialization;
 };
 
 VkPipeline createGraphicsPipeline(VulkanContext& ctx, const GraphicsPipelineDesc& desc);

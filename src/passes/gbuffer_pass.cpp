@@ -10,7 +10,7 @@ void GBufferPass::create(VulkanContext& ctx, const GpuScene& scene) {
     pipelines = createGeometryPipelines(ctx, scene,
                                         GraphicsPipelineDesc{.vertexShader = "geometry.vert",
                                                              .fragmentShader = "gbuffer.frag",
-                                                             .colorFormats = {kNormalFormat, kAlbedoFormat},
+                                                             .colorFormats = {kNormalFormat, kAlbedoFormat, kSpecularFormat},
                                                              .depthFormat = kDepthFormat,
                                                              .depthTest = true,
                                                              .depthWrite = true,
@@ -21,8 +21,12 @@ void GBufferPass::create(VulkanContext& ctx, const GpuScene& scene) {
 void GBufferPass::record(const PassRecorder& rec, const FrameData& frame) const {
     RenderTargets& t = *frame.targets;
     const VkCommandBuffer cmd = rec.cmd();
-    rec.use({{&t.normalSpecPower, uses::kColorAttachment}, {&t.albedo, uses::kColorAttachment}, {&t.depth, uses::kDepthAttachment}});
-    VkRenderingAttachmentInfo colors[2] = {colorAttachment(t.normalSpecPower, true), colorAttachment(t.albedo, true)};
+    rec.use({{&t.normalSpecPower, uses::kColorAttachment},
+             {&t.albedo, uses::kColorAttachment},
+             {&t.specularRoughness, uses::kColorAttachment},
+             {&t.depth, uses::kDepthAttachment}});
+    VkRenderingAttachmentInfo colors[3] = {colorAttachment(t.normalSpecPower, true), colorAttachment(t.albedo, true),
+                                           colorAttachment(t.specularRoughness, true)};
     VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
                                     .imageView = t.depth.view,
                                     .imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
@@ -32,7 +36,7 @@ void GBufferPass::record(const PassRecorder& rec, const FrameData& frame) const 
     VkRenderingInfo rendering{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
                               .renderArea = {{0, 0}, {t.width, t.height}},
                               .layerCount = 1,
-                              .colorAttachmentCount = 2,
+                              .colorAttachmentCount = 3,
                               .pColorAttachments = colors,
                               .pDepthAttachment = &depth};
     vkCmdBeginRendering(cmd, &rendering);

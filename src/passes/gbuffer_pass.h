@@ -1,6 +1,6 @@
-// G-buffer (the first geometry pass of deferred lighting): depth, world normal with specular
-// power, diffuse albedo. Inputs: scene, camera draws. Outputs: RenderTargets::depth,
-// normalSpecPower and albedo (attachments).
+// G-buffer (the geometry pass of deferred lighting): depth, world normal with specular power,
+// diffuse albedo, specular colour with roughness. Inputs: scene, camera draws. Outputs:
+// RenderTargets::depth, normalSpecPower, albedo and specularRoughness (attachments).
 #pragma once
 
 #include "renderer/draw_geometry.h"

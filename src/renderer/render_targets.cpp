@@ -22,6 +22,7 @@ constexpr ScreenTarget kScreenTargets[] = {
     {&RenderTargets::depth, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT},
     {&RenderTargets::normalSpecPower, kNormalFormat, kColor},
     {&RenderTargets::albedo, kAlbedoFormat, kColor},
+    {&RenderTargets::specularRoughness, kSpecularFormat, kColor},
     {&RenderTargets::diffuseLight, kLightFormat, kColor},
     {&RenderTargets::specularLight, kLightFormat, kColor},
     {&RenderTargets::hdr, kHdrFormat, kColor},

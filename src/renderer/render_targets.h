@@ -14,7 +14,11 @@ struct MemoryPlan;
 
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 constexpr VkFormat kNormalFormat = VK_FORMAT_R16G16B16A16_SFLOAT;  // world normal xyz, specular power w
-constexpr VkFormat kAlbedoFormat = VK_FORMAT_R8G8B8A8_SRGB;        // diffuse albedo (sRGB storage, linear reads)
+// The material targets are half floats, not 8-bit sRGB: compose multiplies the light by them, and
+// 8 bits cost the analytic oracles 0.6 % (albedo 0.5 read back as 0.497; a 0.04 specular colour
+// as 0.0405).
+constexpr VkFormat kAlbedoFormat = VK_FORMAT_R16G16B16A16_SFLOAT;  // diffuse albedo, a: GBUFFER_*
+constexpr VkFormat kSpecularFormat = VK_FORMAT_R16G16B16A16_SFLOAT;  // specular colour, roughness in a
 constexpr VkFormat kLightFormat = VK_FORMAT_R16G16B16A16_SFLOAT;   // HDR light buffers (Schneider 2013: two RGBA16F)
 constexpr VkFormat kHdrFormat = VK_FORMAT_R16G16B16A16_SFLOAT;     // linear scene radiance
 constexpr VkFormat kDisplayFormat = VK_FORMAT_R8G8B8A8_UNORM;      // display-encoded output
@@ -24,6 +28,7 @@ struct RenderTargets {
     Image depth;
     Image normalSpecPower;
     Image albedo;
+    Image specularRoughness;  // the material's specular colour and roughness, for compose
     Image diffuseLight;
     Image specularLight;
     Image hdr;

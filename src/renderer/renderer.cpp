@@ -375,7 +375,7 @@ HostImage Renderer::readbackImageAs(const Image& target, uint32_t channels) {
     const Image* image = &target;
     // The next frame's passes transition the image back to what they need.
     ctx_.submitAndWait([&](VkCommandBuffer cmd) { sync_.use(cmd, {{image, uses::kTransferSource}}); });
-    uint32_t bytes = image->format == kNormalFormat || image->format == kHdrFormat ? 8 : 4;
+    uint32_t bytes = image->format == kNormalFormat || image->format == kHdrFormat || image->format == kAlbedoFormat ? 8 : 4;
     std::vector<uint8_t> raw = readbackImage(ctx_, *image, bytes);
 
     HostImage out{image->extent.width, image->extent.height, channels, {}};
@@ -393,9 +393,7 @@ HostImage Renderer::readbackImageAs(const Image& target, uint32_t channels) {
             for (uint32_t c = 0; c < channels; ++c) out.pixels[i * channels + c] = glm::unpackHalf1x16(h[c]);
         } else {
             for (uint32_t c = 0; c < channels; ++c) {
-                float v = raw[i * 4 + c] / 255.0f;
-                // sRGB-stored albedo is read back as its linear value, like the shaders see it.
-                out.pixels[i * channels + c] = image->format == kAlbedoFormat ? gpu::srgbDecodeChannel(v) : v;
+                out.pixels[i * channels + c] = raw[i * 4 + c] / 255.0f;
             }
         }
     }
