@@ -84,11 +84,11 @@ void ComposePass::record(const PassRecorder& rec, const FrameData& frame) const 
 }
 
 void ComposePass::destroy(VulkanContext& ctx) {
-    if (pipeline != VK_NULL_HANDLE) vkDestroyPipeline(ctx.device, pipeline, nullptr);
-    if (environmentPipeline != VK_NULL_HANDLE) vkDestroyPipeline(ctx.device, environmentPipeline, nullptr);
-    if (layout != VK_NULL_HANDLE) vkDestroyPipelineLayout(ctx.device, layout, nullptr);
-    if (setLayout != VK_NULL_HANDLE) vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
-    if (params.buffer != VK_NULL_HANDLE) destroyBuffer(ctx, params);
+    vkDestroyPipeline(ctx.device, pipeline, nullptr);
+    vkDestroyPipeline(ctx.device, environmentPipeline, nullptr);
+    vkDestroyPipelineLayout(ctx.device, layout, nullptr);
+    vkDestroyDescriptorSetLayout(ctx.device, setLayout, nullptr);
+    destroyBuffer(ctx, params);
     *this = {};  // destroying twice (a failed rebuild's clean-up) is harmless
 }
 

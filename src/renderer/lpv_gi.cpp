@@ -125,13 +125,11 @@ LpvGi::LpvGi(VulkanContext& ctx, VkDescriptorPool pool, const Scene& scene, cons
     vpls_ = createVec4TexelBuffer(ctx, std::max(info_.vplCount, 1u) * sizeof(gpu::LpvVpl), usage);
     surfels_ = createVec4TexelBuffer(ctx, std::max(info_.surfelCount, 1u) * sizeof(gpu::LpvSurfel), usage);
     if (sceneSurfelsFor(config, info_.radianceHints)) {
-        // Allocated for the count before masked texels are dropped, as the memory plan counts it.
-        const float spacing = sceneSurfelSpacing(config, info_.plan);
-        const uint64_t bound = sceneSurfelCountBound(scene, spacing, config.lpvSceneSurfelsMax);
-        SceneSurfels sampled = sampleSceneSurfels(scene, spacing, config.lpvSceneSurfelsMax);
+        SceneSurfels sampled = sampleSceneSurfels(scene, sceneSurfelSpacing(config, info_.plan), config.lpvSceneSurfelsMax);
         info_.sceneSurfelCount = uint32_t(sampled.surfels.size());
         info_.sceneSurfelSpacing = sampled.spacing;
-        sampled.surfels.resize(size_t(std::max<uint64_t>(bound, 1)), gpu::LpvSurfel{});
+        // Allocated for the count before masked texels are dropped, as the memory plan counts it.
+        sampled.surfels.resize(size_t(std::max<uint64_t>(sampled.unmaskedCount, 1)), gpu::LpvSurfel{});
         sceneSurfels_ = createDeviceBufferWithData(ctx, sampled.surfels.data(), sampled.surfels.size() * sizeof(gpu::LpvSurfel),
                                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     }
@@ -208,7 +206,7 @@ LpvGi::~LpvGi() {
     rsmPass_.destroy(ctx_);
     destroyBuffer(ctx_, vpls_);
     destroyBuffer(ctx_, surfels_);
-    if (sceneSurfels_.buffer != VK_NULL_HANDLE) destroyBuffer(ctx_, sceneSurfels_);
+    destroyBuffer(ctx_, sceneSurfels_);
     destroyRsmTargets(ctx_, rsm_);
 }
 
@@ -377,16 +375,17 @@ void LpvGi::addStats(nlohmann::json& stats) const {
         result["light_volumes_per_cascade"] = volumes_.empty() ? 0 : volumes_.front().bins;
         result["multiple_bounces"] = info.multipleBounces;
         result["multiple_bounces_setting"] = config.lpvMultipleBounces;
-        result["enclosure"] = config.lpvMultipleBounces == "auto" ? nlohmann::json(info.enclosure) : nlohmann::json(nullptr);
-        result["mean_free_path"] = config.lpvMultipleBounces == "auto" ? nlohmann::json(info.meanFreePath) : nlohmann::json(nullptr);
+        // The probe rays run only for lpv.multiple_bounces = auto.
+        const bool probed = config.lpvMultipleBounces == "auto";
+        result["enclosure"] = probed ? nlohmann::json(info.enclosure) : nlohmann::json(nullptr);
+        result["mean_free_path"] = probed ? nlohmann::json(info.meanFreePath) : nlohmann::json(nullptr);
         // In an enclosed scene whose rooms are under two cells wide the light cannot be resolved
         // across them (far_light: 1.4 cells; 32 cells bring its indirect energy from 0.55 to 0.96
         // of the path tracer's, docs/LPV_CALIBRATION.md). Said, not acted on: the cost is 16x.
         const float finest = info.plan.cascades.front().placement.cellSize;
         const float freePathCells = finest > 0.0f ? info.meanFreePath / finest : 0.0f;
-        result["mean_free_path_cells"] = config.lpvMultipleBounces == "auto" ? nlohmann::json(freePathCells) : nlohmann::json(nullptr);
-        result["resolution_note"] = info.multipleBounces && config.lpvMultipleBounces == "auto" && freePathCells > 0.0f &&
-                                            freePathCells < kNarrowFreePathCells
+        result["mean_free_path_cells"] = probed ? nlohmann::json(freePathCells) : nlohmann::json(nullptr);
+        result["resolution_note"] = probed && info.multipleBounces && freePathCells > 0.0f && freePathCells < kNarrowFreePathCells
                                         ? nlohmann::json("the scene's mean free path is " + twoDecimals(freePathCells) +
                                                          " cells of the finest cascade: its rooms are under two cells wide, "
                                                          "and a larger lpv.cells resolves their light (docs/LPV_CALIBRATION.md)")

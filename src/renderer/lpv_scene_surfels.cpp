@@ -5,13 +5,14 @@
 #include <cmath>
 
 #include "material_mapping.h"
+#include "scene/world_triangles.h"
 
 namespace lpv {
 
 namespace {
 
-// splitmix64: a well-mixed 64-bit hash of the triangle's index, so the coin and the sequence's
-// rotation differ between triangles but not between runs.
+// splitmix64: a well-mixed 64-bit hash, so that the sampling thresholds and each triangle's
+// sequence rotation look random but are the same on every run.
 uint64_t mix64(uint64_t x) {
     x += 0x9E3779B97F4A7C15ull;
     x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -21,30 +22,17 @@ uint64_t mix64(uint64_t x) {
 
 float unitFloat(uint64_t bits) { return float(bits >> 40) * (1.0f / 16777216.0f); }
 
-struct WorldTriangle {
-    std::array<glm::vec3, 3> position;
-    std::array<glm::vec2, 3> uv;
-    float area = 0.0f;
-};
+float triangleArea(const WorldTriangle& t) {
+    return 0.5f * glm::length(glm::cross(t.position[1] - t.position[0], t.position[2] - t.position[0]));
+}
 
-// Calls f(triangle, materialIndex, globalTriangleIndex) for every triangle of the scene, in world space.
+// Calls f(triangle, area) for every triangle of positive, finite area.
 template <typename F>
-void forEachTriangle(const Scene& scene, F&& f) {
-    uint64_t index = 0;
-    for (const Draw& draw : scene.draws) {
-        if (draw.topology != Topology::Triangles) continue;  // points and lines are not surfaces
-        const glm::mat4& m = scene.worldFromObject[draw.transformIndex];
-        for (uint32_t i = 0; i + 2 < draw.indexCount; i += 3, ++index) {
-            WorldTriangle t;
-            for (int k = 0; k < 3; ++k) {
-                const gpu::Vertex& v = scene.vertices[size_t(draw.vertexOffset) + scene.indices[draw.firstIndex + i + uint32_t(k)]];
-                t.position[size_t(k)] = glm::vec3(m * glm::vec4(v.position, 1.0f));
-                t.uv[size_t(k)] = glm::vec2(v.u, v.v);
-            }
-            t.area = 0.5f * glm::length(glm::cross(t.position[1] - t.position[0], t.position[2] - t.position[0]));
-            if (std::isfinite(t.area) && t.area > 0.0f) f(t, draw.materialIndex, index);
-        }
-    }
+void forEachSurfaceTriangle(const Scene& scene, F&& f) {
+    forEachWorldTriangle(scene, [&](const WorldTriangle& t) {
+        const float area = triangleArea(t);
+        if (std::isfinite(area) && area > 0.0f) f(t, area);
+    });
 }
 
 // Surfels per triangle by jittered systematic sampling along the triangle order: surfel k goes to
@@ -76,14 +64,14 @@ private:
 
 double sceneTriangleArea(const Scene& scene) {
     double area = 0.0;
-    forEachTriangle(scene, [&](const WorldTriangle& t, uint32_t, uint64_t) { area += t.area; });
+    forEachSurfaceTriangle(scene, [&](const WorldTriangle&, float a) { area += a; });
     return area;
 }
 
 uint64_t countSurfels(const Scene& scene, double surfelArea) {
     uint64_t count = 0;
     SurfelQuota quota(surfelArea);
-    forEachTriangle(scene, [&](const WorldTriangle& t, uint32_t, uint64_t) { count += quota.next(t.area); });
+    forEachSurfaceTriangle(scene, [&](const WorldTriangle&, float area) { count += quota.next(area); });
     return count;
 }
 
@@ -150,18 +138,19 @@ SceneSurfels sampleSceneSurfels(const Scene& scene, float spacing, uint32_t maxS
     out.surfels.reserve(size_t(std::min<uint64_t>(count, maxSurfels)));
     const Material fallback{};
     SurfelQuota quota(surfelArea);
-    forEachTriangle(scene, [&](const WorldTriangle& t, uint32_t materialIndex, uint64_t index) {
-        out.sceneArea += t.area;
-        const uint32_t n = quota.next(t.area);
+    forEachSurfaceTriangle(scene, [&](const WorldTriangle& t, float area) {
+        out.sceneArea += area;
+        const uint32_t n = quota.next(area);
+        out.unmaskedCount += n;
         if (n == 0) return;
-        const Material& material = materialIndex < scene.materials.size() ? scene.materials[materialIndex] : fallback;
+        const Material& material = t.materialIndex < scene.materials.size() ? scene.materials[t.materialIndex] : fallback;
         const gpu::MaterialParams params = mappingParams(material);
         const Texture* texture = material.baseColorTexture >= 0 && size_t(material.baseColorTexture) < scene.textures.size()
                                      ? &scene.textures[size_t(material.baseColorTexture)]
                                      : nullptr;
         const glm::vec3 normal = glm::normalize(glm::cross(t.position[1] - t.position[0], t.position[2] - t.position[0]));
         // The R2 sequence (a Kronecker sequence of the plastic number), rotated per triangle.
-        const uint64_t rotation = mix64(index ^ 0x5851F42D4C957F2Dull);
+        const uint64_t rotation = mix64(t.index ^ 0x5851F42D4C957F2Dull);
         const glm::vec2 start(unitFloat(rotation), unitFloat(mix64(rotation)));
         for (uint32_t s = 0; s < n && out.surfels.size() < maxSurfels; ++s) {
             glm::vec2 r = glm::fract(start + float(s) * glm::vec2(0.7548776662f, 0.5698402910f));

@@ -28,6 +28,7 @@ struct SceneSurfels {
     float spacing = 0.0f;       // world edge of one surfel's square (after the budget)
     double sceneArea = 0.0;     // world area of the scene's triangles
     double sampledArea = 0.0;   // sum of the surfels' areas (masked-out texels removed)
+    uint64_t unmaskedCount = 0; // surfels before masked-out texels were dropped (sceneSurfelCountBound)
 };
 
 // spacing: the wanted world spacing; maxSurfels: the budget, which widens the spacing when the

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <vector>
 
+#include "scene/world_triangles.h"
+
 namespace lpv {
 
 namespace {
@@ -34,18 +36,9 @@ float hitDistance(const Triangle& t, glm::vec3 origin, glm::vec3 direction) {
 
 SceneRays sceneRays(const Scene& scene) {
     std::vector<Triangle> triangles;
-    for (const Draw& draw : scene.draws) {
-        if (draw.topology != Topology::Triangles) continue;  // points and lines enclose nothing
-        const glm::mat4& m = scene.worldFromObject[draw.transformIndex];
-        for (uint32_t i = 0; i + 2 < draw.indexCount; i += 3) {
-            std::array<glm::vec3, 3> v;
-            for (int k = 0; k < 3; ++k) {
-                const gpu::Vertex& vertex = scene.vertices[size_t(draw.vertexOffset) + scene.indices[draw.firstIndex + i + k]];
-                v[size_t(k)] = glm::vec3(m * glm::vec4(vertex.position, 1.0f));
-            }
-            triangles.push_back({v[0], v[1] - v[0], v[2] - v[0]});
-        }
-    }
+    forEachWorldTriangle(scene, [&](const WorldTriangle& t) {
+        triangles.push_back({t.position[0], t.position[1] - t.position[0], t.position[2] - t.position[0]});
+    });
     if (triangles.empty() || !scene.bounds.valid()) return {};
 
     const double budget = kEnclosureMaxTests / (double(triangles.size()) * kEnclosurePoints);
